@@ -1,0 +1,35 @@
+# rdem — the two commands of the quick start:
+#   make run    install missing Debian packages, build (Release), run the main example
+#   make test   install missing Debian packages, build (Release), run the whole test suite
+BUILD ?= build
+JOBS  ?= $(shell nproc)
+DEBIAN_PACKAGES = g++ cmake make libeigen3-dev libcli11-dev libtoml11-dev nlohmann-json3-dev \
+                  libgtest-dev libbenchmark-dev python3 python3-numpy python3-matplotlib
+MAIN_EXAMPLE ?= examples/hexapods_in_a_box/case.toml
+
+.PHONY: deps build run test bench clean
+
+deps:
+	@missing=""; for p in $(DEBIAN_PACKAGES); do \
+	  dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing Debian packages:$$missing"; \
+	  SUDO=""; [ "$$(id -u)" -ne 0 ] && SUDO=sudo; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+build: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	./$(BUILD)/rdem run $(MAIN_EXAMPLE) --out out/main_example
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	./$(BUILD)/bench_step --benchmark_counters_tabular=true
+
+clean:
+	rm -rf $(BUILD)

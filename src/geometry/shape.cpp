@@ -1,0 +1,155 @@
+#include "geometry/shape.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace rdem {
+namespace {
+
+std::string where(const std::string& name) { return "shape '" + name + "': "; }
+
+std::array<int, 2> sortedEdge(int a, int b) { return a < b ? std::array{a, b} : std::array{b, a}; }
+
+}  // namespace
+
+Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
+                   std::vector<std::array<int, 2>> edges, std::vector<std::vector<int>> faceLoops,
+                   bool surfaceOnly) {
+  Shape s;
+  s.name = std::move(name);
+  if (!(radius > 0.0) || !std::isfinite(radius))
+    throw ShapeError(where(s.name) + "radius must be > 0 (got " + std::to_string(radius) + ")");
+  if (vertices.empty()) throw ShapeError(where(s.name) + "needs at least one vertex");
+  for (size_t v = 0; v < vertices.size(); ++v)
+    if (!vertices[v].allFinite())
+      throw ShapeError(where(s.name) + "vertex " + std::to_string(v) + " is not finite");
+  s.radius = radius;
+  s.vertices = std::move(vertices);
+  const int nv = s.vertexCount();
+  const double scale = std::max(s.skeletonSize(), radius);
+  const double lengthTolerance = 1e-9 * scale;
+  const double planarTolerance = 1e-6 * scale;
+
+  auto checkId = [&](int id, const std::string& what) {
+    if (id < 0 || id >= nv)
+      throw ShapeError(where(s.name) + what + " refers to vertex " + std::to_string(id) +
+                       " but the shape has " + std::to_string(nv) + " vertices");
+  };
+
+  std::set<std::array<int, 2>> edgeSet;
+  std::vector<std::array<int, 2>> orderedEdges;
+  auto addEdge = [&](int a, int b, const std::string& what) {
+    checkId(a, what);
+    checkId(b, what);
+    if (a == b) throw ShapeError(where(s.name) + what + " joins vertex " + std::to_string(a) + " to itself");
+    if ((s.vertices[a] - s.vertices[b]).norm() <= lengthTolerance)
+      throw ShapeError(where(s.name) + what + " has zero length (vertices " + std::to_string(a) +
+                       " and " + std::to_string(b) + " coincide)");
+    if (edgeSet.insert(sortedEdge(a, b)).second) orderedEdges.push_back({a, b});
+  };
+  for (size_t e = 0; e < edges.size(); ++e) addEdge(edges[e][0], edges[e][1], "edge " + std::to_string(e));
+
+  for (size_t f = 0; f < faceLoops.size(); ++f) {
+    const auto& loop = faceLoops[f];
+    const std::string what = "face " + std::to_string(f);
+    if (loop.size() < 3) throw ShapeError(where(s.name) + what + " has fewer than 3 vertices");
+    for (int id : loop) checkId(id, what);
+    if (std::set<int>(loop.begin(), loop.end()).size() != loop.size())
+      throw ShapeError(where(s.name) + what + " repeats a vertex");
+    // Newell's method: robust normal of a polygon, oriented by the loop's winding.
+    Vec3 normal = Vec3::Zero();
+    Vec3 centroid = Vec3::Zero();
+    for (size_t k = 0; k < loop.size(); ++k) {
+      const Vec3& p = s.vertices[loop[k]];
+      const Vec3& q = s.vertices[loop[(k + 1) % loop.size()]];
+      normal += Vec3((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()),
+                     (p.x() - q.x()) * (p.y() + q.y()));
+      centroid += p;
+    }
+    centroid /= static_cast<double>(loop.size());
+    if (normal.norm() <= lengthTolerance * lengthTolerance)
+      throw ShapeError(where(s.name) + what + " has zero area");
+    normal.normalize();
+    Face face;
+    face.loop = loop;
+    face.normal = normal;
+    face.offset = normal.dot(centroid);
+    for (size_t k = 0; k < loop.size(); ++k) {
+      const double off = normal.dot(s.vertices[loop[k]]) - face.offset;
+      if (std::abs(off) > planarTolerance) {
+        std::ostringstream msg;
+        msg << where(s.name) << what << " is not planar: vertex " << loop[k] << " is " << std::abs(off)
+            << " away from the face's plane";
+        throw ShapeError(msg.str());
+      }
+    }
+    for (size_t k = 0; k < loop.size(); ++k) {
+      const Vec3& a = s.vertices[loop[k]];
+      const Vec3& b = s.vertices[loop[(k + 1) % loop.size()]];
+      const Vec3& c = s.vertices[loop[(k + 2) % loop.size()]];
+      if ((b - a).cross(c - b).dot(normal) < -planarTolerance * scale)
+        throw ShapeError(where(s.name) + what + " is not convex (at vertex " +
+                         std::to_string(loop[(k + 1) % loop.size()]) + ")");
+    }
+    s.faces.push_back(std::move(face));
+    for (size_t k = 0; k < loop.size(); ++k) addEdge(loop[k], loop[(k + 1) % loop.size()], what + " boundary");
+  }
+  s.edges = std::move(orderedEdges);
+  s.buildAdjacency();
+
+  // Solid iff every face boundary edge is shared by exactly two faces (a closed surface).
+  s.solid = false;
+  if (!surfaceOnly && !s.faces.empty()) {
+    std::map<std::array<int, 2>, int> faceCountPerEdge;
+    for (const Face& face : s.faces)
+      for (size_t k = 0; k < face.loop.size(); ++k)
+        ++faceCountPerEdge[sortedEdge(face.loop[k], face.loop[(k + 1) % face.loop.size()])];
+    s.solid = std::all_of(faceCountPerEdge.begin(), faceCountPerEdge.end(),
+                          [](const auto& kv) { return kv.second == 2; });
+  }
+  s.updateBounds();
+  return s;
+}
+
+void Shape::buildAdjacency() {
+  vertexEdges.assign(vertices.size(), {});
+  edgeFaces.assign(edges.size(), {});
+  std::map<std::array<int, 2>, int> edgeIndex;
+  for (int e = 0; e < edgeCount(); ++e) {
+    vertexEdges[edges[e][0]].push_back(e);
+    vertexEdges[edges[e][1]].push_back(e);
+    edgeIndex[sortedEdge(edges[e][0], edges[e][1])] = e;
+  }
+  for (int f = 0; f < faceCount(); ++f) {
+    const auto& loop = faces[f].loop;
+    for (size_t k = 0; k < loop.size(); ++k)
+      edgeFaces[edgeIndex.at(sortedEdge(loop[k], loop[(k + 1) % loop.size()]))].push_back(f);
+  }
+}
+
+void Shape::updateBounds() {
+  double r = 0.0;
+  for (const Vec3& v : vertices) r = std::max(r, v.norm());
+  boundingRadius = r + radius;
+}
+
+void Shape::transform(const Vec3& origin, const Mat3& rotation) {
+  for (Vec3& v : vertices) v = rotation * (v - origin);
+  for (Face& f : faces) {
+    f.normal = (rotation * f.normal).normalized();
+    f.offset = f.normal.dot(vertices[f.loop[0]]);
+  }
+  updateBounds();
+}
+
+double Shape::skeletonSize() const {
+  double size = 0.0;
+  for (size_t a = 0; a < vertices.size(); ++a)
+    for (size_t b = a + 1; b < vertices.size(); ++b) size = std::max(size, (vertices[a] - vertices[b]).norm());
+  return size;
+}
+
+}  // namespace rdem
