@@ -125,8 +125,13 @@ void Shape::buildAdjacency() {
   }
   for (int f = 0; f < faceCount(); ++f) {
     const auto& loop = faces[f].loop;
-    for (size_t k = 0; k < loop.size(); ++k)
-      edgeFaces[edgeIndex.at(sortedEdge(loop[k], loop[(k + 1) % loop.size()]))].push_back(f);
+    for (size_t k = 0; k < loop.size(); ++k) {
+      const int from = loop[k], to = loop[(k + 1) % loop.size()];
+      const int e = edgeIndex.at(sortedEdge(from, to));
+      // The loop is counter-clockwise around the normal, so the face lies to the left of
+      // its direction of travel: normal x (to - from) points inward.
+      edgeFaces[e].push_back({f, edges[e][0] == from ? 1.0 : -1.0});
+    }
   }
 }
 

@@ -21,6 +21,13 @@ struct ShapeError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A face adjacent to an edge. inwardSign * normal x (v1 - v0) (v0, v1 the edge's vertices
+/// in `edges` order) is the in-plane direction from the edge into the face.
+struct EdgeFace {
+  int face;
+  double inwardSign;
+};
+
 struct Face {
   std::vector<int> loop;  ///< vertex ids, counter-clockwise seen from +normal
   Vec3 normal;            ///< unit normal (Newell's method)
@@ -42,7 +49,7 @@ class Shape {
 
   // Adjacency, built by build(): the edges at each vertex, the faces at each edge.
   std::vector<std::vector<int>> vertexEdges;
-  std::vector<std::vector<int>> edgeFaces;
+  std::vector<std::vector<EdgeFace>> edgeFaces;
 
   /// Distance from the shape-frame origin to the farthest surface point (max|v| + R).
   double boundingRadius = 0.0;

@@ -1,0 +1,56 @@
+// What the narrow phase finds between two grains i and j: one elementary contact between
+// a sub-element of i and a sub-element of j (paper, section 2.2 and Figure 1b).
+// Signs: `normal` is a unit vector pointing from j to i; overlap (delta_n) = distance
+// between the two skeleton features minus (R_i + R_j), so overlap < 0 means the grains
+// interpenetrate. `point` lies midway between the two surfaces along the normal.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "geometry/math.hpp"
+
+namespace rdem {
+
+/// The ordered feature pair. VertexEdge = vertex of i on edge of j; EdgeVertex = edge of i
+/// on vertex of j; likewise for faces. Walls touch grain vertices (VertexWall).
+enum class ContactType : std::uint8_t { VertexVertex, VertexEdge, EdgeVertex, VertexFace, FaceVertex, EdgeEdge, VertexWall };
+
+/// The paper's four elementary kinds, merging the two orders of a mixed pair.
+enum class ContactKind : std::uint8_t { VertexVertex, VertexEdge, VertexFace, EdgeEdge, Wall };
+inline constexpr int kContactKindCount = 5;
+
+inline ContactKind kindOf(ContactType t) {
+  switch (t) {
+    case ContactType::VertexVertex: return ContactKind::VertexVertex;
+    case ContactType::VertexEdge:
+    case ContactType::EdgeVertex: return ContactKind::VertexEdge;
+    case ContactType::VertexFace:
+    case ContactType::FaceVertex: return ContactKind::VertexFace;
+    case ContactType::EdgeEdge: return ContactKind::EdgeEdge;
+    case ContactType::VertexWall: break;
+  }
+  return ContactKind::Wall;
+}
+
+inline std::string_view kindName(ContactKind k) {
+  switch (k) {
+    case ContactKind::VertexVertex: return "vertex_vertex";
+    case ContactKind::VertexEdge: return "vertex_edge";
+    case ContactKind::VertexFace: return "vertex_face";
+    case ContactKind::EdgeEdge: return "edge_edge";
+    case ContactKind::Wall: return "wall";
+  }
+  return "?";
+}
+
+struct ContactGeometry {
+  ContactType type = ContactType::VertexVertex;
+  int featureI = -1;  ///< vertex, edge or face id in grain i's shape (per `type`)
+  int featureJ = -1;  ///< vertex, edge or face id in grain j's shape (or the wall id)
+  Vec3 normal = Vec3::UnitZ();
+  Vec3 point = Vec3::Zero();
+  double overlap = 0.0;
+};
+
+}  // namespace rdem

@@ -1,0 +1,36 @@
+// Narrow phase: the elementary contacts between two posed R-shapes (paper, section 2.2).
+// Every contact is one of vertex-vertex, vertex-edge, vertex-face or edge-edge; a pair of
+// grains holds as many as its geometry gives (crossing hexapod arms, stacked plates).
+//
+// Rules (a feature pair is reported when its skeleton distance < R_i + R_j + range, and):
+//  - vertex-vertex: neither vertex lies over an edge leaving the other one (else the
+//    vertex-edge contact is the same contact, seen from the lower-dimensional side);
+//  - vertex-edge: the vertex projects strictly inside the edge, not over a face adjacent
+//    to the edge (vertex-face covers it), and the edge point is not over a non-parallel
+//    edge leaving the vertex (edge-edge, or a vertex farther along, is closer);
+//  - vertex-face: the vertex projects strictly inside the convex face (both sides of a
+//    face count: plates are two-sided);
+//  - edge-edge: the closest points of the two lines are strictly inside both edges, and
+//    the edges are not parallel.
+// The first three conditions are the first-order conditions of a local minimum of the
+// distance on the side where a vertex, an edge and a face meet, so a contact is never
+// counted twice there, and a contact hands over continuously (same point, same overlap)
+// from one type to the next as grains move. Vertex-face and edge-edge are not filtered
+// on their own grain's side: a face lying on a face yields the corners of the overlap
+// (vertex-face and edge-edge contacts), and parallel edges yield the vertex-edge contacts
+// at both ends of their common stretch — the combinations of elementary contacts the
+// paper describes for face-face and line contacts.
+#pragma once
+
+#include <vector>
+
+#include "contact/contact_geometry.hpp"
+#include "contact/posed_shape.hpp"
+
+namespace rdem {
+
+/// Append every elementary contact between grain i (`a`) and grain j (`b`) with overlap
+/// below `range` (range = 0: the touching ones). Returns how many were appended.
+int findContacts(const PosedShape& a, const PosedShape& b, double range, std::vector<ContactGeometry>& out);
+
+}  // namespace rdem

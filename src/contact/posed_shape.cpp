@@ -1,0 +1,31 @@
+#include "contact/posed_shape.hpp"
+
+namespace rdem {
+
+void PosedShapeCache::reserve(const std::vector<const Shape*>& grainShapes) {
+  shapes_ = grainShapes;
+  vertexOffset_.resize(shapes_.size());
+  faceOffset_.resize(shapes_.size());
+  int nv = 0, nf = 0;
+  for (size_t g = 0; g < shapes_.size(); ++g) {
+    vertexOffset_[g] = nv;
+    faceOffset_[g] = nf;
+    nv += shapes_[g]->vertexCount();
+    nf += shapes_[g]->faceCount();
+  }
+  vertices_.assign(nv, Vec3::Zero());
+  normals_.assign(nf, Vec3::Zero());
+  centers_.assign(shapes_.size(), Vec3::Zero());
+}
+
+void PosedShapeCache::update(int g, const Vec3& position, const Quat& orientation) {
+  const Shape& s = *shapes_[g];
+  const Mat3 rotation = orientation.toRotationMatrix();
+  Vec3* v = vertices_.data() + vertexOffset_[g];
+  for (int k = 0; k < s.vertexCount(); ++k) v[k] = position + rotation * s.vertices[k];
+  Vec3* n = normals_.data() + faceOffset_[g];
+  for (int k = 0; k < s.faceCount(); ++k) n[k] = rotation * s.faces[k].normal;
+  centers_[g] = position;
+}
+
+}  // namespace rdem

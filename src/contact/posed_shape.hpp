@@ -1,0 +1,38 @@
+// A grain's skeleton placed in the world: the shape's topology plus the world positions of
+// its vertices and world face normals, refreshed once per step so that every pair
+// involving the grain reuses them (no per-pair rotation).
+#pragma once
+
+#include <vector>
+
+#include "geometry/math.hpp"
+#include "geometry/shape.hpp"
+
+namespace rdem {
+
+struct PosedShape {
+  const Shape* shape = nullptr;
+  const Vec3* vertices = nullptr;     ///< world positions, shape->vertexCount() of them
+  const Vec3* faceNormals = nullptr;  ///< world unit normals, shape->faceCount() of them
+  Vec3 center = Vec3::Zero();         ///< world position of the shape-frame origin (centre of mass)
+};
+
+/// World vertices and normals of all grains in two contiguous arrays, indexed by per-grain
+/// offsets that depend only on the grains' shapes (set once by reserve()).
+class PosedShapeCache {
+ public:
+  void reserve(const std::vector<const Shape*>& grainShapes);
+  /// Recompute grain g's world data from its centre of mass and orientation.
+  void update(int g, const Vec3& position, const Quat& orientation);
+  PosedShape view(int g) const {
+    return {shapes_[g], vertices_.data() + vertexOffset_[g], normals_.data() + faceOffset_[g], centers_[g]};
+  }
+  int size() const { return static_cast<int>(shapes_.size()); }
+
+ private:
+  std::vector<const Shape*> shapes_;
+  std::vector<int> vertexOffset_, faceOffset_;
+  std::vector<Vec3> vertices_, normals_, centers_;
+};
+
+}  // namespace rdem
