@@ -32,6 +32,7 @@ file(GLOB_RECURSE RDEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/contact/*.cpp
   ${CMAKE_SOURCE_DIR}/src/physics/*.cpp
   ${CMAKE_SOURCE_DIR}/src/boundary/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/simulation/*.cpp
   ${CMAKE_SOURCE_DIR}/src/analysis/*.cpp
   ${CMAKE_SOURCE_DIR}/src/io/*.cpp
   ${CMAKE_SOURCE_DIR}/src/app/*.cpp)

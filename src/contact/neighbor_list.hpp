@@ -1,0 +1,37 @@
+// Broad phase: a Verlet list of the grain pairs (i < j) whose bounding spheres (centred on
+// the centres of mass, so rotation-invariant) come within `skin` of each other, built in
+// O(N) with a uniform cell grid. It stays valid, i.e. never misses a touching pair, while
+// the two largest displacements since the build sum to less than the skin.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "geometry/math.hpp"
+
+namespace rdem {
+
+class NeighborList {
+ public:
+  void setSkin(double skin) { skin_ = skin; }
+  double skin() const { return skin_; }
+
+  /// True when grains may have moved enough since the last build to miss a contact.
+  bool needsRebuild(const std::vector<Vec3>& positions) const;
+
+  void build(const std::vector<Vec3>& positions, const std::vector<double>& boundingRadii);
+
+  /// Candidate pairs, sorted by (i, j), i < j.
+  const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
+  long rebuildCount() const { return rebuilds_; }
+
+ private:
+  double skin_ = 0.0;
+  long rebuilds_ = 0;
+  std::vector<std::pair<int, int>> pairs_;
+  std::vector<Vec3> positionsAtBuild_;
+  // Cell grid scratch (kept between builds to avoid reallocation).
+  std::vector<int> cellOfGrain_, cellStart_, grainsByCell_, candidates_;
+};
+
+}  // namespace rdem

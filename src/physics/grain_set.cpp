@@ -1,0 +1,31 @@
+#include "physics/grain_set.hpp"
+
+namespace rdem {
+
+int GrainSet::add(int shapeIndex, double m, const Vec3& inertia, const Vec3& x, const Quat& q, const Vec3& v,
+                  const Vec3& angularVelocityWorld) {
+  shape.push_back(shapeIndex);
+  mass.push_back(m);
+  principalInertia.push_back(inertia);
+  position.push_back(x);
+  velocity.push_back(v);
+  const Quat unit = q.normalized();
+  orientation.push_back(unit);
+  const Mat3 r = unit.toRotationMatrix();
+  angularMomentum.push_back(r * inertia.cwiseProduct(r.transpose() * angularVelocityWorld));
+  angularVelocity.push_back(angularVelocityWorld);
+  force.push_back(Vec3::Zero());
+  torque.push_back(Vec3::Zero());
+  return size() - 1;
+}
+
+Vec3 GrainSet::computeAngularVelocity(int g) const {
+  const Mat3 r = orientation[g].toRotationMatrix();
+  return r * (r.transpose() * angularMomentum[g]).cwiseQuotient(principalInertia[g]);
+}
+
+void GrainSet::updateAngularVelocities() {
+  for (int g = 0; g < size(); ++g) angularVelocity[g] = computeAngularVelocity(g);
+}
+
+}  // namespace rdem

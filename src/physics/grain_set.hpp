@@ -1,0 +1,39 @@
+// All grains, as parallel contiguous arrays split by use (after Box2D v3): bookkeeping
+// (which shape), constant mass data, the simulation state the integrator advances, and
+// the per-step force/torque accumulators. Frames: position, velocity, angular momentum,
+// force and torque are in the world frame; principalInertia is in the body (principal)
+// frame; orientation maps body to world.
+#pragma once
+
+#include <vector>
+
+#include "geometry/math.hpp"
+
+namespace rdem {
+
+struct GrainSet {
+  // Bookkeeping.
+  std::vector<int> shape;  ///< index into the simulation's shapes
+  // Mass data (constant).
+  std::vector<double> mass;
+  std::vector<Vec3> principalInertia;  ///< I1 <= I2 <= I3, body frame
+  // State.
+  std::vector<Vec3> position, velocity, angularMomentum;
+  std::vector<Quat> orientation;
+  // Derived each step from the state.
+  std::vector<Vec3> angularVelocity;  ///< world frame, R I^-1 R^T L
+  // Accumulators.
+  std::vector<Vec3> force, torque;
+
+  int size() const { return static_cast<int>(mass.size()); }
+
+  /// Append a grain; `angularVelocityWorld` sets its angular momentum.
+  int add(int shapeIndex, double m, const Vec3& inertia, const Vec3& x, const Quat& q, const Vec3& v,
+          const Vec3& angularVelocityWorld);
+
+  /// World angular velocity of grain g from its angular momentum.
+  Vec3 computeAngularVelocity(int g) const;
+  void updateAngularVelocities();
+};
+
+}  // namespace rdem

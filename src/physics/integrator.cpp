@@ -1,0 +1,48 @@
+#include "physics/integrator.hpp"
+
+#include <cmath>
+
+namespace rdem {
+namespace {
+
+/// Exact flow of the k-th term L_k^2 / (2 I_k) of the free-body Hamiltonian: a rotation of
+/// the body about its own axis k by the angle (L_k / I_k) t. The body-frame L rotates the
+/// opposite way, so that the world-frame L is unchanged.
+void rotateAboutBodyAxis(int k, double angle, Quat& q, Vec3& bodyMomentum) {
+  const Vec3 axis = Vec3::Unit(k);
+  const Eigen::AngleAxisd rotation(angle, axis);
+  q = q * Quat(rotation);
+  bodyMomentum = rotation.inverse() * bodyMomentum;
+}
+
+}  // namespace
+
+void halfKick(GrainSet& grains, double dt) {
+  const double h = 0.5 * dt;
+  for (int g = 0; g < grains.size(); ++g) {
+    grains.velocity[g] += grains.force[g] * (h / grains.mass[g]);
+    grains.angularMomentum[g] += grains.torque[g] * h;
+  }
+}
+
+void freeRotation(Quat& q, const Vec3& angularMomentumWorld, const Vec3& inertia, double dt) {
+  Vec3 body = q.conjugate() * angularMomentumWorld;
+  // Symmetric Strang splitting: axis 1 (dt/2), axis 2 (dt/2), axis 3 (dt), axis 2, axis 1.
+  // The largest moment (axis 3, slowest rotation rate) sits in the middle.
+  rotateAboutBodyAxis(0, 0.5 * dt * body.x() / inertia.x(), q, body);
+  rotateAboutBodyAxis(1, 0.5 * dt * body.y() / inertia.y(), q, body);
+  rotateAboutBodyAxis(2, dt * body.z() / inertia.z(), q, body);
+  rotateAboutBodyAxis(1, 0.5 * dt * body.y() / inertia.y(), q, body);
+  rotateAboutBodyAxis(0, 0.5 * dt * body.x() / inertia.x(), q, body);
+  q.normalize();
+}
+
+void drift(GrainSet& grains, double dt) {
+  for (int g = 0; g < grains.size(); ++g) {
+    grains.position[g] += grains.velocity[g] * dt;
+    freeRotation(grains.orientation[g], grains.angularMomentum[g], grains.principalInertia[g], dt);
+  }
+  grains.updateAngularVelocities();
+}
+
+}  // namespace rdem

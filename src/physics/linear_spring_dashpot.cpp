@@ -1,0 +1,66 @@
+#include "physics/linear_spring_dashpot.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "geometry/math.hpp"
+
+namespace rdem {
+
+const std::vector<LawParameter<LinearSpringDashpot>>& LinearSpringDashpot::parameters() {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  static const std::vector<LawParameter<LinearSpringDashpot>> list = {
+      {"kn", "force/length", "normal stiffness k_n", 1e4, 0.0, inf, false, false, &LinearSpringDashpot::normalStiffness},
+      {"en", "-", "normal restitution coefficient e_n (eq. 2)", 0.5, 0.0, 1.0, false, true, &LinearSpringDashpot::restitution},
+      {"kt", "force/length", "tangential stiffness k_t", 0.0, 0.0, inf, true, false, &LinearSpringDashpot::tangentialStiffness},
+      {"mu", "-", "Coulomb friction coefficient", 0.0, 0.0, inf, true, false, &LinearSpringDashpot::friction},
+  };
+  return list;
+}
+
+double LinearSpringDashpot::dampingRatio() const {
+  const double l = std::log(restitution);
+  return -l / std::sqrt(l * l + kPi * kPi);
+}
+
+double LinearSpringDashpot::collisionTime(double effectiveMass) const {
+  const double xi = dampingRatio();
+  return kPi / (std::sqrt(normalStiffness / effectiveMass) * std::sqrt(1.0 - xi * xi));
+}
+
+ContactForce LinearSpringDashpot::evaluate(const ContactKinematics& k, Vec3& tangentialSpring) const {
+  ContactForce f;
+  const double damping = 2.0 * dampingRatio() * std::sqrt(normalStiffness * k.effectiveMass);
+  f.normal = std::max(0.0, -normalStiffness * k.overlap - damping * k.normalVelocity);  // eqs. 1-2
+
+  if (friction <= 0.0 || tangentialStiffness <= 0.0 || f.normal <= 0.0) {
+    tangentialSpring.setZero();
+    return f;
+  }
+  // Turn the stored displacement into the current tangent plane, keeping its length.
+  const double length = tangentialSpring.norm();
+  tangentialSpring -= tangentialSpring.dot(k.normal) * k.normal;
+  const double projected = tangentialSpring.norm();
+  if (projected > 0.0) tangentialSpring *= length / projected;
+  tangentialSpring += k.tangentialVelocity * k.timeStep;
+
+  const Vec3 trial = -tangentialStiffness * tangentialSpring;
+  const double threshold = friction * f.normal;  // eq. 3
+  if (trial.norm() < threshold) {
+    f.tangential = trial;
+    return f;
+  }
+  // Sliding: the force opposes the sliding velocity (or, at rest, the spring).
+  const double speed = k.tangentialVelocity.norm();
+  const Vec3 direction = speed > 0.0 ? Vec3(k.tangentialVelocity / speed) : Vec3(-trial.normalized());
+  f.tangential = -threshold * direction;
+  tangentialSpring = -f.tangential / tangentialStiffness;
+  return f;
+}
+
+double LinearSpringDashpot::elasticEnergy(double overlap, const Vec3& tangentialSpring) const {
+  const double normal = overlap < 0.0 ? 0.5 * normalStiffness * overlap * overlap : 0.0;
+  return normal + 0.5 * tangentialStiffness * tangentialSpring.squaredNorm();
+}
+
+}  // namespace rdem

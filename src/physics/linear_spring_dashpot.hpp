@@ -1,0 +1,38 @@
+// The paper's contact law (eqs. 1-3): a linear normal spring-dashpot whose damping comes
+// from the restitution coefficient, clamped so that the normal force never pulls, and
+// Coulomb friction with a tangential spring.
+//   f_n = max(0, -k_n delta_n - 2 xi_n sqrt(k_n m_eff) d(delta_n)/dt)            (eq. 1)
+//   xi_n = -ln(e_n) / sqrt(ln^2(e_n) + pi^2)                                     (eq. 2)
+//   f_t = -k_t delta_t while |k_t delta_t| < mu f_n; else |f_t| = mu f_n against the sliding
+//   velocity, and delta_t is reset to the threshold (eq. 3).
+// delta_t accumulates v_t dt and is turned into the current tangent plane each step
+// (projected, then rescaled to keep its length, so that the stored force does not decay
+// as the contact rolls [Luding, Granular Matter 10, 235 (2008)]).
+#pragma once
+
+#include <vector>
+
+#include "physics/contact_kinematics.hpp"
+
+namespace rdem {
+
+struct LinearSpringDashpot {
+  static constexpr const char* name = "linear_spring_dashpot";
+  double normalStiffness = 1e4;      ///< k_n
+  double restitution = 0.5;          ///< e_n in (0, 1]
+  double tangentialStiffness = 0.0;  ///< k_t
+  double friction = 0.0;             ///< mu >= 0
+
+  static const std::vector<LawParameter<LinearSpringDashpot>>& parameters();
+
+  /// xi_n of eq. 2.
+  double dampingRatio() const;
+  /// Duration of a binary collision of effective mass m (unclamped spring-dashpot).
+  double collisionTime(double effectiveMass) const;
+
+  ContactForce evaluate(const ContactKinematics& k, Vec3& tangentialSpring) const;
+  /// Energy stored in the springs of one contact: k_n delta_n^2/2 + k_t |delta_t|^2/2.
+  double elasticEnergy(double overlap, const Vec3& tangentialSpring) const;
+};
+
+}  // namespace rdem

@@ -1,0 +1,167 @@
+#include "simulation/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "boundary/wall.hpp"
+#include "contact/narrow_phase.hpp"
+#include "physics/contact_forces.hpp"
+#include "physics/energy.hpp"
+#include "physics/integrator.hpp"
+
+namespace rdem {
+namespace {
+
+class StageTimer {
+ public:
+  explicit StageTimer(double& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
+  ~StageTimer() { sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  double& sink_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+int Simulation::addShape(const Shape& shape) {
+  if (!(shape.volume > 0.0)) throw std::invalid_argument("shape '" + shape.name + "' has no mass properties");
+  shapes_.push_back(shape);
+  return static_cast<int>(shapes_.size()) - 1;
+}
+
+int Simulation::addGrain(int shape, const Vec3& position, const Quat& orientation, const Vec3& velocity,
+                         const Vec3& angularVelocity) {
+  const Shape& s = shapes_.at(shape);
+  const double mass = density_ * s.volume;
+  return grains_.add(shape, mass, mass * s.inertiaPerMass, position, orientation, velocity, angularVelocity);
+}
+
+double Simulation::shortestCollisionTime() const {
+  double smallest = 1e300;
+  for (const Shape& s : shapes_) {
+    double reach = 0.0;
+    for (const Vec3& v : s.vertices) reach = std::max(reach, v.norm() + s.radius);
+    const double pointMassOverMass = 1.0 / (1.0 + reach * reach / s.inertiaPerMass.minCoeff());
+    smallest = std::min(smallest, density_ * s.volume * pointMassOverMass);
+  }
+  // Two such grains meeting: effective mass m/2.
+  return std::visit([&](const auto& l) { return l.collisionTime(0.5 * smallest); }, law_);
+}
+
+void Simulation::initialize() {
+  if (dt_ <= 0.0) dt_ = shortestCollisionTime() / 25.0;
+  double smallestRadius = 1e300;
+  for (const Shape& s : shapes_) smallestRadius = std::min(smallestRadius, s.radius);
+  if (skin_ < 0.0) skin_ = 0.5 * smallestRadius;
+  neighbors_.setSkin(skin_);
+  std::vector<const Shape*> grainShapes;
+  boundingRadii_.clear();
+  for (int g = 0; g < grains_.size(); ++g) {
+    grainShapes.push_back(&shapes_[grains_.shape[g]]);
+    boundingRadii_.push_back(shapes_[grains_.shape[g]].boundingRadius);
+  }
+  posed_.reserve(grainShapes);
+  grains_.updateAngularVelocities();
+  initialized_ = true;
+  poseGrains();
+  neighbors_.build(grains_.position, boundingRadii_);
+  detectContacts();
+  computeForces();
+}
+
+void Simulation::poseGrains() {
+  StageTimer timer(times_.pose);
+  for (int g = 0; g < grains_.size(); ++g) posed_.update(g, grains_.position[g], grains_.orientation[g]);
+}
+
+void Simulation::detectContacts() {
+  {
+    StageTimer timer(times_.broadPhase);
+    if (neighbors_.needsRebuild(grains_.position)) neighbors_.build(grains_.position, boundingRadii_);
+  }
+  StageTimer timer(times_.narrowPhase);
+  grainContacts_.beginStep();
+  for (const auto& [i, j] : neighbors_.pairs()) {
+    scratch_.clear();
+    findContacts(posed_.view(i), posed_.view(j), 0.0, scratch_);
+    for (const ContactGeometry& g : scratch_) grainContacts_.add(i, j, g);
+  }
+  grainContacts_.carryOverHistory();
+  wallContacts_.beginStep();
+  for (int g = 0; g < grains_.size(); ++g)
+    for (int w = 0; w < static_cast<int>(walls_.size()); ++w) {
+      scratch_.clear();
+      findWallContacts(walls_[w], w, posed_.view(g), 0.0, scratch_);
+      for (const ContactGeometry& c : scratch_) wallContacts_.add(g, w, c);
+    }
+  wallContacts_.carryOverHistory();
+}
+
+void Simulation::computeForces() {
+  StageTimer timer(times_.forces);
+  for (int g = 0; g < grains_.size(); ++g) {
+    grains_.force[g] = grains_.mass[g] * gravity_;
+    grains_.torque[g].setZero();
+  }
+  applyGrainContactForces(law_, grainContacts_.contacts(), grains_, dt_);
+  applyBoundaryContactForces(law_, wallContacts_.contacts(), grains_, dt_,
+                             [&](const Contact& c) { return walls_[c.j].velocity; });
+  checkState();
+}
+
+void Simulation::checkState() const {
+  auto fail = [&](const std::string& what) {
+    std::ostringstream msg;
+    msg << "step " << step_ << " (t = " << time_ << "): " << what << ". Likely cause: the time step " << dt_
+        << " is too large for the contact stiffness (shortest collision time " << shortestCollisionTime()
+        << "; use at most a tenth of it), or grains were placed overlapping.";
+    throw SimulationError(msg.str());
+  };
+  auto checkOverlap = [&](const Contact& c, bool wall) {
+    const double ri = shapes_[grains_.shape[c.i]].radius;
+    const double r = wall ? ri : std::min(ri, shapes_[grains_.shape[c.j]].radius);
+    if (-c.geometry.overlap > maxOverlapFraction_ * r) {
+      std::ostringstream what;
+      what << "grain " << c.i << (wall ? " and wall " : " and grain ") << c.j << " overlap by " << -c.geometry.overlap
+           << ", more than " << maxOverlapFraction_ << " of the sweeping radius " << r;
+      fail(what.str());
+    }
+  };
+  for (const Contact& c : grainContacts_.contacts()) checkOverlap(c, false);
+  for (const Contact& c : wallContacts_.contacts()) checkOverlap(c, true);
+  for (int g = 0; g < grains_.size(); ++g)
+    if (!grains_.position[g].allFinite() || !grains_.velocity[g].allFinite() || !grains_.force[g].allFinite() ||
+        !grains_.angularMomentum[g].allFinite())
+      fail("grain " + std::to_string(g) + " has a non-finite position, velocity or force");
+}
+
+void Simulation::step() {
+  if (!initialized_) initialize();
+  {
+    StageTimer timer(times_.integration);
+    halfKick(grains_, dt_);
+    drift(grains_, dt_);
+    moveWalls(walls_, dt_);
+  }
+  time_ += dt_;
+  ++step_;
+  poseGrains();
+  detectContacts();
+  computeForces();
+  StageTimer timer(times_.integration);
+  halfKick(grains_, dt_);
+  grains_.updateAngularVelocities();
+}
+
+double Simulation::kineticEnergy() const { return translationalKineticEnergy(grains_) + rotationalKineticEnergy(grains_); }
+
+double Simulation::elasticEnergy() const {
+  return contactElasticEnergy(law_, grainContacts_.contacts()) + contactElasticEnergy(law_, wallContacts_.contacts());
+}
+
+double Simulation::potentialEnergy() const { return gravitationalPotentialEnergy(grains_, gravity_); }
+
+}  // namespace rdem

@@ -1,0 +1,121 @@
+// One DEM system and its time step. The stages of a step run in this fixed order
+// (ARCHITECTURE.md):
+//   1. halfKick        v, L  += F, torque  * dt/2              physics/integrator
+//   2. drift           x, q  advance by dt; walls move           physics/integrator, boundary/wall
+//   3. pose            world vertices and normals of each grain contact/posed_shape
+//   4. broadPhase      Verlet list rebuilt only when needed      contact/neighbor_list
+//   5. narrowPhase     elementary contacts, history carried over contact/narrow_phase, contact_store
+//   6. forces          force law on every contact, gravity       physics/contact_forces
+//   7. halfKick        v, L  += F, torque  * dt/2
+// Forces of step n are those at positions n with the half-step velocities (the usual DEM
+// velocity Verlet). Units: any consistent set; the examples use SI.
+#pragma once
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "boundary/wall.hpp"
+#include "contact/contact_store.hpp"
+#include "contact/neighbor_list.hpp"
+#include "contact/posed_shape.hpp"
+#include "geometry/shape.hpp"
+#include "physics/force_laws.hpp"
+#include "physics/grain_set.hpp"
+
+namespace rdem {
+
+/// A run that cannot go on (non-finite state, overlap beyond the admissible fraction of R).
+/// The message names the step, the grain(s) and the likely cause.
+struct SimulationError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Wall-clock seconds spent in each stage since the start (for benchmarks and reports).
+struct StageTimes {
+  double integration = 0.0, pose = 0.0, broadPhase = 0.0, narrowPhase = 0.0, forces = 0.0;
+  double total() const { return integration + pose + broadPhase + narrowPhase + forces; }
+};
+
+class Simulation {
+ public:
+  // ---- set-up (before initialize) ----
+  /// Shapes must be in their principal frame with volume and inertiaPerMass set.
+  int addShape(const Shape& shape);
+  int addGrain(int shape, const Vec3& position, const Quat& orientation, const Vec3& velocity = Vec3::Zero(),
+               const Vec3& angularVelocity = Vec3::Zero());
+  void addWall(const Wall& wall) { walls_.push_back(wall); }
+  void setForceLaw(const ForceLaw& law) { law_ = law; }
+  void setDensity(double density) { density_ = density; }
+  void setGravity(const Vec3& g) { gravity_ = g; }
+  void setTimeStep(double dt) { dt_ = dt; }
+  void setNeighborSkin(double skin) { skin_ = skin; }
+  /// Largest admissible overlap as a fraction of the smaller sweeping radius.
+  void setMaxOverlapFraction(double f) { maxOverlapFraction_ = f; }
+  void setTime(double t, long step) {
+    time_ = t;
+    step_ = step;
+  }
+
+  /// The shortest collision time of any contact the system can form: the force law's
+  /// binary collision time for the smallest effective mass, taking into account that a
+  /// hit at a vertex far from the centre also turns the grain (point effective mass
+  /// 1/m_pt = 1/m + r^2/I_min).
+  double shortestCollisionTime() const;
+
+  /// Build the caches and compute the forces of the initial state. Time step 0 means
+  /// "use the default", shortestCollisionTime() / 25.
+  void initialize();
+  void step();
+
+  // ---- state ----
+  const std::vector<Shape>& shapes() const { return shapes_; }
+  const GrainSet& grains() const { return grains_; }
+  GrainSet& grains() { return grains_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  const ContactStore& grainContacts() const { return grainContacts_; }
+  const ContactStore& wallContacts() const { return wallContacts_; }
+  const ForceLaw& forceLaw() const { return law_; }
+  double density() const { return density_; }
+  const Vec3& gravity() const { return gravity_; }
+  double timeStep() const { return dt_; }
+  double neighborSkin() const { return skin_; }
+  double time() const { return time_; }
+  long stepCount() const { return step_; }
+  const StageTimes& stageTimes() const { return times_; }
+  long neighborListBuilds() const { return neighbors_.rebuildCount(); }
+  size_t neighborPairs() const { return neighbors_.pairs().size(); }
+
+  double kineticEnergy() const;
+  double elasticEnergy() const;
+  double potentialEnergy() const;
+
+ private:
+  void poseGrains();
+  void detectContacts();
+  void computeForces();
+  void checkState() const;
+
+  std::vector<Shape> shapes_;
+  GrainSet grains_;
+  std::vector<Wall> walls_;
+  ForceLaw law_{LinearSpringDashpot{}};
+  double density_ = 1.0;
+  Vec3 gravity_ = Vec3::Zero();
+  double dt_ = 0.0;
+  double skin_ = -1.0;  // < 0: default, half the smallest sweeping radius
+  double maxOverlapFraction_ = 0.5;
+  double time_ = 0.0;
+  long step_ = 0;
+
+  PosedShapeCache posed_;
+  NeighborList neighbors_;
+  std::vector<double> boundingRadii_;
+  ContactStore grainContacts_, wallContacts_;
+  std::vector<ContactGeometry> scratch_;
+  StageTimes times_;
+  bool initialized_ = false;
+};
+
+}  // namespace rdem
