@@ -14,7 +14,7 @@
 #include "support/skeleton_sampling.hpp"
 
 using namespace rdem;
-using rdem::testing::PosedSkeleton;
+using rdem::support::PosedSkeleton;
 
 namespace {
 
@@ -63,7 +63,7 @@ std::pair<Vec3, Vec3> closestPoints(const ContactGeometry& c, double ri, double 
 /// Distance from a point to one feature of a posed skeleton.
 double featureDistance(const Vec3& p, const PosedSkeleton& s, char kind, int id) {
   if (kind == 'v') return (p - s.world(id)).norm();
-  if (kind == 'e') return rdem::testing::pointSegmentDistance(p, s.world(s.shape->edges[id][0]), s.world(s.shape->edges[id][1]));
+  if (kind == 'e') return rdem::support::pointSegmentDistance(p, s.world(s.shape->edges[id][0]), s.world(s.shape->edges[id][1]));
   const Face& f = s.shape->faces[id];
   return std::abs((p - s.world(f.loop[0])).dot(s.orientation * f.normal));
 }
@@ -94,15 +94,15 @@ TEST(NarrowPhase, DistanceMatchesBruteForceOnRandomPoses) {
       const double spacing = size / 30.0;
       const int poses = 60;
       for (int k = 0; k < poses; ++k) {
-        Posed a = pose(A, rdem::testing::randomRotation(rng), Vec3::Zero());
+        Posed a = pose(A, rdem::support::randomRotation(rng), Vec3::Zero());
         const double centreDistance = (0.2 + 0.9 * unit(rng)) * (A.boundingRadius + B.boundingRadius);
-        Posed b = pose(B, rdem::testing::randomRotation(rng), centreDistance * rdem::testing::randomUnitVector(rng));
+        Posed b = pose(B, rdem::support::randomRotation(rng), centreDistance * rdem::support::randomUnitVector(rng));
         double cover = 0.0;
         double bruteForce = 1e300;
-        for (const Vec3& p : rdem::testing::sampleSkeleton(b.skeleton, spacing, cover))
-          bruteForce = std::min(bruteForce, rdem::testing::pointSkeletonDistance(p, a.skeleton));
+        for (const Vec3& p : rdem::support::sampleSkeleton(b.skeleton, spacing, cover))
+          bruteForce = std::min(bruteForce, rdem::support::pointSkeletonDistance(p, a.skeleton));
         // Skeletons that cross or nest are beyond any admissible overlap (deeper than R).
-        if (rdem::testing::skeletonsInterpenetrate(a.skeleton, b.skeleton)) continue;
+        if (rdem::support::skeletonsInterpenetrate(a.skeleton, b.skeleton)) continue;
         ++configurations;
         // With a large range every local-minimum feature pair is reported.
         std::vector<ContactGeometry> contacts;
@@ -291,12 +291,12 @@ TEST(NarrowPhase, ConvexRodsTouchAtExactlyOnePoint) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int touching = 0;
   for (int k = 0; k < 20000; ++k) {
-    Posed a = pose(rod, rdem::testing::randomRotation(rng), Vec3::Zero());
-    Posed b = pose(rod, rdem::testing::randomRotation(rng), 2.6 * unit(rng) * rdem::testing::randomUnitVector(rng));
+    Posed a = pose(rod, rdem::support::randomRotation(rng), Vec3::Zero());
+    Posed b = pose(rod, rdem::support::randomRotation(rng), 2.6 * unit(rng) * rdem::support::randomUnitVector(rng));
     // Exact segment-segment distance by dense 1-D minimisation over a's segment of the
     // exact point-segment distance (convex in s, so golden-section search is exact).
     const Vec3 p0 = a.vertices[0], p1 = a.vertices[1], q0 = b.vertices[0], q1 = b.vertices[1];
-    auto g = [&](double s) { return rdem::testing::pointSegmentDistance(p0 + s * (p1 - p0), q0, q1); };
+    auto g = [&](double s) { return rdem::support::pointSegmentDistance(p0 + s * (p1 - p0), q0, q1); };
     double lo = 0.0, hi = 1.0;
     for (int it = 0; it < 200; ++it) {
       const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;

@@ -11,7 +11,7 @@
 #include "geometry/math.hpp"
 #include "geometry/shape.hpp"
 
-namespace rdem::testing {
+namespace rdem::support {
 
 struct PosedSkeleton {
   const Shape* shape;
@@ -136,4 +136,4 @@ inline Vec3 randomUnitVector(std::mt19937_64& rng) {
   return v.normalized();
 }
 
-}  // namespace rdem::testing
+}  // namespace rdem::support

@@ -1,0 +1,118 @@
+// Binary collisions against the closed form of the clamped linear spring-dashpot (eqs. 1-2).
+//
+// With x the overlap depth (x = -delta_n >= 0), m the effective mass, w0 = sqrt(k_n/m),
+// xi from eq. 2 and wd = w0 sqrt(1 - xi^2), the unclamped solution from x(0) = 0,
+// x'(0) = v0 is x = (v0/wd) exp(-xi w0 t) sin(wd t), which returns to x = 0 at t = pi/wd
+// with restitution e_n (eq. 2 inverted). The clamp f_n >= 0 (eq. 1) cuts the force when
+// k x + c x' = 0, i.e. when x'' = 0. With beta = xi/sqrt(1 - xi^2) and theta = wd t, this
+// happens at theta* = pi - 2 arctan(beta); there x'(theta*) = -v0 exp(-beta theta*) exactly
+// (cos(theta*) - beta sin(theta*) = -1). After it the force stays zero (it keeps
+// decreasing as x decreases at constant speed), so
+//     effective restitution  e_eff = exp(-beta (pi - 2 arctan beta))  >=  e_n,
+//     force duration         t_f   = (pi - 2 arctan beta) / wd.
+// The integrator evaluates the dashpot with the half-step velocity, a lag of dt/2 in the
+// damping force: an O(w0 dt) relative error in e_eff, so the tolerance is w0 dt (stated
+// bound of the first-order term) and the error must shrink (first order) when dt halves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "simulation/simulation.hpp"
+#include "support/analytic_shapes.hpp"
+
+using namespace rdem;
+
+namespace {
+
+struct CollisionResult {
+  double restitution;
+  double forceDuration;
+};
+
+struct ClampedTheory {
+  double restitution, forceDuration, omega0;
+};
+
+ClampedTheory theory(double en, double kn, double effectiveMass) {
+  LinearSpringDashpot law;
+  law.restitution = en;
+  const double xi = law.dampingRatio();
+  const double beta = xi / std::sqrt(1.0 - xi * xi);
+  const double w0 = std::sqrt(kn / effectiveMass);
+  const double wd = w0 * std::sqrt(1.0 - xi * xi);
+  const double theta = kPi - 2.0 * std::atan(beta);
+  return {std::exp(-beta * theta), theta / wd, w0};
+}
+
+constexpr double kRadius = 0.5, kStiffness = 1e4, kSpeed = 1.0;
+
+/// Head-on collision of two equal spheres (relative speed kSpeed), or of one sphere with a
+/// fixed wall; returns the effective restitution and how long the force acted.
+CollisionResult collide(bool againstWall, double en, double stepsPerCollision) {
+  Simulation sim;
+  LinearSpringDashpot law;
+  law.normalStiffness = kStiffness;
+  law.restitution = en;
+  sim.setForceLaw(law);
+  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  const double m = 4.0 / 3.0 * kPi * std::pow(kRadius, 3);
+  const double effectiveMass = againstWall ? m : 0.5 * m;
+  // Start exactly at first touch, so that contact begins on a step boundary whatever dt:
+  // the dashpot force jumps at contact onset, and a random onset phase within a step
+  // would add an O(w0 dt) error of erratic sign that hides the convergence order.
+  const double gap = 0.0;
+  if (againstWall) {
+    sim.addWall(Wall{Vec3::Zero(), Vec3::UnitX(), Vec3::Zero()});
+    sim.addGrain(sphere, Vec3(kRadius + gap, 0, 0), Quat::Identity(), Vec3(-kSpeed, 0, 0));
+  } else {
+    sim.addGrain(sphere, Vec3(-kRadius - gap, 0, 0), Quat::Identity(), Vec3(0.5 * kSpeed, 0, 0));
+    sim.addGrain(sphere, Vec3(kRadius + gap, 0, 0), Quat::Identity(), Vec3(-0.5 * kSpeed, 0, 0));
+  }
+  const ClampedTheory t = theory(en, kStiffness, effectiveMass);
+  sim.setTimeStep(kPi / t.omega0 / stepsPerCollision);
+  sim.initialize();
+  long forceSteps = 0;
+  const long maxSteps = static_cast<long>(20 * stepsPerCollision);
+  for (long s = 0; s < maxSteps; ++s) {
+    sim.step();
+    const auto& contacts = againstWall ? sim.wallContacts().contacts() : sim.grainContacts().contacts();
+    for (const Contact& c : contacts)
+      if (c.normalForce > 0.0) {
+        ++forceSteps;
+        break;
+      }
+  }
+  const auto& v = sim.grains().velocity;
+  const double relative = againstWall ? v[0].x() : v[1].x() - v[0].x();
+  return {relative / kSpeed, forceSteps * sim.timeStep()};
+}
+
+class BinaryCollision : public ::testing::TestWithParam<std::tuple<bool, double>> {};
+
+}  // namespace
+
+TEST_P(BinaryCollision, RestitutionAndDurationMatchTheClampedClosedForm) {
+  const auto [againstWall, en] = GetParam();
+  const double m = 4.0 / 3.0 * kPi * std::pow(kRadius, 3);
+  const ClampedTheory t = theory(en, kStiffness, againstWall ? m : 0.5 * m);
+  const double steps = 400.0;  // per pi/w0
+  const double w0dt = kPi / steps;
+  const CollisionResult coarse = collide(againstWall, en, steps);
+  const CollisionResult fine = collide(againstWall, en, 2 * steps);
+  const double errorCoarse = std::abs(coarse.restitution - t.restitution);
+  const double errorFine = std::abs(fine.restitution - t.restitution);
+  EXPECT_LT(errorCoarse, w0dt * t.restitution) << "e_n = " << en;
+  if (errorCoarse > 1e-9) {
+    EXPECT_LT(errorFine, 0.6 * errorCoarse) << "not converging, e_n = " << en;
+  }
+  // Duration: counted in whole steps (quantisation dt) plus the O(dt) lag.
+  const double dt = kPi / t.omega0 / steps;
+  EXPECT_NEAR(coarse.forceDuration, t.forceDuration, 2.0 * dt) << "e_n = " << en;
+  // The clamp makes the effective restitution larger than e_n (except at e_n = 1).
+  if (en < 1.0) {
+    EXPECT_GT(t.restitution, en);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SphereSphereAndSphereWall, BinaryCollision,
+                         ::testing::Combine(::testing::Bool(), ::testing::Values(0.1, 0.3, 0.5, 0.7, 0.9, 1.0)));
