@@ -1,20 +1,25 @@
 #include "app/cli.hpp"
 
-#include <CLI/CLI.hpp>
 #include <iostream>
+#include <vector>
+
+#include "app/commands.hpp"
 
 namespace rdem {
 
 int runCommandLine(int argc, char** argv) {
-  CLI::App app{"rdem: discrete element simulation of rigid R-shape grains"};
+  CLI::App app{"rdem: discrete element simulation of rigid R-shape grains (sphero-polyhedra)"};
   app.require_subcommand(1);
+  const std::vector<Command> commands = {addRunCommand(app), addShapeInfoCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return code == 0 ? kExitSuccess : kExitBadInput;
   }
-  return 0;
+  for (const Command& c : commands)
+    if (c.command->parsed()) return c.run();
+  return kExitBadInput;
 }
 
 }  // namespace rdem

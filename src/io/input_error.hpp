@@ -3,6 +3,7 @@
 // CLI can print it as is and exit with code 2 before anything is written.
 #pragma once
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -20,11 +21,13 @@ class InputError : public std::runtime_error {
 
  private:
   static std::string compose(const std::string& file, int line, const std::string& key, const std::string& message) {
-    std::string s = file.empty() ? std::string("<input>") : file;
-    if (line > 0) s += ":" + std::to_string(line);
-    s += ": ";
-    if (!key.empty()) s += "key '" + key + "': ";
-    return s + message;
+    std::ostringstream s;
+    s << (file.empty() ? std::string("<input>") : file);
+    if (line > 0) s << ':' << line;
+    s << ": ";
+    if (!key.empty()) s << "key '" << key << "': ";
+    s << message;
+    return s.str();
   }
   std::string file_;
   int line_;

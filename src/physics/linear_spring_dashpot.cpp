@@ -12,7 +12,7 @@ const std::vector<LawParameter<LinearSpringDashpot>>& LinearSpringDashpot::param
   static const std::vector<LawParameter<LinearSpringDashpot>> list = {
       {"kn", "force/length", "normal stiffness k_n", 1e4, 0.0, inf, false, false, &LinearSpringDashpot::normalStiffness},
       {"en", "-", "normal restitution coefficient e_n (eq. 2)", 0.5, 0.0, 1.0, false, true, &LinearSpringDashpot::restitution},
-      {"kt", "force/length", "tangential stiffness k_t", 0.0, 0.0, inf, true, false, &LinearSpringDashpot::tangentialStiffness},
+      {"kt", "force/length", "tangential stiffness k_t (default 2/7 k_n)", 0.0, 0.0, inf, true, false, &LinearSpringDashpot::tangentialStiffness},
       {"mu", "-", "Coulomb friction coefficient", 0.0, 0.0, inf, true, false, &LinearSpringDashpot::friction},
   };
   return list;

@@ -24,6 +24,13 @@ struct LinearSpringDashpot {
   double friction = 0.0;             ///< mu >= 0
 
   static const std::vector<LawParameter<LinearSpringDashpot>>& parameters();
+  /// Defaults that depend on other parameters: k_t = 2/7 k_n when not given (the ratio
+  /// that makes the tangential and normal oscillations of a sphere equally fast; Silbert
+  /// et al., Phys. Rev. E 64, 051302 (2001)).
+  template <class Has>
+  void completeDefaults(Has has) {
+    if (!has("kt")) tangentialStiffness = 2.0 / 7.0 * normalStiffness;
+  }
 
   /// xi_n of eq. 2.
   double dampingRatio() const;

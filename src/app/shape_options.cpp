@@ -1,0 +1,70 @@
+#include "app/shape_options.hpp"
+
+#include <fstream>
+
+#include "geometry/mass_properties.hpp"
+#include "io/input_error.hpp"
+#include "io/obj_reader.hpp"
+#include "io/shp_format.hpp"
+
+namespace rdem {
+
+void ShapeOptions::addTo(CLI::App& c) {
+  std::string names;
+  for (const auto& n : generatorNames()) names += (names.empty() ? "" : ", ") + n;
+  c.add_option("--shape", kind, "shape generator: " + names + ", or obj (with --obj)");
+  c.add_option("--alpha", alpha, "aspect ratio (L+d)/d >= 1 (hexapod, pentagon, spherocylinder)");
+  c.add_option("--L", length, "skeleton length L (alternative to --alpha)");
+  c.add_option("--d", diameter, "diameter d = 2R of the sweeping sphere");
+  c.add_option("--radius", radius, "rounding radius R (box, Platonic, obj; alternative to --d)");
+  c.add_option("--edge", edge, "core edge length (Platonic solids)");
+  c.add_option("--size", size, "core sides a b c (box)")->expected(3);
+  c.add_option("--obj", objFile, "OBJ polyhedron file (with --shape obj)");
+  c.add_option("--scale", scale, "scale factor of the OBJ coordinates");
+  c.add_option("--shape-file", shapeFile, "Rockable shape library (.shp)");
+  c.add_option("--name", libraryName, "name of the shape in the --shape-file library");
+}
+
+Shape ShapeOptions::build(Vec3* centerOfMass, Mat3* principalAxes) const {
+  if (!shapeFile.empty()) {
+    if (!kind.empty()) throw InputError("<command line>", 0, "--shape", "give either --shape or --shape-file, not both");
+    if (libraryName.empty()) throw InputError("<command line>", 0, "--name", "--shape-file needs --name NAME");
+    std::ifstream in(shapeFile);
+    if (!in) throw InputError(shapeFile, 0, "--shape-file", "no such file or not readable");
+    for (ShapeLibraryEntry& e : parseShapeLibraryEntries(in, shapeFile))
+      if (e.shape.name == libraryName) {
+        if (centerOfMass) *centerOfMass = e.position;
+        if (principalAxes) *principalAxes = e.orientation.toRotationMatrix();
+        return e.shape;
+      }
+    return readShapeFromLibrary(shapeFile, libraryName);  // throws, listing the names it has
+  }
+  if (kind.empty()) throw InputError("<command line>", 0, "--shape", "a shape is needed: --shape NAME or --shape-file F --name N");
+  try {
+    Shape s;
+    if (kind == "obj") {
+      if (objFile.empty()) throw InputError("<command line>", 0, "--obj", "--shape obj needs --obj FILE");
+      const double r = radius > 0.0 ? radius : 0.5 * diameter;
+      if (!(r > 0.0)) throw InputError("<command line>", 0, "--radius", "an OBJ shape needs --radius R > 0 (or --d)");
+      s = readObjShape(objFile, r, scale, "obj");
+    } else {
+      ShapeSpec spec;
+      spec.kind = kind;
+      spec.alpha = alpha;
+      spec.length = length;
+      spec.diameter = diameter;
+      spec.radius = radius;
+      spec.edge = edge;
+      if (size.size() == 3) spec.size = Vec3(size[0], size[1], size[2]);
+      s = generateShape(spec);
+    }
+    const MassProperties mp = moveToPrincipalFrame(s);
+    if (centerOfMass) *centerOfMass = mp.centerOfMass;
+    if (principalAxes) *principalAxes = mp.principalAxes;
+    return s;
+  } catch (const ShapeError& e) {
+    throw InputError("<command line>", 0, "--shape", e.what());
+  }
+}
+
+}  // namespace rdem

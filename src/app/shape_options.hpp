@@ -1,0 +1,24 @@
+// The command-line options that describe one shape (--shape NAME with its sizes, or
+// --shape-file F.shp --name NAME), shared by the sub-commands that need a shape.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "geometry/shape_generators.hpp"
+
+namespace rdem {
+
+struct ShapeOptions {
+  std::string kind;
+  double alpha = 0.0, length = 0.0, diameter = 0.0, radius = 0.0, edge = 0.0, scale = 1.0;
+  std::vector<double> size;
+  std::string objFile, shapeFile, libraryName;
+
+  void addTo(CLI::App& command);
+  /// The shape in its principal frame; `centerOfMass` receives its centre in the frame the
+  /// shape was described in. Throws InputError naming the offending option.
+  Shape build(Vec3* centerOfMass = nullptr, Mat3* principalAxes = nullptr) const;
+};
+
+}  // namespace rdem

@@ -1,0 +1,108 @@
+#include "io/case_reader.hpp"
+
+#include <filesystem>
+#include <limits>
+#include <map>
+
+#include "io/force_law_input.hpp"
+#include "io/shape_input.hpp"
+#include "io/toml_input.hpp"
+
+namespace rdem {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void readSimulation(const TomlTable& t, CaseDescription& c) {
+  t.allowOnly({"duration", "time_step", "gravity", "seed", "neighbor_skin", "max_overlap", "start_time", "start_step"});
+  if (!t.has("duration")) t.fail("duration", "is required (simulated time to run)");
+  c.duration = t.number("duration", 0.0, 0.0, kInf, false);
+  c.timeStep = t.number("time_step", 0.0, 0.0, kInf);
+  c.gravity = t.vector3("gravity", Vec3::Zero());
+  c.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0));
+  c.neighborSkin = t.number("neighbor_skin", 0.0, 0.0, kInf);
+  c.maxOverlapFraction = t.number("max_overlap", 0.5, 0.0, 1.0, false, true);
+  c.startTime = t.number("start_time", 0.0);
+  c.startStep = t.integer("start_step", 0, 0);
+}
+
+int shapeIndex(const TomlTable& t, const std::map<std::string, int>& names) {
+  const std::string name = t.string("shape");
+  const auto it = names.find(name);
+  if (it == names.end()) {
+    std::string known;
+    for (const auto& [n, i] : names) known += (known.empty() ? "" : ", ") + n;
+    t.fail("shape", "no [[shape]] is named '" + name + "' (known: " + (known.empty() ? "none" : known) + ")");
+  }
+  return it->second;
+}
+
+}  // namespace
+
+CaseDescription readCaseFile(const std::string& path) {
+  const TomlTable root = parseTomlFile(path);
+  root.allowOnly({"simulation", "material", "shape", "grain", "insert", "wall", "output"});
+  CaseDescription c;
+  c.sourceFile = path;
+  const std::string base = std::filesystem::path(path).parent_path().string();
+
+  const TomlTable simulation = root.table("simulation");
+  if (!root.has("simulation")) throw InputError(path, 0, "simulation", "the [simulation] table is required");
+  readSimulation(simulation, c);
+
+  const TomlTable material = root.table("material");
+  c.law = readForceLaw(material, {"density"});
+  c.density = material.number("density", 1.0, 0.0, kInf, false);
+
+  std::map<std::string, int> names;
+  for (const TomlTable& t : root.tables("shape")) {
+    Shape s = readShapeTable(t, base);
+    if (names.count(s.name)) t.fail("name", "shape name '" + s.name + "' is used twice");
+    names[s.name] = static_cast<int>(c.shapes.size());
+    c.shapes.push_back(std::move(s));
+  }
+
+  for (const TomlTable& t : root.tables("grain")) {
+    t.allowOnly({"shape", "position", "orientation", "velocity", "angular_velocity"});
+    GrainPlacement g;
+    g.shape = shapeIndex(t, names);
+    g.position = t.vector3("position");
+    g.orientation = t.quaternion("orientation", Quat::Identity());
+    g.velocity = t.vector3("velocity", Vec3::Zero());
+    g.angularVelocity = t.vector3("angular_velocity", Vec3::Zero());
+    c.grains.push_back(g);
+  }
+  for (const TomlTable& t : root.tables("insert")) {
+    t.allowOnly({"shape", "count", "box_min", "box_max", "max_speed", "max_angular_speed", "max_attempts"});
+    RandomInsertion in;
+    in.shape = shapeIndex(t, names);
+    in.count = static_cast<int>(t.integer("count", 0, 1));
+    if (!t.has("count")) t.fail("count", "is required");
+    in.boxMin = t.vector3("box_min");
+    in.boxMax = t.vector3("box_max");
+    if (!((in.boxMax - in.boxMin).minCoeff() > 0.0)) t.fail("box_max", "must exceed box_min on every axis");
+    in.maxSpeed = t.number("max_speed", 0.0, 0.0, kInf);
+    in.maxAngularSpeed = t.number("max_angular_speed", 0.0, 0.0, kInf);
+    in.maxAttemptsPerGrain = static_cast<int>(t.integer("max_attempts", 10000, 1));
+    c.insertions.push_back(in);
+  }
+  for (const TomlTable& t : root.tables("wall")) {
+    t.allowOnly({"point", "normal", "velocity"});
+    Wall w;
+    w.point = t.vector3("point");
+    const Vec3 n = t.vector3("normal");
+    if (!(n.norm() > 0.0)) t.fail("normal", "must not be zero");
+    w.normal = n.normalized();
+    w.velocity = t.vector3("velocity", Vec3::Zero());
+    c.walls.push_back(w);
+  }
+  if (c.grains.empty() && c.insertions.empty()) throw InputError(path, 0, "grain", "the case has no grains ([[grain]] or [[insert]])");
+
+  const TomlTable output = root.table("output");
+  output.allowOnly({"directory", "every"});
+  c.output.directory = output.string("directory", "out");
+  c.output.every = output.integer("every", 100, 1);
+  return c;
+}
+
+}  // namespace rdem

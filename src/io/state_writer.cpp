@@ -1,0 +1,92 @@
+#include "io/state_writer.hpp"
+
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+#include "io/force_law_input.hpp"
+
+namespace rdem {
+namespace {
+
+std::string vec(const Vec3& v) {
+  std::ostringstream s;
+  s << std::setprecision(std::numeric_limits<double>::max_digits10) << '[' << v.x() << ", " << v.y() << ", " << v.z()
+    << ']';
+  return s.str();
+}
+
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char ch : text) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string formatState(const Simulation& sim, const CaseDescription& original) {
+  std::ostringstream o;
+  o << std::setprecision(std::numeric_limits<double>::max_digits10);
+  o << "# rdem state at step " << sim.stepCount() << ", t = " << sim.time() << " (readable by `rdem run`)\n\n";
+  o << "[simulation]\n";
+  o << "duration = " << original.duration << "\n";
+  o << "time_step = " << sim.timeStep() << "\n";
+  o << "gravity = " << vec(sim.gravity()) << "\n";
+  o << "seed = " << original.seed << "\n";
+  o << "neighbor_skin = " << sim.neighborSkin() << "\n";
+  o << "max_overlap = " << original.maxOverlapFraction << "\n";
+  o << "start_time = " << sim.time() << "\n";
+  o << "start_step = " << sim.stepCount() << "\n\n";
+
+  const auto [lawName, parameters] = describeForceLaw(sim.forceLaw());
+  o << "[material]\n";
+  o << "density = " << sim.density() << "\n";
+  o << "law = " << quoted(lawName) << "\n";
+  for (const auto& [key, value] : parameters) o << key << " = " << value << "\n";
+
+  for (const Shape& s : sim.shapes()) {
+    o << "\n[[shape]]\nname = " << quoted(s.name) << "\nkind = \"explicit\"\nradius = " << s.radius << "\n";
+    o << "vertices = [";
+    for (int v = 0; v < s.vertexCount(); ++v) o << (v ? ", " : "") << vec(s.vertices[v]);
+    o << "]\n";
+    if (!s.edges.empty()) {
+      o << "edges = [";
+      for (int e = 0; e < s.edgeCount(); ++e) o << (e ? ", " : "") << '[' << s.edges[e][0] << ", " << s.edges[e][1] << ']';
+      o << "]\n";
+    }
+    if (!s.faces.empty()) {
+      o << "faces = [";
+      for (int f = 0; f < s.faceCount(); ++f) {
+        o << (f ? ", " : "") << '[';
+        for (size_t k = 0; k < s.faces[f].loop.size(); ++k) o << (k ? ", " : "") << s.faces[f].loop[k];
+        o << ']';
+      }
+      o << "]\n";
+      // A face set that closes a volume is solid unless marked as a surface.
+      o << "surface = " << (s.solid ? "false" : "true") << "\n";
+    }
+    o << "volume = " << s.volume << "\ninertia_per_mass = " << vec(s.inertiaPerMass) << "\n";
+  }
+  for (const Wall& w : sim.walls())
+    o << "\n[[wall]]\npoint = " << vec(w.point) << "\nnormal = " << vec(w.normal) << "\nvelocity = " << vec(w.velocity)
+      << "\n";
+  const GrainSet& g = sim.grains();
+  for (int k = 0; k < g.size(); ++k) {
+    const Quat& q = g.orientation[k];
+    o << "\n[[grain]]\nshape = " << quoted(sim.shapes()[g.shape[k]].name) << "\nposition = " << vec(g.position[k])
+      << "\norientation = [" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z() << "]\nvelocity = "
+      << vec(g.velocity[k]) << "\nangular_velocity = " << vec(g.angularVelocity[k]) << "\n";
+  }
+  o << "\n[output]\ndirectory = " << quoted(original.output.directory) << "\nevery = " << original.output.every << "\n";
+  return o.str();
+}
+
+void writeState(const std::string& path, const Simulation& sim, const CaseDescription& original) {
+  writeFileAtomically(path, formatState(sim, original));
+}
+
+}  // namespace rdem

@@ -1,0 +1,214 @@
+#include "io/toml_input.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace rdem {
+namespace {
+
+std::string describe(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+}  // namespace
+
+TomlTable::TomlTable(const toml::value* table, std::shared_ptr<const toml::value> root, std::string file,
+                     std::string path)
+    : table_(table), root_(std::move(root)), file_(std::move(file)), path_(std::move(path)) {}
+
+std::string TomlTable::keyPath(const std::string& key) const {
+  if (path_.empty()) return key;
+  return key.empty() ? path_ : path_ + "." + key;
+}
+
+void TomlTable::fail(const std::string& key, const std::string& message) const {
+  throw InputError(file_, key.empty() || !has(key) ? line() : line(key), keyPath(key), message);
+}
+
+bool TomlTable::has(const std::string& key) const {
+  return table_ != nullptr && table_->is_table() && table_->as_table().count(key) > 0;
+}
+
+int TomlTable::line() const { return table_ ? static_cast<int>(table_->location().line()) : 0; }
+
+int TomlTable::line(const std::string& key) const {
+  return has(key) ? static_cast<int>(table_->as_table().at(key).location().line()) : line();
+}
+
+const toml::value& TomlTable::at(const std::string& key) const {
+  if (!has(key)) fail(key, "is required but missing");
+  return table_->as_table().at(key);
+}
+
+void TomlTable::allowOnly(std::initializer_list<const char*> keys) const {
+  allowOnly(std::vector<std::string>(keys.begin(), keys.end()));
+}
+
+void TomlTable::allowOnly(const std::vector<std::string>& keys) const {
+  if (!table_) return;
+  const std::set<std::string> allowed(keys.begin(), keys.end());
+  for (const auto& [key, value] : table_->as_table()) {
+    if (allowed.count(key)) continue;
+    std::string known;
+    for (const auto& k : allowed) known += (known.empty() ? "" : ", ") + k;
+    throw InputError(file_, static_cast<int>(value.location().line()), keyPath(key),
+                     "unknown key (known keys here: " + known + ")");
+  }
+}
+
+double TomlTable::toNumber(const toml::value& v, const std::string& key) const {
+  if (v.is_floating()) return v.as_floating();
+  if (v.is_integer()) return static_cast<double>(v.as_integer());
+  fail(key, "must be a number");
+}
+
+double TomlTable::number(const std::string& key) const {
+  const double x = toNumber(at(key), key);
+  if (!std::isfinite(x)) fail(key, "must be finite");
+  return x;
+}
+
+double TomlTable::number(const std::string& key, double defaultValue) const {
+  return has(key) ? number(key) : defaultValue;
+}
+
+double TomlTable::number(const std::string& key, double defaultValue, double lo, double hi, bool loIncluded,
+                         bool hiIncluded) const {
+  const double x = number(key, defaultValue);
+  const bool aboveLo = loIncluded ? x >= lo : x > lo;
+  const bool belowHi = hiIncluded ? x <= hi : x < hi;
+  if (!aboveLo || !belowHi) {
+    std::string range = std::string(loIncluded ? "[" : "(") + describe(lo) + ", " + describe(hi) + (hiIncluded ? "]" : ")");
+    if (std::isinf(hi)) range = std::string(loIncluded ? ">= " : "> ") + describe(lo);
+    fail(key, "must be in " + range + " (got " + describe(x) + ")");
+  }
+  return x;
+}
+
+long TomlTable::integer(const std::string& key, long defaultValue, long minimum) const {
+  if (!has(key)) return defaultValue;
+  const toml::value& v = at(key);
+  if (!v.is_integer()) fail(key, "must be an integer");
+  const long x = static_cast<long>(v.as_integer());
+  if (x < minimum) fail(key, "must be >= " + std::to_string(minimum) + " (got " + std::to_string(x) + ")");
+  return x;
+}
+
+bool TomlTable::boolean(const std::string& key, bool defaultValue) const {
+  if (!has(key)) return defaultValue;
+  const toml::value& v = at(key);
+  if (!v.is_boolean()) fail(key, "must be true or false");
+  return v.as_boolean();
+}
+
+std::string TomlTable::string(const std::string& key) const {
+  const toml::value& v = at(key);
+  if (!v.is_string()) fail(key, "must be a string");
+  return v.as_string().str;
+}
+
+std::string TomlTable::string(const std::string& key, const std::string& defaultValue) const {
+  return has(key) ? string(key) : defaultValue;
+}
+
+std::vector<std::vector<double>> TomlTable::numberRows(const std::string& key, size_t rowLength) const {
+  const toml::value& v = at(key);
+  if (!v.is_array()) fail(key, "must be an array of arrays of " + std::to_string(rowLength) + " numbers");
+  std::vector<std::vector<double>> rows;
+  for (const toml::value& row : v.as_array()) {
+    if (!row.is_array() || row.as_array().size() != rowLength)
+      throw InputError(file_, static_cast<int>(row.location().line()), keyPath(key),
+                       "each entry must be an array of " + std::to_string(rowLength) + " numbers");
+    std::vector<double> r;
+    for (const toml::value& x : row.as_array()) r.push_back(toNumber(x, key));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::vector<std::vector<long>> TomlTable::integerRows(const std::string& key) const {
+  const toml::value& v = at(key);
+  if (!v.is_array()) fail(key, "must be an array of arrays of integers");
+  std::vector<std::vector<long>> rows;
+  for (const toml::value& row : v.as_array()) {
+    if (!row.is_array())
+      throw InputError(file_, static_cast<int>(row.location().line()), keyPath(key), "each entry must be an array of integers");
+    std::vector<long> r;
+    for (const toml::value& x : row.as_array()) {
+      if (!x.is_integer())
+        throw InputError(file_, static_cast<int>(x.location().line()), keyPath(key), "vertex ids must be integers");
+      r.push_back(static_cast<long>(x.as_integer()));
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+Vec3 TomlTable::vector3(const std::string& key) const {
+  const toml::value& v = at(key);
+  if (!v.is_array() || v.as_array().size() != 3) fail(key, "must be an array of 3 numbers");
+  Vec3 out;
+  for (int k = 0; k < 3; ++k) out[k] = toNumber(v.as_array()[k], key);
+  if (!out.allFinite()) fail(key, "must be finite");
+  return out;
+}
+
+Vec3 TomlTable::vector3(const std::string& key, const Vec3& defaultValue) const {
+  return has(key) ? vector3(key) : defaultValue;
+}
+
+Quat TomlTable::quaternion(const std::string& key, const Quat& defaultValue) const {
+  if (!has(key)) return defaultValue;
+  const toml::value& v = at(key);
+  if (!v.is_array() || v.as_array().size() != 4) fail(key, "must be an array of 4 numbers [w, x, y, z]");
+  double c[4];
+  for (int k = 0; k < 4; ++k) c[k] = toNumber(v.as_array()[k], key);
+  Quat q(c[0], c[1], c[2], c[3]);
+  if (!(q.norm() > 0.0) || !std::isfinite(q.norm())) fail(key, "must be a non-zero quaternion");
+  return q.normalized();
+}
+
+TomlTable TomlTable::table(const std::string& key) const {
+  if (!has(key)) return TomlTable(nullptr, root_, file_, keyPath(key));
+  const toml::value& v = at(key);
+  if (!v.is_table()) fail(key, "must be a table ([" + keyPath(key) + "])");
+  return TomlTable(&v, root_, file_, keyPath(key));
+}
+
+std::vector<TomlTable> TomlTable::tables(const std::string& key) const {
+  std::vector<TomlTable> out;
+  if (!has(key)) return out;
+  const toml::value& v = at(key);
+  if (!v.is_array()) fail(key, "must be an array of tables ([[" + keyPath(key) + "]])");
+  const auto& array = v.as_array();
+  for (size_t k = 0; k < array.size(); ++k) {
+    const std::string path = keyPath(key) + "[" + std::to_string(k) + "]";
+    if (!array[k].is_table())
+      throw InputError(file_, static_cast<int>(array[k].location().line()), path, "must be a table");
+    out.emplace_back(&array[k], root_, file_, path);
+  }
+  return out;
+}
+
+TomlTable parseTomlFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, 0, "", "no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot be read");
+  try {
+    auto root = std::make_shared<const toml::value>(toml::parse(in, path));
+    return TomlTable(root.get(), root, path, "");
+  } catch (const toml::syntax_error& e) {
+    // toml11's message already shows the offending line with a caret.
+    throw InputError(path, static_cast<int>(e.location().line()), "", std::string("TOML syntax error\n") + e.what());
+  } catch (const std::exception& e) {
+    throw InputError(path, 0, "", std::string("cannot be parsed: ") + e.what());
+  }
+}
+
+}  // namespace rdem

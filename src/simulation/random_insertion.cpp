@@ -1,0 +1,137 @@
+#include "simulation/random_insertion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "contact/narrow_phase.hpp"
+#include "contact/posed_shape.hpp"
+
+namespace rdem {
+namespace {
+
+/// A grain posed for the overlap test.
+struct PosedCopy {
+  const Shape* shape;
+  std::vector<Vec3> vertices, normals;
+  Vec3 center;
+  PosedShape view() const { return {shape, vertices.data(), normals.data(), center}; }
+};
+
+PosedCopy pose(const Shape& s, const Vec3& x, const Quat& q) {
+  PosedCopy p{&s, {}, {}, x};
+  for (const Vec3& v : s.vertices) p.vertices.push_back(x + q * v);
+  for (const Face& f : s.faces) p.normals.push_back(q * f.normal);
+  return p;
+}
+
+/// For a convex solid, whether a point lies inside its core (then a small grain could be
+/// nested inside a big one without any surface contact).
+bool insideConvexCore(const PosedCopy& p, const Vec3& x) {
+  if (!p.shape->solid) return false;
+  for (int f = 0; f < p.shape->faceCount(); ++f)
+    if ((x - p.vertices[p.shape->faces[f].loop[0]]).dot(p.normals[f]) > 0.0) return false;
+  return true;
+}
+
+struct CellKey {
+  long x, y, z;
+  bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+struct CellHash {
+  size_t operator()(const CellKey& k) const {
+    return static_cast<size_t>(k.x * 73856093L ^ k.y * 19349663L ^ k.z * 83492791L);
+  }
+};
+
+}  // namespace
+
+Quat uniformRandomRotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (;;) {
+    Quat q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
+    if (q.norm() > 1e-6) return q.normalized();
+  }
+}
+
+Vec3 randomVector(std::mt19937_64& rng, double maxLength) {
+  if (maxLength <= 0.0) return Vec3::Zero();
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Vec3 d(gauss(rng), gauss(rng), gauss(rng));
+  while (d.norm() < 1e-9) d = Vec3(gauss(rng), gauss(rng), gauss(rng));
+  return d.normalized() * (maxLength * unit(rng));
+}
+
+int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const Vec3& boxMin, const Vec3& boxMax,
+                   const std::vector<Wall>& walls, int maxAttemptsPerGrain, std::mt19937_64& rng,
+                   std::vector<PlacedGrain>& placed) {
+  double maxBounding = 0.0;
+  for (const Shape& s : shapes) maxBounding = std::max(maxBounding, s.boundingRadius);
+  const double cell = 2.0 * maxBounding;
+  std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
+  std::vector<PosedCopy> posed;
+  auto keyOf = [&](const Vec3& x) {
+    return CellKey{static_cast<long>(std::floor(x.x() / cell)), static_cast<long>(std::floor(x.y() / cell)),
+                   static_cast<long>(std::floor(x.z() / cell))};
+  };
+  for (const PlacedGrain& g : placed) {
+    posed.push_back(pose(shapes[g.shape], g.position, g.orientation));
+    grid[keyOf(g.position)].push_back(static_cast<int>(posed.size()) - 1);
+  }
+
+  const Shape& s = shapes[shape];
+  const double r = s.boundingRadius;
+  Vec3 lo = boxMin, hi = boxMax;
+  for (int k = 0; k < 3; ++k)
+    if (boxMax[k] - boxMin[k] > 2.0 * r) {
+      lo[k] += r;
+      hi[k] -= r;
+    }
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<ContactGeometry> contacts;
+  int done = 0;
+  for (int n = 0; n < count; ++n) {
+    bool ok = false;
+    for (int attempt = 0; attempt < maxAttemptsPerGrain && !ok; ++attempt) {
+      const Vec3 x(lo.x() + (hi.x() - lo.x()) * unit(rng), lo.y() + (hi.y() - lo.y()) * unit(rng),
+                   lo.z() + (hi.z() - lo.z()) * unit(rng));
+      const Quat q = uniformRandomRotation(rng);
+      PosedCopy candidate = pose(s, x, q);
+      ok = true;
+      for (size_t w = 0; w < walls.size() && ok; ++w) {
+        contacts.clear();
+        if ((x - walls[w].point).dot(walls[w].normal) <= 0.0 ||
+            findWallContacts(walls[w], static_cast<int>(w), candidate.view(), 0.0, contacts) > 0)
+          ok = false;
+      }
+      const CellKey key = keyOf(x);
+      for (long dz = -1; dz <= 1 && ok; ++dz)
+        for (long dy = -1; dy <= 1 && ok; ++dy)
+          for (long dx = -1; dx <= 1 && ok; ++dx) {
+            const auto it = grid.find(CellKey{key.x + dx, key.y + dy, key.z + dz});
+            if (it == grid.end()) continue;
+            for (int other : it->second) {
+              const PosedCopy& o = posed[other];
+              if ((o.center - x).norm() >= o.shape->boundingRadius + r) continue;
+              contacts.clear();
+              if (findContacts(candidate.view(), o.view(), 0.0, contacts) > 0 || insideConvexCore(o, x) ||
+                  insideConvexCore(candidate, o.center)) {
+                ok = false;
+                break;
+              }
+            }
+          }
+      if (ok) {
+        placed.push_back({shape, x, q});
+        posed.push_back(std::move(candidate));
+        grid[key].push_back(static_cast<int>(posed.size()) - 1);
+        ++done;
+      }
+    }
+    if (!ok) break;
+  }
+  return done;
+}
+
+}  // namespace rdem

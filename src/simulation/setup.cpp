@@ -1,0 +1,49 @@
+#include "simulation/setup.hpp"
+
+#include <random>
+#include <sstream>
+
+#include "simulation/random_insertion.hpp"
+
+namespace rdem {
+
+void setUpSimulation(const CaseDescription& c, Simulation& sim) {
+  sim.setForceLaw(c.law);
+  sim.setDensity(c.density);
+  sim.setGravity(c.gravity);
+  sim.setTimeStep(c.timeStep);
+  if (c.neighborSkin > 0.0) sim.setNeighborSkin(c.neighborSkin);
+  sim.setMaxOverlapFraction(c.maxOverlapFraction);
+  sim.setTime(c.startTime, c.startStep);
+  for (const Shape& s : c.shapes) sim.addShape(s);
+  for (const Wall& w : c.walls) sim.addWall(w);
+
+  // Explicit grains come first in the numbering, then each insertion's grains in order.
+  std::vector<PlacedGrain> placed;
+  for (const GrainPlacement& g : c.grains) {
+    placed.push_back({g.shape, g.position, g.orientation});
+    sim.addGrain(g.shape, g.position, g.orientation, g.velocity, g.angularVelocity);
+  }
+  std::mt19937_64 rng(c.seed);
+  for (size_t k = 0; k < c.insertions.size(); ++k) {
+    const RandomInsertion& in = c.insertions[k];
+    const size_t before = placed.size();
+    const int done = insertRandomly(c.shapes, in.shape, in.count, in.boxMin, in.boxMax, c.walls, in.maxAttemptsPerGrain,
+                                    rng, placed);
+    if (done < in.count) {
+      std::ostringstream msg;
+      msg << "insertion " << k << ": placed only " << done << " of " << in.count << " grains of shape '"
+          << c.shapes[in.shape].name << "' without overlap (" << in.maxAttemptsPerGrain
+          << " attempts for the next one failed); enlarge the box or insert fewer grains";
+      throw SimulationError(msg.str());
+    }
+    // Velocities are drawn after the positions, from the same generator, in grain order.
+    for (size_t g = before; g < placed.size(); ++g) {
+      const Vec3 v = randomVector(rng, in.maxSpeed);
+      const Vec3 w = randomVector(rng, in.maxAngularSpeed);
+      sim.addGrain(placed[g].shape, placed[g].position, placed[g].orientation, v, w);
+    }
+  }
+}
+
+}  // namespace rdem
