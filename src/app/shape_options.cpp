@@ -63,7 +63,7 @@ Shape ShapeOptions::build(Vec3* centerOfMass, Mat3* principalAxes) const {
     if (principalAxes) *principalAxes = mp.principalAxes;
     return s;
   } catch (const ShapeError& e) {
-    throw InputError("<command line>", 0, "--shape", e.what());
+    throw InputError("<command line>", 0, "--" + (e.parameter.empty() || e.parameter == "kind" ? std::string("shape") : e.parameter), e.what());
   }
 }
 

@@ -21,11 +21,11 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
   Shape s;
   s.name = std::move(name);
   if (!(radius > 0.0) || !std::isfinite(radius))
-    throw ShapeError(where(s.name) + "radius must be > 0 (got " + std::to_string(radius) + ")");
-  if (vertices.empty()) throw ShapeError(where(s.name) + "needs at least one vertex");
+    throw ShapeError(where(s.name) + "radius must be > 0 (got " + std::to_string(radius) + ")", "radius");
+  if (vertices.empty()) throw ShapeError(where(s.name) + "needs at least one vertex", "vertices");
   for (size_t v = 0; v < vertices.size(); ++v)
     if (!vertices[v].allFinite())
-      throw ShapeError(where(s.name) + "vertex " + std::to_string(v) + " is not finite");
+      throw ShapeError(where(s.name) + "vertex " + std::to_string(v) + " is not finite", "vertices");
   s.radius = radius;
   s.vertices = std::move(vertices);
   const int nv = s.vertexCount();
@@ -33,10 +33,12 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
   const double lengthTolerance = 1e-9 * scale;
   const double planarTolerance = 1e-6 * scale;
 
+  auto parameterOf = [](const std::string& what) { return what.rfind("edge", 0) == 0 ? "edges" : "faces"; };
   auto checkId = [&](int id, const std::string& what) {
     if (id < 0 || id >= nv)
       throw ShapeError(where(s.name) + what + " refers to vertex " + std::to_string(id) +
-                       " but the shape has " + std::to_string(nv) + " vertices");
+                           " but the shape has " + std::to_string(nv) + " vertices",
+                       parameterOf(what));
   };
 
   std::set<std::array<int, 2>> edgeSet;
@@ -44,10 +46,11 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
   auto addEdge = [&](int a, int b, const std::string& what) {
     checkId(a, what);
     checkId(b, what);
-    if (a == b) throw ShapeError(where(s.name) + what + " joins vertex " + std::to_string(a) + " to itself");
+    if (a == b) throw ShapeError(where(s.name) + what + " joins vertex " + std::to_string(a) + " to itself", parameterOf(what));
     if ((s.vertices[a] - s.vertices[b]).norm() <= lengthTolerance)
-      throw ShapeError(where(s.name) + what + " has zero length (vertices " + std::to_string(a) +
-                       " and " + std::to_string(b) + " coincide)");
+      throw ShapeError(where(s.name) + what + " has zero length (vertices " + std::to_string(a) + " and " +
+                           std::to_string(b) + " coincide)",
+                       parameterOf(what));
     if (edgeSet.insert(sortedEdge(a, b)).second) orderedEdges.push_back({a, b});
   };
   for (size_t e = 0; e < edges.size(); ++e) addEdge(edges[e][0], edges[e][1], "edge " + std::to_string(e));
@@ -55,10 +58,10 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
   for (size_t f = 0; f < faceLoops.size(); ++f) {
     const auto& loop = faceLoops[f];
     const std::string what = "face " + std::to_string(f);
-    if (loop.size() < 3) throw ShapeError(where(s.name) + what + " has fewer than 3 vertices");
+    if (loop.size() < 3) throw ShapeError(where(s.name) + what + " has fewer than 3 vertices", "faces");
     for (int id : loop) checkId(id, what);
     if (std::set<int>(loop.begin(), loop.end()).size() != loop.size())
-      throw ShapeError(where(s.name) + what + " repeats a vertex");
+      throw ShapeError(where(s.name) + what + " repeats a vertex", "faces");
     // Newell's method: robust normal of a polygon, oriented by the loop's winding.
     Vec3 normal = Vec3::Zero();
     Vec3 centroid = Vec3::Zero();
@@ -71,7 +74,7 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
     }
     centroid /= static_cast<double>(loop.size());
     if (normal.norm() <= lengthTolerance * lengthTolerance)
-      throw ShapeError(where(s.name) + what + " has zero area");
+      throw ShapeError(where(s.name) + what + " has zero area", "faces");
     normal.normalize();
     Face face;
     face.loop = loop;
@@ -83,7 +86,7 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
         std::ostringstream msg;
         msg << where(s.name) << what << " is not planar: vertex " << loop[k] << " is " << std::abs(off)
             << " away from the face's plane";
-        throw ShapeError(msg.str());
+        throw ShapeError(msg.str(), "faces");
       }
     }
     for (size_t k = 0; k < loop.size(); ++k) {
@@ -92,7 +95,8 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
       const Vec3& c = s.vertices[loop[(k + 2) % loop.size()]];
       if ((b - a).cross(c - b).dot(normal) < -planarTolerance * scale)
         throw ShapeError(where(s.name) + what + " is not convex (at vertex " +
-                         std::to_string(loop[(k + 1) % loop.size()]) + ")");
+                             std::to_string(loop[(k + 1) % loop.size()]) + ")",
+                         "faces");
     }
     s.faces.push_back(std::move(face));
     for (size_t k = 0; k < loop.size(); ++k) addEdge(loop[k], loop[(k + 1) % loop.size()], what + " boundary");

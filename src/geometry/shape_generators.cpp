@@ -14,27 +14,30 @@ std::string fmt(double x) {
   return s.str();
 }
 
-[[noreturn]] void bad(const ShapeSpec& spec, const std::string& msg) {
-  throw ShapeError("shape '" + (spec.name.empty() ? spec.kind : spec.name) + "' (" + spec.kind + "): " + msg);
+[[noreturn]] void bad(const ShapeSpec& spec, const std::string& parameter, const std::string& msg) {
+  throw ShapeError("shape '" + (spec.name.empty() ? spec.kind : spec.name) + "' (" + spec.kind + "): " + msg, parameter);
 }
 
 /// The sweeping radius of a spec: d/2, or `radius`; exactly one must be given.
 double sweepRadius(const ShapeSpec& spec) {
-  if (spec.diameter != 0.0 && spec.radius != 0.0) bad(spec, "give either d or radius, not both");
+  if (spec.diameter != 0.0 && spec.radius != 0.0) bad(spec, "radius", "give either d or radius, not both");
   const double r = spec.diameter != 0.0 ? 0.5 * spec.diameter : spec.radius;
-  if (!(r > 0.0)) bad(spec, spec.diameter != 0.0 ? "d must be > 0" : "needs d > 0 (or radius > 0)");
+  if (!(r > 0.0)) {
+    if (spec.diameter != 0.0) bad(spec, "d", "d must be > 0");
+    bad(spec, spec.radius != 0.0 ? "radius" : "d", spec.radius != 0.0 ? "radius must be > 0" : "needs d > 0 (or radius > 0)");
+  }
   return r;
 }
 
 /// L from either alpha or L (eq. 4: alpha = (L + d)/d).
 double skeletonLength(const ShapeSpec& spec, double radius) {
-  if (spec.alpha != 0.0 && spec.length != 0.0) bad(spec, "give either alpha or L, not both");
+  if (spec.alpha != 0.0 && spec.length != 0.0) bad(spec, "L", "give either alpha or L, not both");
   if (spec.alpha != 0.0) {
-    if (!(spec.alpha >= 1.0)) bad(spec, "alpha must be >= 1 (got " + fmt(spec.alpha) + ")");
+    if (!(spec.alpha >= 1.0)) bad(spec, "alpha", "alpha must be >= 1 (got " + fmt(spec.alpha) + ")");
     return (spec.alpha - 1.0) * 2.0 * radius;
   }
-  if (spec.length < 0.0) bad(spec, "L must be >= 0 (got " + fmt(spec.length) + ")");
-  if (spec.length == 0.0) bad(spec, "needs alpha >= 1 or L >= 0");
+  if (spec.length < 0.0) bad(spec, "L", "L must be >= 0 (got " + fmt(spec.length) + ")");
+  if (spec.length == 0.0) bad(spec, "alpha", "needs alpha >= 1 or L >= 0");
   return spec.length;
 }
 
@@ -135,18 +138,18 @@ Shape generateShape(const ShapeSpec& spec) {
     return makePentagon(length, r, name);
   }
   if (k == "box") {
-    if (!(spec.size.minCoeff() > 0.0)) bad(spec, "size must be three lengths > 0");
+    if (!(spec.size.minCoeff() > 0.0)) bad(spec, "size", "size must be three lengths > 0");
     return makeBox(spec.size, sweepRadius(spec), name);
   }
   if (k == "tetrahedron" || k == "cube" || k == "octahedron" || k == "dodecahedron" || k == "icosahedron") {
-    if (!(spec.edge > 0.0)) bad(spec, "edge must be > 0");
+    if (!(spec.edge > 0.0)) bad(spec, "edge", "edge must be > 0");
     Shape s = makePlatonic(k, spec.edge, sweepRadius(spec));
     s.name = name;
     return s;
   }
   std::string known;
   for (const auto& n : generatorNames()) known += (known.empty() ? "" : ", ") + n;
-  bad(spec, "unknown shape name '" + k + "' (known: " + known + ", or an OBJ/.shp file)");
+  bad(spec, "kind", "unknown shape name '" + k + "' (known: " + known + ", or an OBJ/.shp file)");
 }
 
 }  // namespace rdem

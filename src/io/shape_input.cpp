@@ -82,7 +82,9 @@ Shape readShapeTable(const TomlTable& t, const std::string& baseDirectory) {
     }
     return makePreparedShape(spec);
   } catch (const ShapeError& e) {
-    throw InputError(t.file(), t.line("kind"), t.keyPath(""), e.what());
+    // Point at the offending parameter when the shape code names it.
+    const std::string key = !e.parameter.empty() && t.has(e.parameter) ? e.parameter : "kind";
+    throw InputError(t.file(), t.line(key), t.keyPath(key), e.what());
   }
 }
 
