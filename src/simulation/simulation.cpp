@@ -156,6 +156,13 @@ void Simulation::step() {
   grains_.updateAngularVelocities();
 }
 
+Vec3 Simulation::wallForce(int w) const {
+  Vec3 f = Vec3::Zero();
+  for (const Contact& c : wallContacts_.contacts())
+    if (c.j == w) f -= c.normalForce * c.geometry.normal + c.tangentialForce;
+  return f;
+}
+
 double Simulation::kineticEnergy() const { return translationalKineticEnergy(grains_) + rotationalKineticEnergy(grains_); }
 
 double Simulation::elasticEnergy() const {

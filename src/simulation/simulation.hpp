@@ -74,6 +74,10 @@ class Simulation {
   const GrainSet& grains() const { return grains_; }
   GrainSet& grains() { return grains_; }
   const std::vector<Wall>& walls() const { return walls_; }
+  /// Walls may be driven between steps (e.g. a new velocity).
+  std::vector<Wall>& walls() { return walls_; }
+  /// Force exerted by the grains on wall w during the last step.
+  Vec3 wallForce(int w) const;
   const ContactStore& grainContacts() const { return grainContacts_; }
   const ContactStore& wallContacts() const { return wallContacts_; }
   const ForceLaw& forceLaw() const { return law_; }

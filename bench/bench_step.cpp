@@ -1,0 +1,40 @@
+// Cost of one time step for jammed hexapods (alpha = 3) at N = 1 000 and 10 000:
+// grain-steps per second and the share of time in each stage of the step.
+//   ./build/bench_step --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include "analysis/contact_counts.hpp"
+#include "jammed_hexapods.hpp"
+
+namespace {
+
+void BM_JammedHexapodStep(benchmark::State& state) {
+  const int count = static_cast<int>(state.range(0));
+  const std::string path = rdem::bench::jammedHexapods(count, "bench_cache");
+  const rdem::CaseDescription c = rdem::readCaseFile(path);
+  rdem::Simulation sim;
+  rdem::setUpSimulation(c, sim);
+  sim.initialize();
+  for (int k = 0; k < 20; ++k) sim.step();  // warm caches and the neighbour list
+  const rdem::StageTimes before = sim.stageTimes();
+  long steps = 0;
+  for (auto _ : state) {
+    sim.step();
+    ++steps;
+  }
+  const rdem::StageTimes& after = sim.stageTimes();
+  const double total = after.total() - before.total();
+  const rdem::ContactCounts n = rdem::countContacts(sim);
+  state.counters["grain_steps_per_s"] = benchmark::Counter(double(count) * steps, benchmark::Counter::kIsRate);
+  state.counters["contacts_per_grain"] = double(n.grainGrain + n.grainWall) / count;
+  state.counters["pairs_per_grain"] = double(sim.neighborPairs()) / count;
+  state.counters["broad_%"] = 100.0 * (after.broadPhase - before.broadPhase) / total;
+  state.counters["narrow_%"] = 100.0 * (after.narrowPhase - before.narrowPhase) / total;
+  state.counters["forces_%"] = 100.0 * (after.forces - before.forces) / total;
+  state.counters["integrate_%"] = 100.0 * (after.integration - before.integration + after.pose - before.pose) / total;
+}
+
+}  // namespace
+
+BENCHMARK(BM_JammedHexapodStep)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_MAIN();

@@ -1,0 +1,82 @@
+// Benchmark fixture: N hexapods (alpha = 3, d = 1) jammed in a box. They are inserted at
+// random at a low packing fraction, then the six walls close in, each servoed to the
+// target pressure p (inward speed proportional to the pressure deficit), until they have
+// stopped and the grains are nearly still: a jammed packing with k_n / (p d) = 1e4. (Issue 3's
+// pressure-controlled compaction will give the paper's packings; this is only a
+// realistic load for timing a step.) The state is cached (a case file that `rdem run`
+// reads) so that the preparation runs once per N.
+#pragma once
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "io/case_reader.hpp"
+#include "io/shape_input.hpp"
+#include "io/state_writer.hpp"
+#include "simulation/setup.hpp"
+
+namespace rdem::bench {
+
+inline CaseDescription hexapodGas(int count) {
+  CaseDescription c;
+  ShapeSpec spec;
+  spec.kind = "hexapod";
+  spec.alpha = 3.0;
+  spec.diameter = 1.0;
+  c.shapes.push_back(makePreparedShape(spec));
+  LinearSpringDashpot law;
+  law.normalStiffness = 1e4;
+  law.restitution = 0.2;
+  law.friction = 0.0;
+  c.law = law;
+  c.density = 1.0;
+  c.seed = 2026;
+  c.duration = 1.0;
+  const double half = 0.5 * std::cbrt(count * c.shapes[0].volume / 0.10);  // packing fraction 0.10
+  RandomInsertion in;
+  in.shape = 0;
+  in.count = count;
+  in.boxMin = Vec3::Constant(-half);
+  in.boxMax = Vec3::Constant(half);
+  in.maxSpeed = 0.1;
+  c.insertions.push_back(in);
+  for (int k = 0; k < 3; ++k) {
+    c.walls.push_back(Wall{-half * Vec3::Unit(k), Vec3::Unit(k), Vec3::Zero()});
+    c.walls.push_back(Wall{half * Vec3::Unit(k), -Vec3::Unit(k), Vec3::Zero()});
+  }
+  return c;
+}
+
+/// Path of the cached jammed state for N grains (prepared on first use).
+inline std::string jammedHexapods(int count, const std::string& cacheDirectory) {
+  const std::string path = cacheDirectory + "/jammed_hexapods_a3_" + std::to_string(count) + ".toml";
+  if (std::filesystem::exists(path)) return path;
+  std::filesystem::create_directories(cacheDirectory);
+  const CaseDescription c = hexapodGas(count);
+  Simulation sim;
+  setUpSimulation(c, sim);
+  sim.initialize();
+  const double pressure = 1.0, speed = 0.5;
+  for (long n = 0; n < 400000; ++n) {
+    double fastest = 0.0;
+    for (int w = 0; w < static_cast<int>(sim.walls().size()); ++w) {
+      Wall& wall = sim.walls()[w];
+      // The area a wall presses on: the box's cross-section across its normal.
+      const int axis = std::abs(wall.normal.x()) > 0.5 ? 0 : std::abs(wall.normal.y()) > 0.5 ? 1 : 2;
+      double area = 1.0;
+      for (int k = 0; k < 3; ++k)
+        if (k != axis) area *= std::abs(sim.walls()[2 * k].point[k] - sim.walls()[2 * k + 1].point[k]);
+      const double deficit = 1.0 - (-sim.wallForce(w).dot(wall.normal)) / (pressure * area);
+      wall.velocity = speed * std::clamp(deficit, -1.0, 1.0) * wall.normal;
+      fastest = std::max(fastest, wall.velocity.norm());
+    }
+    sim.step();
+    if (n > 1000 && fastest < 0.01 * speed && sim.kineticEnergy() < 1e-3 * sim.elasticEnergy()) break;
+  }
+  for (Wall& w : sim.walls()) w.velocity.setZero();
+  writeState(path, sim, c);
+  return path;
+}
+
+}  // namespace rdem::bench
