@@ -2,9 +2,14 @@
 // vanishes at first touch), so kinetic + elastic energy must be conserved through many
 // collisions of non-spherical grains, up to the error of velocity Verlet: a bounded,
 // non-drifting error of order (w0 dt)^2 of the energy in the springs. The test measures
-// the largest relative deviation over the run at two time steps and requires second-order
-// convergence (ratio > 3 when dt halves, 4 expected; the maximum over a run of random
-// collisions is noisier than a single collision) and a bound (w0 dt)^2.
+// the largest relative deviation over a run: through many collisions it must stay below
+// (w0 dt)^2, and it must shrink at second order. The prefactor of the error varies from
+// run to run (a contact begins at a random point within a step, and its first overlap,
+// up to v dt, is a random fraction of the O(dt^2) error), so the order is measured as
+// the slope of log(error) against log(dt) over a factor 16 in dt: 2 expected, more than
+// 1.7 required (a prefactor varying by 2x moves the slope by 0.25); a first-order error
+// would give 1. The order is measured on short runs of a few grains, where the runs at
+// all time steps see the same collisions (many-body collisions are chaotic).
 //
 // Solid polyhedra (cubes) are not in this list: when a vertex lies over a face and an edge
 // leaving that vertex starts to reach past the face's boundary edge, the edge-edge contact
@@ -13,6 +18,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <set>
+#include <utility>
 
 #include "io/shape_input.hpp"
 #include "simulation/setup.hpp"
@@ -21,7 +29,7 @@ using namespace rdem;
 
 namespace {
 
-CaseDescription gasOf(const ShapeSpec& spec, int count) {
+CaseDescription gasOf(const ShapeSpec& spec, int count, std::uint64_t seed, double half = 2.5) {
   CaseDescription c;
   c.shapes.push_back(makePreparedShape(spec));
   LinearSpringDashpot law;
@@ -30,25 +38,25 @@ CaseDescription gasOf(const ShapeSpec& spec, int count) {
   law.friction = 0.0;
   c.law = law;
   c.density = 1.0;
-  c.seed = 3;
+  c.seed = seed;
   RandomInsertion in;
   in.shape = 0;
   in.count = count;
-  in.boxMin = Vec3::Constant(-2.5);
-  in.boxMax = Vec3::Constant(2.5);
+  in.boxMin = Vec3::Constant(-half);
+  in.boxMax = Vec3::Constant(half);
   in.maxSpeed = 1.0;
   in.maxAngularSpeed = 2.0;
   c.insertions.push_back(in);
   for (int k = 0; k < 3; ++k) {
-    c.walls.push_back(Wall{-2.5 * Vec3::Unit(k), Vec3::Unit(k), Vec3::Zero()});
-    c.walls.push_back(Wall{2.5 * Vec3::Unit(k), -Vec3::Unit(k), Vec3::Zero()});
+    c.walls.push_back(Wall{-half * Vec3::Unit(k), Vec3::Unit(k), Vec3::Zero()});
+    c.walls.push_back(Wall{half * Vec3::Unit(k), -Vec3::Unit(k), Vec3::Zero()});
   }
   return c;
 }
 
 struct EnergyRun {
   double maxRelativeError;
-  long stepsWithContacts;
+  long collisions;  // contacts that began (grain-grain and grain-wall)
 };
 
 EnergyRun run(const CaseDescription& c, double stepsPerCollision, double duration) {
@@ -58,11 +66,17 @@ EnergyRun run(const CaseDescription& c, double stepsPerCollision, double duratio
   sim.initialize();
   const double e0 = sim.kineticEnergy() + sim.elasticEnergy();
   EnergyRun r{0.0, 0};
+  // A collision begins when a grain pair (or grain and wall) gets its first contact.
+  std::set<std::pair<int, int>> touching, now;
   const long steps = static_cast<long>(duration / sim.timeStep());
   for (long n = 0; n < steps; ++n) {
     sim.step();
     r.maxRelativeError = std::max(r.maxRelativeError, std::abs(sim.kineticEnergy() + sim.elasticEnergy() - e0) / e0);
-    r.stepsWithContacts += sim.grainContacts().size() + sim.wallContacts().size() > 0;
+    now.clear();
+    for (const Contact& k : sim.grainContacts().contacts()) now.insert({k.i, k.j});
+    for (const Contact& k : sim.wallContacts().contacts()) now.insert({k.i, -1 - k.j});
+    for (const auto& p : now) r.collisions += touching.count(p) == 0;
+    touching.swap(now);
   }
   return r;
 }
@@ -76,16 +90,23 @@ TEST_P(EnergyConservation, ElasticFrictionlessCollisionsConserveEnergyAtSecondOr
   spec.kind = GetParam();
   spec.alpha = 3.0;
   spec.diameter = 0.4;
-  const CaseDescription c = gasOf(spec, 30);
   const double stepsPerCollision = 50.0;
-  const EnergyRun coarse = run(c, stepsPerCollision, 5.0);
-  const EnergyRun fine = run(c, 2.0 * stepsPerCollision, 5.0);
-  // Many collisions happened: contacts were present during a good part of the run.
-  EXPECT_GT(coarse.stepsWithContacts, 1000);
   const double w0dt = kPi / stepsPerCollision;  // per step, for the stiffest contact
-  EXPECT_LT(coarse.maxRelativeError, w0dt * w0dt);
-  EXPECT_LT(fine.maxRelativeError, coarse.maxRelativeError / 3.0)
-      << "coarse " << coarse.maxRelativeError << " fine " << fine.maxRelativeError;
+  // Many collisions: 30 grains for 5 time units.
+  const EnergyRun many = run(gasOf(spec, 30, 1), stepsPerCollision, 5.0);
+  EXPECT_GT(many.collisions, 80);
+  EXPECT_LT(many.maxRelativeError, w0dt * w0dt);
+  // Order: a few grains, a few collisions, the same ones at every time step.
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    const CaseDescription c = gasOf(spec, 8, seed, 1.5);
+    const EnergyRun coarse = run(c, 25.0, 2.0);
+    const EnergyRun fine = run(c, 400.0, 2.0);
+    ASSERT_GT(coarse.collisions, 2);
+    EXPECT_EQ(coarse.collisions, fine.collisions) << "the runs saw different collisions";
+    const double slope = std::log(coarse.maxRelativeError / fine.maxRelativeError) / std::log(16.0);
+    EXPECT_GT(slope, 1.7) << "seed " << seed << ": error " << coarse.maxRelativeError << " at w0 dt = pi/25, "
+                          << fine.maxRelativeError << " at pi/400";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(NonSphericalGrains, EnergyConservation,
