@@ -1,0 +1,79 @@
+// A written state is a case file that reads back to the same system, bit for bit.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/case_reader.hpp"
+#include "io/shape_input.hpp"
+#include "io/state_writer.hpp"
+#include "simulation/setup.hpp"
+
+using namespace rdem;
+
+TEST(StateWriter, StateReadsBackToTheSameGrainsAndShapes) {
+  CaseDescription c;
+  ShapeSpec hex;
+  hex.kind = "hexapod";
+  hex.alpha = 2.0;
+  hex.diameter = 0.5;
+  hex.name = "hex";
+  ShapeSpec plate;
+  plate.kind = "pentagon";
+  plate.alpha = 5.0;
+  plate.diameter = 0.2;
+  plate.name = "plate";
+  ShapeSpec cube;
+  cube.kind = "cube";
+  cube.edge = 0.5;
+  cube.radius = 0.05;
+  cube.name = "cube";
+  for (const ShapeSpec& s : {hex, plate, cube}) c.shapes.push_back(makePreparedShape(s));
+  c.duration = 0.1;
+  c.gravity = Vec3(0, 0, -9.81);
+  for (int k = 0; k < 3; ++k) {
+    RandomInsertion in;
+    in.shape = k;
+    in.count = 5;
+    in.boxMin = Vec3(-2, -2, 0);
+    in.boxMax = Vec3(2, 2, 3);
+    in.maxSpeed = 1.0;
+    in.maxAngularSpeed = 1.0;
+    c.insertions.push_back(in);
+  }
+  c.walls.push_back(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3(0.1, 0, 0)});
+  Simulation sim;
+  setUpSimulation(c, sim);
+  sim.initialize();
+  for (int n = 0; n < 200; ++n) sim.step();
+
+  const auto path = std::filesystem::temp_directory_path() / "rdem_state_roundtrip.toml";
+  writeState(path.string(), sim, c);
+  const CaseDescription back = readCaseFile(path.string());
+  std::filesystem::remove(path);
+
+  ASSERT_EQ(back.shapes.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    const Shape& a = sim.shapes()[k];
+    const Shape& b = back.shapes[k];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.radius, b.radius);
+    EXPECT_EQ(a.volume, b.volume);
+    EXPECT_EQ(a.inertiaPerMass, b.inertiaPerMass);
+    EXPECT_EQ(a.solid, b.solid);
+    ASSERT_EQ(a.vertexCount(), b.vertexCount());
+    for (int v = 0; v < a.vertexCount(); ++v) EXPECT_EQ(a.vertices[v], b.vertices[v]);
+    EXPECT_EQ(a.edges, b.edges);
+    EXPECT_EQ(a.faceCount(), b.faceCount());
+  }
+  ASSERT_EQ(static_cast<int>(back.grains.size()), sim.grains().size());
+  for (int g = 0; g < sim.grains().size(); ++g) {
+    EXPECT_EQ(back.grains[g].position, sim.grains().position[g]);
+    EXPECT_EQ(back.grains[g].velocity, sim.grains().velocity[g]);
+    EXPECT_EQ(back.grains[g].angularVelocity, sim.grains().angularVelocity[g]);
+    // Quaternions are renormalised on reading: equal to round-off.
+    EXPECT_LT(back.grains[g].orientation.angularDistance(sim.grains().orientation[g]), 1e-15);
+  }
+  EXPECT_EQ(back.startStep, sim.stepCount());
+  EXPECT_EQ(back.startTime, sim.time());
+  EXPECT_EQ(back.walls[0].point, sim.walls()[0].point);
+}
