@@ -20,6 +20,14 @@
 // (vertex-face and edge-edge contacts), and parallel edges yield the vertex-edge contacts
 // at both ends of their common stretch — the combinations of elementary contacts the
 // paper describes for face-face and line contacts.
+//
+// Known limitation: the decomposition is not continuous everywhere. When a vertex lies
+// over a face and an edge leaving that vertex comes to cross the face's boundary edge,
+// the edge-edge contact between them appears with the overlap the vertex already has
+// (its would-be predecessor, the vertex-edge contact, is suppressed by the face). Such
+// events occur when grains with faces slide over each other's face boundaries; they
+// break energy conservation by about k delta^2 / 2 each (measured: 1 % over 10 time
+// units for a gas of 30 elastic rounded cubes). Resting contacts are not affected.
 #pragma once
 
 #include <vector>

@@ -61,7 +61,9 @@ class Shape {
   // Mass data per unit density, set by moveToPrincipalFrame() (geometry/mass_properties.hpp)
   // or read from a Rockable file; 0 until then.
   double volume = 0.0;
-  Vec3 inertiaPerMass = Vec3::Zero();  ///< principal moments / mass, ascending, shape frame = principal frame
+  /// Principal moments / mass about the shape frame's axes (the principal frame; ascending
+  /// when rdem computed them, as given when read from a Rockable file).
+  Vec3 inertiaPerMass = Vec3::Zero();
 
   /// Validate and complete a skeleton: adds the faces' boundary edges that are missing,
   /// merges duplicate edges, orients face loops, computes normals and adjacency, and
