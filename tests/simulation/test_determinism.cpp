@@ -1,0 +1,72 @@
+// Same input and seed give the same result, bit for bit; another seed gives another one.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "io/shape_input.hpp"
+#include "simulation/setup.hpp"
+
+using namespace rdem;
+
+namespace {
+
+CaseDescription pour(std::uint64_t seed) {
+  CaseDescription c;
+  ShapeSpec spec;
+  spec.kind = "pentagon";
+  spec.alpha = 3.0;
+  spec.diameter = 0.2;
+  c.shapes.push_back(makePreparedShape(spec));
+  LinearSpringDashpot law;
+  law.normalStiffness = 1e4;
+  law.restitution = 0.4;
+  law.tangentialStiffness = 2e3;
+  law.friction = 0.5;
+  c.law = law;
+  c.gravity = Vec3(0, 0, -9.81);
+  c.seed = seed;
+  RandomInsertion in;
+  in.shape = 0;
+  in.count = 40;
+  in.boxMin = Vec3(-1.5, -1.5, 0.0);
+  in.boxMax = Vec3(1.5, 1.5, 2.0);
+  in.maxSpeed = 0.5;
+  in.maxAngularSpeed = 3.0;
+  c.insertions.push_back(in);
+  c.walls.push_back(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
+  return c;
+}
+
+/// FNV-1a over the bytes of every grain's position, orientation and velocities.
+std::uint64_t stateHash(const Simulation& sim) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const double* data, size_t count) {
+    const unsigned char* bytes = reinterpret_cast<const unsigned char*>(data);
+    for (size_t k = 0; k < count * sizeof(double); ++k) h = (h ^ bytes[k]) * 1099511628211ull;
+  };
+  const GrainSet& g = sim.grains();
+  for (int i = 0; i < g.size(); ++i) {
+    mix(g.position[i].data(), 3);
+    mix(g.orientation[i].coeffs().data(), 4);
+    mix(g.velocity[i].data(), 3);
+    mix(g.angularMomentum[i].data(), 3);
+  }
+  return h;
+}
+
+std::uint64_t runAndHash(std::uint64_t seed) {
+  Simulation sim;
+  setUpSimulation(pour(seed), sim);
+  sim.initialize();
+  for (int n = 0; n < 3000; ++n) sim.step();
+  EXPECT_GT(sim.grainContacts().size() + sim.wallContacts().size(), 0u);
+  return stateHash(sim);
+}
+
+}  // namespace
+
+TEST(Determinism, SameSeedSameStateBitForBit) {
+  const std::uint64_t a = runAndHash(7), b = runAndHash(7), c = runAndHash(8);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
