@@ -1,13 +1,18 @@
 // Benchmark fixture: N hexapods (alpha = 3, d = 1) jammed in a box. They are inserted at
 // random at a low packing fraction, then the six walls close in, each servoed to the
-// target pressure p (inward speed proportional to the pressure deficit), until they have
-// stopped and the grains are nearly still: a jammed packing with k_n / (p d) = 1e4. (Issue 3's
+// target pressure p (inward speed proportional to the pressure deficit, at most 0.3 d per
+// unit time so that the contact dashpots do not resist a wall more than p does), until
+// the grains hold at least 4.5 contacts each on average and their kinetic energy is below
+// a fifth of the elastic one: a dense, nearly jammed packing with k_n / (p d) = 1e4 (the
+// walls still hunt around the target pressure; issue 3's compaction gives true jammed
+// states, this is a realistic load for timing a step). (Issue 3's
 // pressure-controlled compaction will give the paper's packings; this is only a
 // realistic load for timing a step.) The state is cached (a case file that `rdem run`
 // reads) so that the preparation runs once per N.
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -57,7 +62,7 @@ inline std::string jammedHexapods(int count, const std::string& cacheDirectory) 
   Simulation sim;
   setUpSimulation(c, sim);
   sim.initialize();
-  const double pressure = 1.0, speed = 0.5;
+  const double pressure = 1.0, speed = 0.3;
   for (long n = 0; n < 400000; ++n) {
     double fastest = 0.0;
     for (int w = 0; w < static_cast<int>(sim.walls().size()); ++w) {
@@ -67,12 +72,17 @@ inline std::string jammedHexapods(int count, const std::string& cacheDirectory) 
       double area = 1.0;
       for (int k = 0; k < 3; ++k)
         if (k != axis) area *= std::abs(sim.walls()[2 * k].point[k] - sim.walls()[2 * k + 1].point[k]);
-      const double deficit = 1.0 - (-sim.wallForce(w).dot(wall.normal)) / (pressure * area);
+      const double push = -sim.wallForce(w).dot(wall.normal);
+      const double deficit = 1.0 - push / (pressure * area);
       wall.velocity = speed * std::clamp(deficit, -1.0, 1.0) * wall.normal;
       fastest = std::max(fastest, wall.velocity.norm());
     }
     sim.step();
-    if (n > 1000 && fastest < 0.01 * speed && sim.kineticEnergy() < 1e-3 * sim.elasticEnergy()) break;
+    if (n % 5000 == 0)
+      std::fprintf(stderr, "preparing %d hexapods: step %ld, wall speed %.3g, E_kin/E_el %.3g, contacts %zu\n", count, n,
+                   fastest, sim.kineticEnergy() / std::max(1e-300, sim.elasticEnergy()), sim.grainContacts().size());
+    (void)fastest;
+    if (n > 1000 && sim.grainContacts().size() >= 4.5 * count && sim.kineticEnergy() < 0.2 * sim.elasticEnergy()) break;
   }
   for (Wall& w : sim.walls()) w.velocity.setZero();
   writeState(path, sim, c);
