@@ -80,18 +80,16 @@ struct Quadrature {
   int panels = 0;
 };
 
-/// One Gauss-Kronrod panel. The integrand f(u, value, propagatedError) fills both arrays;
-/// with `parallel` its nodes are evaluated by OpenMP threads (f must then be thread-safe).
+/// One Gauss-Kronrod panel. The integrand f(u, value, propagatedError) fills both arrays.
 template <int N, int Half, class Integrand>
 Panel<N> evaluatePanel(const GaussKronrod<Half>& rule, const std::vector<Segment>& segments, int segment, double t0,
-                       double t1, Integrand& f, ErrorEstimate estimate, bool parallel) {
+                       double t1, Integrand& f, ErrorEstimate estimate) {
   constexpr int points = GaussKronrod<Half>::kPoints;
   const double from = segments[segment].from, width = segments[segment].to - from;
   const double centre = 0.5 * (t0 + t1), half = 0.5 * (t1 - t0);
   std::array<Values<N>, points> values, propagated;
   std::array<double, points> jacobians;
   std::array<int, points> index;  // node k is ±rule.node[index[k]]
-#pragma omp parallel for schedule(dynamic) if (parallel)
   for (int k = 0; k < points; ++k) {
     index[k] = k < Half ? k : points - 1 - k;
     const double t = centre + half * (k < Half - 1 ? -rule.node[index[k]] : rule.node[index[k]]);
@@ -130,13 +128,17 @@ Panel<N> evaluatePanel(const GaussKronrod<Half>& rule, const std::vector<Segment
 /// tolerance. maxPanels == 0: one panel per segment, no refinement, converged stays false.
 /// Otherwise stops converged when error + propagated <= tolerance for every component, or
 /// not converged at maxPanels or when only panels narrower than kMinPanelWidth are left.
+/// With `parallel` the first panel of every segment is evaluated by OpenMP threads (f must
+/// then be thread-safe); refinement is serial: one fork-join per call, which costs little
+/// even on a busy machine, and the result does not depend on the threads.
 template <int N, int Half, class Integrand, class Tolerance>
 Quadrature<N> integrateAdaptively(const GaussKronrod<Half>& rule, const std::vector<Segment>& segments, Integrand& f,
                                   const Tolerance& tolerance, int maxPanels, ErrorEstimate estimate,
                                   bool parallel = false) {
-  std::vector<Panel<N>> panels;
-  for (int s = 0; s < static_cast<int>(segments.size()); ++s)
-    panels.push_back(evaluatePanel<N>(rule, segments, s, 0.0, 1.0, f, estimate, parallel));
+  const int segmentCount = static_cast<int>(segments.size());
+  std::vector<Panel<N>> panels(segmentCount);
+#pragma omp parallel for schedule(dynamic) if (parallel && segmentCount > 1)
+  for (int s = 0; s < segmentCount; ++s) panels[s] = evaluatePanel<N>(rule, segments, s, 0.0, 1.0, f, estimate);
   Quadrature<N> q;
   for (;;) {
     q.value.fill(0.0);
@@ -169,8 +171,8 @@ Quadrature<N> integrateAdaptively(const GaussKronrod<Half>& rule, const std::vec
     if (worst < 0) return q;
     const Panel<N> old = panels[worst];
     const double mid = 0.5 * (old.t0 + old.t1);
-    panels[worst] = evaluatePanel<N>(rule, segments, old.segment, old.t0, mid, f, estimate, parallel);
-    panels.push_back(evaluatePanel<N>(rule, segments, old.segment, mid, old.t1, f, estimate, parallel));
+    panels[worst] = evaluatePanel<N>(rule, segments, old.segment, old.t0, mid, f, estimate);
+    panels.push_back(evaluatePanel<N>(rule, segments, old.segment, mid, old.t1, f, estimate));
   }
 }
 

@@ -1,18 +1,14 @@
-// Where a line parallel to z meets an R-shape, exactly: the R-shape is split into convex
-// primitives (edge capsules, balls at vertices without edges, face slabs, and the interior
-// of a solid polyhedron); a line meets each convex primitive in one interval, computed in
-// closed form, and the union of those intervals is merged exactly. Used by
-// geometry/mass_properties.cpp, which integrates the per-line moments over the (x, y) plane.
-//
-// Frame: the shape's own frame, as given; lines are {(x, y, z) : z real}.
-// Invariant: every point of the R-shape lies in at least one primitive and every primitive
-// lies in the R-shape (a capsule is the union of its two end balls and its cylinder, so the
-// balls of vertices that carry an edge are not repeated).
+// Where a line parallel to z meets one convex primitive of an R-shape, in closed form: a
+// ball (quadratic), a capsule (the hull of its two balls' and its cylinder's intervals: a
+// quadratic clipped by the end planes) and a convex polytope (Cyrus & Beck 1978 clipping
+// against its half-spaces, used for face slabs and convex solid interiors). With the ends'
+// slopes dz/dy along a plane x = const, and the pieces (ball, cylinder, plane k) they lie
+// on. Used by geometry/shape_columns.hpp.
+// Frame: the shape's own frame; lines are {(x, y, z) : z real}.
 #pragma once
 
 #include <array>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "geometry/math.hpp"
@@ -32,17 +28,6 @@ struct ZInterval {
   double loSlope = 0.0;
   double hiSlope = 0.0;
   int source = -1;  ///< index in ShapeSlice::active
-};
-
-/// ∫dz, ∫z dz and ∫z² dz over the part of one line parallel to z inside the shape, and a
-/// hash of the union's structure: which primitive piece gives each end of each merged
-/// interval. Where the structure is the same, the moments are analytic in (x, y); kinks,
-/// square-root edges and jumps are where it changes.
-struct ColumnMoments {
-  double length = 0.0;
-  double first = 0.0;
-  double second = 0.0;
-  std::uint64_t structure = 0;
 };
 
 /// The half-space normal·p <= offset.
@@ -76,76 +61,14 @@ bool capsuleLineInterval(const Capsule& capsule, double radius, double x, double
 /// Cyrus & Beck (1978) clipping of the line against the polytope's half-spaces.
 bool polytopeLineInterval(const ConvexPolytope& polytope, double x, double y, ZInterval& out);
 
-/// The primitives active on one plane x = const, each with its shadow [yMin, yMax] (the
-/// y-range of lines of that plane that can meet it); the y-intervals covered by shadows;
-/// and inside them the shadow ends, where the integrand may have a square-root edge or a
-/// jump if the primitive is exposed there. Scratch buffers make evaluation allocation-free.
-struct ShapeSlice {
-  enum class Kind { Ball, Capsule, Polytope, Interior };
-  struct Active {
-    Kind kind;
-    int index;
-    double yMin, yMax;
-  };
-  double x = 0.0;
-  std::vector<Active> active;
-  std::vector<Active> interiorFaces;  ///< non-convex interior: faces with their shadows
-  std::vector<std::array<double, 2>> components;  ///< covered y-intervals, sorted, disjoint
-  std::vector<double> candidates;                 ///< shadow ends inside the components, sorted
-  std::vector<double> breakpoints;
-  std::vector<ZInterval> intervals;  ///< of the last line evaluated, sorted by lower end
-  /// The union's boundary ends on the last line: per merged interval, its lower end's and
-  /// its upper end's (index in `intervals`, 0 for lo / 1 for hi).
-  std::vector<std::array<int, 2>> providers;
-  std::vector<std::pair<double, int>> crossings;  ///< (z, face) of the interior's faces
-};
+/// The slab of a face: the face polygon extruded by ±R along its normal.
+ConvexPolytope makeSlab(const Shape& shape, const Face& face, double radius);
 
-/// The primitive decomposition of one shape and the exact union along lines.
-class ShapeColumns {
- public:
-  explicit ShapeColumns(const Shape& shape);
+/// The y-range [yMin, yMax] of the lines of the plane x meeting a convex polytope.
+bool polytopeShadow(const ConvexPolytope& polytope, double x, double& yMin, double& yMax);
 
-  /// Sorted x where the outer integrand may be non-smooth, first and last being the
-  /// shape's x-extent: vertex x, x ± R, and where cylinder rims and face slabs start.
-  std::vector<double> xBreakpoints() const;
-
-  /// Fill `slice` for the plane x. A convex R-shape has one component and no candidates
-  /// (its shadow ends inside are hidden).
-  void slice(double x, ShapeSlice& slice) const;
-
-  /// Moments of the union along the line (slice.x, y).
-  ColumnMoments columnMoments(ShapeSlice& slice, double y) const;
-
-  /// True when the R-shape is known to be convex (one interval per line).
-  bool convex() const { return convex_; }
-
-  /// A length of the shape's size (skeleton size + 2R), for tolerances.
-  double size() const { return scale_ + 2.0 * radius_; }
-
- private:
-  // A face of a non-convex solid, for the even-odd ray-crossing test.
-  struct InteriorFace {
-    std::vector<Eigen::Vector2d> loop;  // projected on (x, y)
-    Vec3 normal;
-    double offset = 0.0;
-    double xMin = 0.0, xMax = 0.0, zMin = 0.0, zMax = 0.0;
-  };
-
-  void appendInteriorIntervals(ShapeSlice& slice, double y, int source) const;
-
-  double radius_ = 0.0;
-  int interiorOrdinal_ = 0;  // primitive ordinals: balls, capsules, slabs, then the interior
-  double scale_ = 0.0;  // skeleton size, for tolerances
-  double xMin_ = 0.0, xMax_ = 0.0;
-  std::vector<Vec3> balls_;
-  std::vector<Capsule> capsules_;
-  std::vector<Capsule> capsuleShadows_;  // capsule (x, y) -> (x, 0, y): its section by y = 0 is the shadow
-  std::vector<ConvexPolytope> slabs_;
-  bool hasConvexInterior_ = false;
-  ConvexPolytope convexInterior_;
-  std::vector<InteriorFace> interiorFaces_;
-  std::vector<double> xBreakpoints_;
-  bool convex_ = false;
-};
+/// Crossing-number point-in-polygon test of (x, y) against a polygon of the (x, y) plane,
+/// consistent between polygons sharing an edge.
+bool insideProjectedLoop(const std::vector<Eigen::Vector2d>& loop, double x, double y);
 
 }  // namespace rdem

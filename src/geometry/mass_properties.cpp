@@ -1,28 +1,29 @@
 // Mass properties by nested adaptive quadrature of exact per-line moments.
 //
-// For every line (x, y, ·) parallel to z, ShapeColumns (geometry/line_intervals.hpp) gives
-// exactly ∫dz, ∫z dz, ∫z² dz over the R-shape, and the line's structure (which primitive
-// pieces bound the union). Those are integrated over y, then over x, by globally adaptive
-// Gauss-Kronrod quadrature (geometry/adaptive_quadrature.hpp).
+// For every line (x, y, ·) parallel to z, ShapeColumns (geometry/shape_columns.hpp) gives
+// exactly ∫dz, ∫z dz, ∫z² dz over the R-shape and the line's structure (which primitive
+// pieces bound the union). SliceIntegrator (geometry/slice_integrator.hpp) integrates them
+// over y, cutting y where the structure changes so that each piece is analytic; here they
+// are integrated over x, both by globally adaptive Gauss-Kronrod quadrature (QUADPACK's
+// QAG, geometry/adaptive_quadrature.hpp). The outer integral starts from the x where the
+// section by the plane x changes structure (ShapeColumns::xBreakpoints: complete for a
+// convex R-shape, whose outer error estimate may then assume analyticity; a non-convex one
+// also folds where its primitives intersect, left to the conservative estimate |K - G|).
 //
-// Non-smooth points. Inner integrals over y start from the primitives' shadow ends (square-
-// root edges, jumps) and are split where the line's structure changes, located by sampling
-// and bisection: between those points the integrand is analytic. Without that a kink lying
-// between a panel's end and its outermost node is seen by neither the Gauss nor the
-// Kronrod rule, and the error estimate misses it. Outer integrals over x start from the
-// x where the section changes structure (ShapeColumns::xBreakpoints, complete for a convex
-// R-shape; for a non-convex one the conservative error estimate covers the rest).
-//
-// Error control, relative to the result: a pilot pass (one panel per segment, no
-// refinement) estimates volume, centre and inertia. The shape is moved to that centre (and,
-// if the inertia is far from diagonal, to its axes) so that these tolerances bound each
-// principal moment's relative error by tol:
+// Error control, relative to the result. A pilot pass (one panel per segment, no
+// refinement) estimates volume, centre and inertia; the shape is moved to that centre
+// (moments about a far origin lose digits), and these tolerances bound each principal
+// moment's relative error by tol:
 //   volume error          <= tol/4 · V
 //   first moments         <= tol/4 · V · sqrt(I_min)       (centre of mass to tol/4 · gyration radius)
 //   second moment x_i x_i <= tol/6 · V · min(J_jj, J_kk)   (J: inertia per mass, J_jj = C_ii + C_kk)
 //   second moment x_i x_j <= tol/6 · V · sqrt(J_ii J_jj)
-// and the inner integrals together get a tenth of that budget (their estimated error is
-// propagated and counted against it).
+// with every J_ii replaced by I_min (the smallest principal moment) in a frame oblique to
+// the principal axes. The inner integrals get a tenth of that budget; their estimated
+// errors are propagated and counted against it. Estimates, not bounds: the worst error
+// seen at tol = 1e-9 was 1.1e-9 (a rotated, non-convex hexapod), usually it is < 1e-11.
+// The first panels of the outer integral are computed by OpenMP threads; the result does
+// not depend on their number.
 #include "geometry/mass_properties.hpp"
 
 #include <algorithm>
@@ -34,7 +35,7 @@
 #include <vector>
 
 #include "geometry/adaptive_quadrature.hpp"
-#include "geometry/line_intervals.hpp"
+#include "geometry/shape_columns.hpp"
 #include "geometry/slice_integrator.hpp"
 
 namespace rdem {
@@ -47,6 +48,7 @@ using quadrature::Values;
 
 constexpr const auto& kOuterRule = quadrature::kGaussKronrod15;
 constexpr int kMaxOuterPanels = 2000;
+constexpr double kObliqueInertia = 1e-6;  // |J_ij| / sqrt(J_ii J_jj) beyond which the frame is not principal
 
 // Outer integrand components: volume, ∫x, ∫x², ∫y, ∫xy, ∫y², ∫z, ∫xz, ∫yz, ∫z².
 enum Moment { kVolume, kX, kXX, kY, kXY, kYY, kZ, kXZ, kYZ, kZZ };
@@ -81,25 +83,30 @@ Moments momentTolerances(const Moments& m, double tol, double radius) {
   const double ballVolume = 4.0 / 3.0 * kPi * radius * radius * radius;
   const double floor = 0.05 * radius * radius;
   double volume = ballVolume, smallest = floor;
-  Vec3 J = Vec3::Constant(floor);
+  Mat3 J = floor * Mat3::Identity();
   if (m[kVolume] > ballVolume) {
     const CentralInertia c = centralInertia(m);
     volume = c.volume;
-    J = c.inertiaPerMass.diagonal().cwiseMax(floor);
-    const Eigen::SelfAdjointEigenSolver<Mat3> eigen(c.inertiaPerMass, Eigen::EigenvaluesOnly);
+    J = c.inertiaPerMass;
+    const Eigen::SelfAdjointEigenSolver<Mat3> eigen(J, Eigen::EigenvaluesOnly);
     smallest = std::max(floor, eigen.eigenvalues()(0));
   }
+  // In a frame oblique to the principal axes any second moment feeds the smallest moment.
+  double obliquity = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) obliquity = std::max(obliquity, std::abs(J(i, j)) / std::sqrt(J(i, i) * J(j, j)));
+  const Vec3 d = obliquity > kObliqueInertia ? Vec3(Vec3::Constant(smallest)) : Vec3(J.diagonal().cwiseMax(smallest));
   const double first = 0.25 * tol * volume * std::sqrt(smallest), second = tol * volume / 6.0;
   return {0.25 * tol * volume,
           first,
-          second * std::min(J.y(), J.z()),
+          second * std::min(d.y(), d.z()),
           first,
-          second * std::sqrt(J.x() * J.y()),
-          second * std::min(J.x(), J.z()),
+          second * std::sqrt(d.x() * d.y()),
+          second * std::min(d.x(), d.z()),
           first,
-          second * std::sqrt(J.x() * J.z()),
-          second * std::sqrt(J.y() * J.z()),
-          second * std::min(J.x(), J.y())};
+          second * std::sqrt(d.x() * d.z()),
+          second * std::sqrt(d.y() * d.z()),
+          second * std::min(d.x(), d.y())};
 }
 
 /// x ↦ the inner integrals turned into the 10 moments, with their propagated error.
@@ -180,24 +187,22 @@ MassProperties computeMassProperties(const Shape& shape, double relativeToleranc
   work.transform(origin, Mat3::Identity());
   Moments pilot = pilotMoments(work);
 
-  // Main pass about the pilot centre of mass, in the pilot principal frame if the inertia
-  // is clearly not diagonal (else the tolerances would be relative to the largest moment).
-  Mat3 rotation = Mat3::Identity();  // working frame: x_work = rotation (x - origin)
+  // Main pass about the pilot centre of mass (in the given orientation: rotating to the
+  // pilot's principal axes would leave faces parallel to the lines up to the pilot's error,
+  // the costliest case).
   if (pilot[kVolume] > 0.0) {
     const CentralInertia c = centralInertia(pilot);
     origin += c.centre;
-    const Mat3& J = c.inertiaPerMass;
-    double offDiagonal = 0.0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = i + 1; j < 3; ++j) offDiagonal = std::max(offDiagonal, std::abs(J(i, j)) / std::sqrt(J(i, i) * J(j, j)));
-    if (offDiagonal > 1e-4) rotation = Eigen::SelfAdjointEigenSolver<Mat3>(J).eigenvectors().transpose();
-    if (rotation.determinant() < 0.0) rotation.row(2) *= -1.0;
     work = shape;
-    work.transform(origin, rotation);
-    // The pilot moments in the new frame, for the tolerances: C = tr(J)/2 I - J.
-    const Mat3 inertia = rotation * J * rotation.transpose();
-    const Mat3 second = c.volume * (0.5 * inertia.trace() * Mat3::Identity() - inertia);
-    pilot = {c.volume, 0.0, second(0, 0), 0.0, second(0, 1), second(1, 1), 0.0, second(0, 2), second(1, 2), second(2, 2)};
+    work.transform(origin, Mat3::Identity());
+    const Vec3 shift = c.centre;  // moments about the new origin, for the tolerances
+    pilot[kXX] -= c.volume * shift.x() * shift.x();
+    pilot[kYY] -= c.volume * shift.y() * shift.y();
+    pilot[kZZ] -= c.volume * shift.z() * shift.z();
+    pilot[kXY] -= c.volume * shift.x() * shift.y();
+    pilot[kXZ] -= c.volume * shift.x() * shift.z();
+    pilot[kYZ] -= c.volume * shift.y() * shift.z();
+    pilot[kX] = pilot[kY] = pilot[kZ] = 0.0;
   }
   const ShapeColumns columns(work);
   const std::vector<Segment> segments = outerSegments(columns);
@@ -222,9 +227,8 @@ MassProperties computeMassProperties(const Shape& shape, double relativeToleranc
   const CentralInertia c = centralInertia(result.value);
   MassProperties props;
   props.volume = c.volume;
-  props.centerOfMass = origin + rotation.transpose() * c.centre;
-  const Mat3 inertia = rotation.transpose() * c.inertiaPerMass * rotation;
-  props.inertiaPerMass = 0.5 * (inertia + inertia.transpose());
+  props.centerOfMass = origin + c.centre;
+  props.inertiaPerMass = 0.5 * (c.inertiaPerMass + c.inertiaPerMass.transpose());
   const Eigen::SelfAdjointEigenSolver<Mat3> eigen(props.inertiaPerMass);  // ascending eigenvalues
   props.principalInertiaPerMass = eigen.eigenvalues();
   props.principalAxes = eigen.eigenvectors();

@@ -19,7 +19,16 @@ struct MassProperties {
   Mat3 principalAxes = Mat3::Identity();   ///< columns: the matching unit eigenvectors; a rotation (det = +1)
 };
 
-/// relativeTolerance: target relative error of the volume and of the second moments.
+/// relativeTolerance: target relative error of the volume and of each principal moment
+/// (the centre of mass to that fraction of the smallest gyration radius), in [1e-13, 0.1].
+/// It is met by error estimates, not bounds: the worst error seen was 1.1 times the
+/// tolerance (a rotated non-convex hexapod), most are 100 times below it.
+/// Deterministic (the same shape gives the same bits, whatever the number of OpenMP threads).
+/// Cost grows with the number of faces and edges: milliseconds for a hexapod, pentagon or
+/// Platonic solid given in its own frame, up to ~0.5 s for one in a generic orientation,
+/// seconds for meshes of ~100 faces.
+/// Throws ShapeError for a tolerance out of range or when the tolerance was not reached
+/// (the message says by how much).
 MassProperties computeMassProperties(const Shape& shape, double relativeTolerance = 1e-9);
 
 /// Compute the mass properties, then move the shape so that its centre of mass is the

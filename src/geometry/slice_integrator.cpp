@@ -24,7 +24,7 @@ constexpr double kCandidateOffset = 1e-11;
 // from any shadow end).
 constexpr double kLocateWidth = 1e-7;
 constexpr double kJumpFraction = 1e-4;
-constexpr size_t kMaxChanges = 256;        // per slice: noise, not structure, beyond
+constexpr size_t kMaxChanges = 256;        // per component: noise, not structure, beyond
 constexpr int kMaxCertificationDepth = 40;  // bisections of one segment
 // A structure change the certification cannot exclude on a range of width w moves an end
 // by at most the bound h: an integrand error <= h·w, accepted when h <= kBudgetShare of
@@ -70,12 +70,8 @@ void SliceIntegrator::lineState(double y, LineState& state) {
   for (const ZInterval& i : slice_.intervals)
     if (slice_.active[i.source].kind != ShapeSlice::Kind::Interior)
       state.ends[i.source] = {true, i.lo, i.hi, i.loSlope, i.hiSlope};
-  state.providers.clear();
-  for (const auto& merged : slice_.providers)
-    for (int end : merged) {
-      const ZInterval& i = slice_.intervals[end / 2];
-      state.providers.push_back(2 * i.source + end % 2);
-    }
+  state.intervals.clear();
+  for (const ZInterval& i : slice_.intervals) state.intervals.push_back({i.source, i.lo, i.hi});
 }
 
 quadrature::Quadrature<6> SliceIntegrator::integrate(double x, bool adaptive, const ColumnValues& tolerance) {
@@ -104,6 +100,7 @@ quadrature::Quadrature<6> SliceIntegrator::integrate(double x, bool adaptive, co
     }
     changes_.clear();
     probeStructure(from, to, first, candidate);
+    const bool certify = !columns_.convex();  // a convex union cannot open gaps: probes suffice
     std::sort(changes_.begin(), changes_.end());
     const std::vector<double> changes = changes_;
     const double resolution = kLocateWidth * (to - from), duplicate = 1e-14 * (to - from);
@@ -111,10 +108,12 @@ quadrature::Quadrature<6> SliceIntegrator::integrate(double x, bool adaptive, co
     for (double change : changes) {
       // Changes closer than the resolution are kept apart: a steep ramp lies between them.
       if (change - start <= duplicate || to - change <= duplicate) continue;
-      appendCertifiedSegments(start, change, resolution, 0);
+      if (certify) appendCertifiedSegments(start, change, resolution, 0);
+      else segments_.push_back({start, change});
       start = change;
     }
-    appendCertifiedSegments(start, to, resolution, 0);
+    if (certify) appendCertifiedSegments(start, to, resolution, 0);
+    else segments_.push_back({start, to});
   }
   auto column = [this](double y, ColumnValues& v, ColumnValues& e) {
     const ColumnMoments m = columns_.columnMoments(slice_, y);
@@ -205,8 +204,8 @@ void SliceIntegrator::appendCertifiedSegments(double from, double to, double res
       pending.pop_back();
       if (r.a.structure != r.b.structure) {
         locateChanges(r.a.y, r.b.y, r.a.structure, r.b.structure, resolution);
-      } else if (possibleViolation(r.a, r.b) * (r.b.y - r.a.y) > errorBudget_ * (r.b.y - r.a.y) &&
-                 r.b.y - r.a.y > resolution && r.depth < kMaxCertificationDepth) {
+      } else if (possibleViolation(r.a, r.b) > errorBudget_ && r.b.y - r.a.y > resolution &&
+                 r.depth < kMaxCertificationDepth) {
         LineState mid;
         lineState(0.5 * (r.a.y + r.b.y), mid);
         pending.push_back({mid, std::move(r.b), r.depth + 1});
@@ -234,11 +233,12 @@ void SliceIntegrator::appendCertifiedSegments(double from, double to, double res
 }
 
 double SliceIntegrator::possibleViolation(const LineState& a, const LineState& b) {
-  // Relations whose order must hold on [a, b] for the union to keep its structure: for a
-  // convex union (one interval per line) every lower end stays above the lower boundary
-  // end and every upper end below the upper one; otherwise (a change needs two ends to
-  // cross where no third interval covers, and two ends can only cross once adjacent)
-  // every pair of ends adjacent in z keeps its order.
+  // A change of the union needs two interval ends to cross where no third interval covers
+  // them, and two ends can only cross once adjacent in z: so the order of each adjacent
+  // pair is checked. Pairs strictly inside a third interval at both range ends are skipped
+  // (they cross harmlessly; a cascade of such crossings exposing a pair inside the range
+  // is not excluded, but would need several crossings within one short range). The
+  // interior's ends never bound the union (they lie inside face slabs) and are left out.
   constexpr double inf = std::numeric_limits<double>::infinity();
   auto trace = [&](int end) {
     const Ends &ea = a.ends[end / 2], &eb = b.ends[end / 2];
@@ -268,19 +268,20 @@ double SliceIntegrator::possibleViolation(const LineState& a, const LineState& b
       ends_.push_back(2 * source + 1);
     }
   auto valueAt = [](const LineState& s, int end) { return end % 2 ? s.ends[end / 2].hi : s.ends[end / 2].lo; };
-  double worst = 0.0;
-  if (columns_.convex()) {
-    for (int provider : a.providers) {
-      if (!a.ends[provider / 2].present || !b.ends[provider / 2].present) continue;
-      for (int end : ends_)
-        if (end / 2 != provider / 2 && end % 2 == provider % 2)
-          worst = std::max(worst, provider % 2 ? rise(end, provider) : rise(provider, end));
-    }
-    return worst;
-  }
+  // A pair strictly inside a third interval at both range ends crosses harmlessly there.
+  auto covered = [&](const LineState& s, int p, int q) {
+    const double lo = std::min(valueAt(s, p), valueAt(s, q)), hi = std::max(valueAt(s, p), valueAt(s, q));
+    for (const auto& [source, from, to] : s.intervals)
+      if (source != p / 2 && source != q / 2 && from < lo && hi < to) return true;
+    return false;
+  };
   std::sort(ends_.begin(), ends_.end(), [&](int p, int q) { return valueAt(a, p) < valueAt(a, q); });
-  for (size_t k = 0; k + 1 < ends_.size(); ++k)
-    if (ends_[k] / 2 != ends_[k + 1] / 2) worst = std::max(worst, rise(ends_[k], ends_[k + 1]));
+  double worst = 0.0;
+  for (size_t k = 0; k + 1 < ends_.size(); ++k) {
+    const int p = ends_[k], q = ends_[k + 1];
+    if (p / 2 == q / 2 || (covered(a, p, q) && covered(b, p, q))) continue;
+    worst = std::max(worst, rise(p, q));
+  }
   return worst;
 }
 

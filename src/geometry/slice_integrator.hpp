@@ -1,5 +1,5 @@
 // The inner integral of the mass properties: over y, on one plane x = const, of the column
-// moments (∫dz, ∫z dz, ∫z² dz) of an R-shape (geometry/line_intervals.hpp), times 1, y, y².
+// moments (∫dz, ∫z dz, ∫z² dz) of an R-shape (geometry/shape_columns.hpp), times 1, y, y².
 //
 // The integrand is analytic except where the union's structure changes (which primitive
 // pieces bound it): there it has kinks, square-root edges, or (for faces parallel to the
@@ -8,13 +8,14 @@
 //  1. probe the structure on a grid and at both sides of each shadow end (the exact place
 //     of a square-root edge or jump), and locate changes between differing probes by
 //     bisection;
-//  2. certify each segment: a change needs two interval ends to cross (for a convex union:
-//     an end and the union's boundary end of the same side). A convex primitive's upper end
-//     is concave in y and its lower end convex, so values and slopes at the range's two ends
-//     bound them (chord and tangents) and bound how far any pair could cross inside. A
-//     range where that could matter (crossing height × width above a hundredth of the
-//     tolerance) is bisected. Sampling alone misses short excursions (a primitive poking
-//     out between two probes), which cost errors far above 1e-9.
+//  2. for a non-convex union, certify each segment: a change needs two interval ends to
+//     cross, adjacent in z and not inside a third interval. A convex primitive's upper end
+//     is concave in y and its lower end convex, so values and slopes at the range's two
+//     ends bound them (chord and tangents) and bound how far such a pair could cross
+//     inside. A range where that could matter (a crossing height above a hundredth of the
+//     tolerance per unit width: an integrand error of h over at most the range) is bisected. Sampling alone misses short excursions (an arm poking
+//     out of a gap between two probes) which cost errors far above 1e-9. (A convex union
+//     has one interval per line, so no gaps; its probes have not been seen to miss.)
 // One SliceIntegrator per thread; deterministic.
 #pragma once
 
@@ -22,7 +23,7 @@
 #include <vector>
 
 #include "geometry/adaptive_quadrature.hpp"
-#include "geometry/line_intervals.hpp"
+#include "geometry/shape_columns.hpp"
 
 namespace rdem {
 
@@ -48,8 +49,12 @@ class SliceIntegrator {
   struct LineState {
     double y = 0.0;
     std::uint64_t structure = 0;
-    std::vector<Ends> ends;       // per active primitive (interior excluded: never a boundary)
-    std::vector<int> providers;   // boundary ends, as 2·(active index) + (0 lower, 1 upper)
+    std::vector<Ends> ends;  // per active primitive (interior excluded: never a boundary)
+    struct Covering {
+      int source;
+      double lo, hi;
+    };
+    std::vector<Covering> intervals;  // all of them, the interior's included
   };
   struct Probe {
     double y;

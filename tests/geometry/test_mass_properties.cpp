@@ -4,10 +4,12 @@
 // function, converged to machine precision), derived in the comments.
 //
 // Tolerances: computeMassProperties is asked for a relative error of 1e-9 (its default),
-// the issue requires 1e-4. We check volume and principal moments to kRelative = 2e-8:
-// twenty times the requested accuracy, to allow for the quadrature's error *estimate*
-// (not a bound) being up to that factor optimistic, and still 5000 times tighter than
-// required. References are exact to ~1e-14 (double rounding in the closed forms).
+// the issue requires 1e-4. We check volume and principal moments to kRelative = 1e-8: ten
+// times the requested accuracy, because the quadrature's error is an *estimate*, not a
+// bound (the worst seen, over many rotated shapes, was 1.1e-9), and still 10^4 times
+// tighter than required. References are exact to ~1e-14 (rounding in the closed forms;
+// each reference's own self-check says so). Centres of mass are checked to kRelative times
+// the smallest gyration radius, the accuracy their tolerance aims at.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +25,7 @@ using namespace rdem;
 
 namespace {
 
-constexpr double kRelative = 2e-8;
+constexpr double kRelative = 1e-8;
 
 // ---------------------------------------------------------------------------------------
 // Moments of a body about the origin: V = ∫1, first = ∫x, second = ∫x xᵀ (unit density).
@@ -496,6 +498,33 @@ Shape lPrism(double r) {
 
 }  // namespace
 
+TEST(MassProperties, RotatedAndMovedHexapodsMatchTheirReferences) {
+  // The references are frame-independent; in a generic frame every face and arm is oblique
+  // to the integration lines, and arms poke out between others over short ranges (the
+  // hardest case for the quadrature: those excursions must be found, not sampled).
+  const double r = 0.5;
+  const Mat3 rotation =
+      (Eigen::AngleAxisd(1.4, Vec3(1, 1, 3).normalized()) * Eigen::AngleAxisd(-1.5, Vec3(-2, 0.5, 2).normalized()))
+          .toRotationMatrix();
+  for (double alpha : {1.5, 3.0}) {
+    const double L = (alpha - 1.0) * 2.0 * r, h = 0.5 * L;
+    Body ref;
+    if (alpha >= 2.0) {
+      ref = hexapodByInclusionExclusion(L, r);
+    } else {
+      ref = starShaped([&](const Vec3& w) {
+        return std::max({capsuleExit(w, 0, h, r), capsuleExit(w, 1, h, r), capsuleExit(w, 2, h, r)});
+      }, 40);
+    }
+    Shape shape = makeHexapod(L, r);
+    shape.transform(Vec3(3.0, -2.0, 5.0), rotation);
+    const MassProperties p = compute(shape);
+    EXPECT_NEAR(p.volume / ref.volume, 1.0, kRelative) << "alpha " << alpha;
+    EXPECT_LT(worstRelative(p.principalInertiaPerMass, ref.principalMoments()), kRelative) << "alpha " << alpha;
+    EXPECT_LT((p.centerOfMass - rotation * Vec3(-3.0, 2.0, -5.0)).norm(), kRelative * r) << "alpha " << alpha;
+  }
+}
+
 TEST(MassProperties, NonConvexLPrismMatchesSectionDecomposition) {
   // The closed form for the volume: section area 3 + 8ρ + (5π/4 - 1)ρ² (perimeter 8, five
   // right convex corners, one reflex), ∫ρ dz = π r²/4 and ∫ρ² dz = 2r³/3 per cap.
@@ -659,7 +688,8 @@ TEST(MassProperties, PrincipalFrameIsCentredDiagonalAscendingAndFrameIndependent
   const double largest = after.principalInertiaPerMass[2];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      if (i != j) EXPECT_LT(std::abs(after.inertiaPerMass(i, j)), kRelative * largest) << i << j;
+      if (i == j) continue;
+      EXPECT_LT(std::abs(after.inertiaPerMass(i, j)), kRelative * largest) << i << j;
     }
   EXPECT_LT(worstRelative(after.inertiaPerMass.diagonal(), shape.inertiaPerMass), kRelative);
 }
