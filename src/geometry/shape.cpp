@@ -25,7 +25,7 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
   if (vertices.empty()) throw ShapeError(where(s.name) + "needs at least one vertex", "vertices");
   for (size_t v = 0; v < vertices.size(); ++v)
     if (!vertices[v].allFinite())
-      throw ShapeError(where(s.name) + "vertex " + std::to_string(v) + " is not finite", "vertices");
+      throw ShapeError(where(s.name) + "vertex " + std::to_string(v) + " is not finite", "vertices", static_cast<int>(v));
   s.radius = radius;
   s.vertices = std::move(vertices);
   const int nv = s.vertexCount();
@@ -33,35 +33,41 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
   const double lengthTolerance = 1e-9 * scale;
   const double planarTolerance = 1e-6 * scale;
 
-  auto parameterOf = [](const std::string& what) { return what.rfind("edge", 0) == 0 ? "edges" : "faces"; };
-  auto checkId = [&](int id, const std::string& what) {
+  // Where an offending element came from: an entry of the edge list or of the face list.
+  struct Origin {
+    std::string what, parameter;
+    int index;
+  };
+  auto checkId = [&](int id, const Origin& o) {
     if (id < 0 || id >= nv)
-      throw ShapeError(where(s.name) + what + " refers to vertex " + std::to_string(id) +
-                           " but the shape has " + std::to_string(nv) + " vertices",
-                       parameterOf(what));
+      throw ShapeError(where(s.name) + o.what + " refers to vertex " + std::to_string(id) + " but the shape has " +
+                           std::to_string(nv) + " vertices",
+                       o.parameter, o.index);
   };
 
   std::set<std::array<int, 2>> edgeSet;
   std::vector<std::array<int, 2>> orderedEdges;
-  auto addEdge = [&](int a, int b, const std::string& what) {
-    checkId(a, what);
-    checkId(b, what);
-    if (a == b) throw ShapeError(where(s.name) + what + " joins vertex " + std::to_string(a) + " to itself", parameterOf(what));
+  auto addEdge = [&](int a, int b, const Origin& o) {
+    checkId(a, o);
+    checkId(b, o);
+    if (a == b) throw ShapeError(where(s.name) + o.what + " joins vertex " + std::to_string(a) + " to itself", o.parameter, o.index);
     if ((s.vertices[a] - s.vertices[b]).norm() <= lengthTolerance)
-      throw ShapeError(where(s.name) + what + " has zero length (vertices " + std::to_string(a) + " and " +
+      throw ShapeError(where(s.name) + o.what + " has zero length (vertices " + std::to_string(a) + " and " +
                            std::to_string(b) + " coincide)",
-                       parameterOf(what));
+                       o.parameter, o.index);
     if (edgeSet.insert(sortedEdge(a, b)).second) orderedEdges.push_back({a, b});
   };
-  for (size_t e = 0; e < edges.size(); ++e) addEdge(edges[e][0], edges[e][1], "edge " + std::to_string(e));
+  for (size_t e = 0; e < edges.size(); ++e)
+    addEdge(edges[e][0], edges[e][1], {"edge " + std::to_string(e), "edges", static_cast<int>(e)});
 
   for (size_t f = 0; f < faceLoops.size(); ++f) {
     const auto& loop = faceLoops[f];
     const std::string what = "face " + std::to_string(f);
-    if (loop.size() < 3) throw ShapeError(where(s.name) + what + " has fewer than 3 vertices", "faces");
-    for (int id : loop) checkId(id, what);
+    const int index = static_cast<int>(f);
+    if (loop.size() < 3) throw ShapeError(where(s.name) + what + " has fewer than 3 vertices", "faces", index);
+    for (int id : loop) checkId(id, {what, "faces", index});
     if (std::set<int>(loop.begin(), loop.end()).size() != loop.size())
-      throw ShapeError(where(s.name) + what + " repeats a vertex", "faces");
+      throw ShapeError(where(s.name) + what + " repeats a vertex", "faces", index);
     // Newell's method: robust normal of a polygon, oriented by the loop's winding.
     Vec3 normal = Vec3::Zero();
     Vec3 centroid = Vec3::Zero();
@@ -74,7 +80,7 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
     }
     centroid /= static_cast<double>(loop.size());
     if (normal.norm() <= lengthTolerance * lengthTolerance)
-      throw ShapeError(where(s.name) + what + " has zero area", "faces");
+      throw ShapeError(where(s.name) + what + " has zero area", "faces", index);
     normal.normalize();
     Face face;
     face.loop = loop;
@@ -86,7 +92,7 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
         std::ostringstream msg;
         msg << where(s.name) << what << " is not planar: vertex " << loop[k] << " is " << std::abs(off)
             << " away from the face's plane";
-        throw ShapeError(msg.str(), "faces");
+        throw ShapeError(msg.str(), "faces", index);
       }
     }
     for (size_t k = 0; k < loop.size(); ++k) {
@@ -96,10 +102,11 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
       if ((b - a).cross(c - b).dot(normal) < -planarTolerance * scale)
         throw ShapeError(where(s.name) + what + " is not convex (at vertex " +
                              std::to_string(loop[(k + 1) % loop.size()]) + ")",
-                         "faces");
+                         "faces", index);
     }
     s.faces.push_back(std::move(face));
-    for (size_t k = 0; k < loop.size(); ++k) addEdge(loop[k], loop[(k + 1) % loop.size()], what + " boundary");
+    for (size_t k = 0; k < loop.size(); ++k)
+      addEdge(loop[k], loop[(k + 1) % loop.size()], {what + " boundary", "faces", index});
   }
   s.edges = std::move(orderedEdges);
   s.buildAdjacency();

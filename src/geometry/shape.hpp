@@ -18,11 +18,12 @@ namespace rdem {
 /// Thrown for a shape that cannot be an R-shape (bad radius, zero-length edge,
 /// non-planar or non-convex face...). The message says what and where.
 struct ShapeError : std::runtime_error {
-  explicit ShapeError(const std::string& message, std::string parameter = "")
-      : std::runtime_error(message), parameter(std::move(parameter)) {}
-  /// The offending input parameter when known ("d", "alpha", "faces", ...), so that
-  /// readers can point at its line.
+  explicit ShapeError(const std::string& message, std::string parameter = "", int index = -1)
+      : std::runtime_error(message), parameter(std::move(parameter)), index(index) {}
+  /// The offending input parameter when known ("d", "alpha", "vertices", "edges",
+  /// "faces", ...) and, for a list, the offending entry: readers point at its line.
   std::string parameter;
+  int index;
 };
 
 /// A face adjacent to an edge. inwardSign * normal x (v1 - v0) (v0, v1 the edge's vertices

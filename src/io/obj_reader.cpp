@@ -262,17 +262,6 @@ double maxPairDistance(const std::vector<Vec3>& v) {  // Shape::skeletonSize, be
   return d;
 }
 
-/// Smallest k in [1, n] with fails(k), for a predicate false at 0, true at n, monotone.
-template <class Fails>
-size_t firstFailing(size_t n, Fails fails) {
-  size_t lo = 0, hi = n;
-  while (hi - lo > 1) {
-    const size_t mid = lo + (hi - lo) / 2;
-    (fails(mid) ? hi : lo) = mid;
-  }
-  return hi;
-}
-
 [[noreturn]] void throwError(const std::string& path, int line, const std::string& key, const std::string& message) {
   throw InputError(path, line, key, message);
 }
@@ -404,21 +393,13 @@ Shape readObjShape(const std::string& path, double radius, double scale, const s
   try {
     return attempt(edges.size(), loops.size());
   } catch (const ShapeError& err) {
-    // build() stops at the first bad edge, then face: find it by bisection to name its line.
-    auto fails = [&](size_t ne, size_t nf) {
-      try {
-        attempt(ne, nf);
-        return false;
-      } catch (const ShapeError&) {
-        return true;
-      }
-    };
-    if (fails(0, 0)) fail(0, "v", err.what());
-    if (fails(edges.size(), 0))
-      fail(edgeLines[firstFailing(edges.size(), [&](size_t k) { return fails(k, 0); }) - 1], "l", err.what());
-    if (!loops.empty())
-      fail(faces[firstFailing(loops.size(), [&](size_t k) { return fails(edges.size(), k); }) - 1].line, "f", err.what());
-    fail(0, "f", err.what());  // not reached: the full set failed, so a face did
+    // build() names the offending list entry: point at its line.
+    const bool known = err.index >= 0;
+    if (err.parameter == "edges" && known && static_cast<size_t>(err.index) < edgeLines.size())
+      fail(edgeLines[err.index], "l", err.what());
+    if (err.parameter == "faces" && known && static_cast<size_t>(err.index) < faces.size())
+      fail(faces[err.index].line, "f", err.what());
+    fail(0, err.parameter == "faces" ? "f" : "v", err.what());
   }
   return {};  // not reached: fail() throws
 }

@@ -82,17 +82,6 @@ std::string num(double x) {
   return std::string(buf, end);
 }
 
-/// Smallest k in [1, n] with fails(k), for a predicate false at 0, true at n, monotone.
-template <class Fails>
-size_t firstFailing(size_t n, Fails fails) {
-  size_t lo = 0, hi = n;
-  while (hi - lo > 1) {
-    const size_t mid = lo + (hi - lo) / 2;
-    (fails(mid) ? hi : lo) = mid;
-  }
-  return hi;
-}
-
 /// One block as the file gives it, with the lines needed to point at its parts.
 struct Block {
   int line = 0;
@@ -314,27 +303,15 @@ class LibraryParser {
     try {
       return attempt(b.edges.size(), b.faces.size());
     } catch (const ShapeError& err) {
-      // build() checks the edges, then the faces, in order and stops at the first bad one:
-      // find that one by bisection so the error names its line.
-      auto fails = [&](size_t ne, size_t nf) {
-        try {
-          attempt(ne, nf);
-          return false;
-        } catch (const ShapeError&) {
-          return true;
-        }
-      };
+      // build() names the offending list entry: point at its line.
       const std::string message = std::string(err.what()) + " (block of line " + std::to_string(b.line) + ")";
-      if (fails(0, 0)) fail(b.keyLines.at("nv"), "nv", message);
-      if (fails(b.edges.size(), 0)) {
-        const size_t k = firstFailing(b.edges.size(), [&](size_t n) { return fails(n, 0); });
-        fail(b.edgeLines[k - 1], "ne", message);
-      }
-      if (!b.faces.empty()) {
-        const size_t k = firstFailing(b.faces.size(), [&](size_t n) { return fails(b.edges.size(), n); });
-        fail(b.faceLines[k - 1], "nf", message);
-      }
-      fail(b.line, "nf", message);  // not reached: the full set failed, so a face did
+      const bool known = err.index >= 0;
+      if (err.parameter == "edges" && known && static_cast<size_t>(err.index) < b.edgeLines.size())
+        fail(b.edgeLines[err.index], "ne", message);
+      if (err.parameter == "faces" && known && static_cast<size_t>(err.index) < b.faceLines.size())
+        fail(b.faceLines[err.index], "nf", message);
+      if (err.parameter == "radius") fail(b.keyLines.count("radius") ? b.keyLines.at("radius") : b.line, "radius", message);
+      fail(b.keyLines.count("nv") ? b.keyLines.at("nv") : b.line, "nv", message);
     }
   }
 
