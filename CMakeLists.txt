@@ -40,6 +40,7 @@ list(FILTER RDEM_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
 
 add_library(rdem_core STATIC ${RDEM_SOURCES})
 target_include_directories(rdem_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_definitions(rdem_core PRIVATE RDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(rdem_core PUBLIC Eigen3::Eigen CLI11::CLI11 toml11::toml11
                       nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 

@@ -42,8 +42,8 @@ inline CaseDescription hexapodGas(int count) {
   RandomInsertion in;
   in.shape = 0;
   in.count = count;
-  in.boxMin = Vec3::Constant(-half);
-  in.boxMax = Vec3::Constant(half);
+  in.region.boxMin = Vec3::Constant(-half);
+  in.region.boxMax = Vec3::Constant(half);
   in.maxSpeed = 0.1;
   c.insertions.push_back(in);
   for (int k = 0; k < 3; ++k) {

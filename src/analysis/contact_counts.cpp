@@ -9,7 +9,7 @@ ContactCounts countContacts(const Simulation& sim) {
     ++n.grainGrain;
     n.loaded += c.normalForce > 0.0;
   }
-  for (const Contact& c : sim.wallContacts().contacts()) {
+  for (const Contact& c : sim.boundaryContacts().contacts()) {
     ++n.byKind[static_cast<int>(ContactKind::Wall)];
     ++n.grainWall;
     n.loaded += c.normalForce > 0.0;

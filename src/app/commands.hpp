@@ -20,5 +20,7 @@ struct Command {
 
 Command addRunCommand(CLI::App& app);
 Command addShapeInfoCommand(CLI::App& app);
+Command addCompactCommand(CLI::App& app);
+Command addSweepCommand(CLI::App& app);
 
 }  // namespace rdem

@@ -49,7 +49,7 @@ int runCase(const RunOptions& options) {
   }
 
   const auto path = [&](const char* name) { return (std::filesystem::path(directory) / name).string(); };
-  TimeSeriesWriter series(path("timeseries.csv"));
+  TimeSeriesWriter series(path("timeseries.csv"), sim);
   series.write(sim);
   const long steps = static_cast<long>(std::ceil(c.duration / sim.timeStep() - 1e-9));
   if (!options.quiet)

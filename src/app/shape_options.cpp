@@ -9,11 +9,11 @@
 
 namespace rdem {
 
-void ShapeOptions::addTo(CLI::App& c) {
+void ShapeOptions::addTo(CLI::App& c, bool withAlpha) {
   std::string names;
   for (const auto& n : generatorNames()) names += (names.empty() ? "" : ", ") + n;
   c.add_option("--shape", kind, "shape generator: " + names + ", or obj (with --obj)");
-  c.add_option("--alpha", alpha, "aspect ratio (L+d)/d >= 1 (hexapod, pentagon, spherocylinder)");
+  if (withAlpha) c.add_option("--alpha", alpha, "aspect ratio (L+d)/d >= 1 (hexapod, pentagon, spherocylinder)");
   c.add_option("--L", length, "skeleton length L (alternative to --alpha)");
   c.add_option("--d", diameter, "diameter d = 2R of the sweeping sphere");
   c.add_option("--radius", radius, "rounding radius R (box, Platonic, obj; alternative to --d)");

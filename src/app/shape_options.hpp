@@ -15,7 +15,8 @@ struct ShapeOptions {
   std::vector<double> size;
   std::string objFile, shapeFile, libraryName;
 
-  void addTo(CLI::App& command);
+  /// withAlpha = false leaves --alpha to the caller (a sweep takes a list).
+  void addTo(CLI::App& command, bool withAlpha = true);
   /// The shape in its principal frame; `centerOfMass` receives its centre in the frame the
   /// shape was described in. Throws InputError naming the offending option.
   Shape build(Vec3* centerOfMass = nullptr, Mat3* principalAxes = nullptr) const;

@@ -13,10 +13,12 @@
 namespace rdem {
 
 /// The ordered feature pair. VertexEdge = vertex of i on edge of j; EdgeVertex = edge of i
-/// on vertex of j; likewise for faces. Walls touch grain vertices (VertexWall).
-enum class ContactType : std::uint8_t { VertexVertex, VertexEdge, EdgeVertex, VertexFace, FaceVertex, EdgeEdge, VertexWall };
+/// on vertex of j; likewise for faces. Plane walls and the pressure sphere touch grain
+/// vertices (VertexWall, VertexSphere): j is then the boundary's id.
+enum class ContactType : std::uint8_t { VertexVertex, VertexEdge, EdgeVertex, VertexFace, FaceVertex, EdgeEdge, VertexWall, VertexSphere };
 
-/// The paper's four elementary kinds, merging the two orders of a mixed pair.
+/// The paper's four elementary kinds, merging the two orders of a mixed pair; Wall stands
+/// for any grain-boundary contact (plane or sphere).
 enum class ContactKind : std::uint8_t { VertexVertex, VertexEdge, VertexFace, EdgeEdge, Wall };
 inline constexpr int kContactKindCount = 5;
 
@@ -28,7 +30,8 @@ inline ContactKind kindOf(ContactType t) {
     case ContactType::VertexFace:
     case ContactType::FaceVertex: return ContactKind::VertexFace;
     case ContactType::EdgeEdge: return ContactKind::EdgeEdge;
-    case ContactType::VertexWall: break;
+    case ContactType::VertexWall:
+    case ContactType::VertexSphere: break;
   }
   return ContactKind::Wall;
 }

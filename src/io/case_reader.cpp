@@ -41,7 +41,7 @@ int shapeIndex(const TomlTable& t, const std::map<std::string, int>& names) {
 
 CaseDescription readCaseFile(const std::string& path) {
   const TomlTable root = parseTomlFile(path);
-  root.allowOnly({"simulation", "material", "shape", "grain", "insert", "wall", "output"});
+  root.allowOnly({"simulation", "material", "shape", "grain", "insert", "wall", "sphere", "output"});
   CaseDescription c;
   c.sourceFile = path;
   const std::string base = std::filesystem::path(path).parent_path().string();
@@ -73,14 +73,22 @@ CaseDescription readCaseFile(const std::string& path) {
     c.grains.push_back(g);
   }
   for (const TomlTable& t : root.tables("insert")) {
-    t.allowOnly({"shape", "count", "box_min", "box_max", "max_speed", "max_angular_speed", "max_attempts"});
+    t.allowOnly({"shape", "count", "box_min", "box_max", "center", "radius", "max_speed", "max_angular_speed",
+                 "max_attempts"});
     RandomInsertion in;
     in.shape = shapeIndex(t, names);
     in.count = static_cast<int>(t.integer("count", 0, 1));
     if (!t.has("count")) t.fail("count", "is required");
-    in.boxMin = t.vector3("box_min");
-    in.boxMax = t.vector3("box_max");
-    if (!((in.boxMax - in.boxMin).minCoeff() > 0.0)) t.fail("box_max", "must exceed box_min on every axis");
+    if (t.has("radius")) {  // a ball
+      if (t.has("box_min") || t.has("box_max")) t.fail("radius", "give either a ball (center, radius) or a box, not both");
+      in.region.center = t.vector3("center", Vec3::Zero());
+      in.region.radius = t.number("radius", 0.0, 0.0, kInf, false);
+    } else {
+      in.region.boxMin = t.vector3("box_min");
+      in.region.boxMax = t.vector3("box_max");
+      if (!((in.region.boxMax - in.region.boxMin).minCoeff() > 0.0))
+        t.fail("box_max", "must exceed box_min on every axis");
+    }
     in.maxSpeed = t.number("max_speed", 0.0, 0.0, kInf);
     in.maxAngularSpeed = t.number("max_angular_speed", 0.0, 0.0, kInf);
     in.maxAttemptsPerGrain = static_cast<int>(t.integer("max_attempts", 10000, 1));
@@ -95,6 +103,20 @@ CaseDescription readCaseFile(const std::string& path) {
     w.normal = n.normalized();
     w.velocity = t.vector3("velocity", Vec3::Zero());
     c.walls.push_back(w);
+  }
+  if (root.has("sphere")) {
+    const TomlTable t = root.table("sphere");
+    t.allowOnly({"center", "radius", "radial_velocity", "mass", "pressure", "terminal_speed"});
+    PressureSphere p;
+    p.center = t.vector3("center", Vec3::Zero());
+    if (!t.has("radius")) t.fail("radius", "is required");
+    p.radius = t.number("radius", 0.0, 0.0, kInf, false);
+    p.radialVelocity = t.number("radial_velocity", 0.0);
+    if (!t.has("mass")) t.fail("mass", "is required (the membrane's fictitious mass M of eq. 6)");
+    p.mass = t.number("mass", 0.0, 0.0, kInf, false);
+    p.pressure = t.number("pressure", 0.0, 0.0, kInf);
+    p.terminalSpeed = t.number("terminal_speed", 0.0, 0.0, kInf);
+    c.sphere = p;
   }
   if (c.grains.empty() && c.insertions.empty()) throw InputError(path, 0, "grain", "the case has no grains ([[grain]] or [[insert]])");
 

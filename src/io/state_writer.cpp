@@ -74,6 +74,11 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
   for (const Wall& w : sim.walls())
     o << "\n[[wall]]\npoint = " << vec(w.point) << "\nnormal = " << vec(w.normal) << "\nvelocity = " << vec(w.velocity)
       << "\n";
+  if (sim.hasPressureSphere()) {
+    const PressureSphere& p = sim.pressureSphere();
+    o << "\n[sphere]\ncenter = " << vec(p.center) << "\nradius = " << p.radius << "\nradial_velocity = " << p.radialVelocity
+      << "\nmass = " << p.mass << "\npressure = " << p.pressure << "\nterminal_speed = " << p.terminalSpeed << "\n";
+  }
   const GrainSet& g = sim.grains();
   for (int k = 0; k < g.size(); ++k) {
     const Quat& q = g.orientation[k];

@@ -7,7 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "boundary/pressure_sphere.hpp"
 #include "boundary/wall.hpp"
+#include "simulation/random_insertion.hpp"
 #include "geometry/shape.hpp"
 #include "physics/force_laws.hpp"
 
@@ -22,13 +26,13 @@ struct GrainPlacement {
   Vec3 angularVelocity = Vec3::Zero();
 };
 
-/// `count` grains of one shape placed at random in a box without overlapping each other,
+/// `count` grains of one shape placed at random in a box or a ball without overlapping each other,
 /// the explicit grains or the walls, with uniformly random orientations and velocities of
 /// random direction and magnitude up to maxSpeed (angular: up to maxAngularSpeed).
 struct RandomInsertion {
   int shape = 0;
   int count = 0;
-  Vec3 boxMin = Vec3::Zero(), boxMax = Vec3::Zero();
+  InsertionRegion region;
   double maxSpeed = 0.0;
   double maxAngularSpeed = 0.0;
   int maxAttemptsPerGrain = 10000;
@@ -59,6 +63,7 @@ struct CaseDescription {
   std::vector<GrainPlacement> grains;
   std::vector<RandomInsertion> insertions;
   std::vector<Wall> walls;
+  std::optional<PressureSphere> sphere;  ///< [sphere]: the pressure-controlled membrane
   OutputSettings output;
 };
 

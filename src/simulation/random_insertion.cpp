@@ -63,7 +63,7 @@ Vec3 randomVector(std::mt19937_64& rng, double maxLength) {
   return d.normalized() * (maxLength * unit(rng));
 }
 
-int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const Vec3& boxMin, const Vec3& boxMax,
+int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const InsertionRegion& region,
                    const std::vector<Wall>& walls, int maxAttemptsPerGrain, std::mt19937_64& rng,
                    std::vector<PlacedGrain>& placed) {
   double maxBounding = 0.0;
@@ -82,12 +82,21 @@ int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const
 
   const Shape& s = shapes[shape];
   const double r = s.boundingRadius;
-  Vec3 lo = boxMin, hi = boxMax;
-  for (int k = 0; k < 3; ++k)
-    if (boxMax[k] - boxMin[k] > 2.0 * r) {
-      lo[k] += r;
-      hi[k] -= r;
-    }
+  // Centres are drawn in [lo, hi] (the box, or the ball's bounding cube), then kept inside
+  // the ball of radius ballRadius when the region is a ball.
+  Vec3 lo = region.boxMin, hi = region.boxMax;
+  double ballRadius = 0.0;
+  if (region.isBall()) {
+    ballRadius = region.radius > r ? region.radius - r : region.radius;
+    lo = region.center - Vec3::Constant(ballRadius);
+    hi = region.center + Vec3::Constant(ballRadius);
+  } else {
+    for (int k = 0; k < 3; ++k)
+      if (hi[k] - lo[k] > 2.0 * r) {
+        lo[k] += r;
+        hi[k] -= r;
+      }
+  }
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<ContactGeometry> contacts;
   int done = 0;
@@ -96,6 +105,7 @@ int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const
     for (int attempt = 0; attempt < maxAttemptsPerGrain && !ok; ++attempt) {
       const Vec3 x(lo.x() + (hi.x() - lo.x()) * unit(rng), lo.y() + (hi.y() - lo.y()) * unit(rng),
                    lo.z() + (hi.z() - lo.z()) * unit(rng));
+      if (region.isBall() && (x - region.center).norm() > ballRadius) continue;
       const Quat q = uniformRandomRotation(rng);
       PosedCopy candidate = pose(s, x, q);
       ok = true;

@@ -1,5 +1,5 @@
 // Random placement of grains without overlap: candidate positions and orientations are
-// drawn uniformly in a box; a candidate is kept when it touches no grain placed before and
+// drawn uniformly in a box or a ball; a candidate is kept when it touches no grain placed before and
 // no wall (exact R-shape test with the narrow phase, candidates found through a cell grid).
 // Reproducible: the same generator state gives the same grains.
 #pragma once
@@ -23,10 +23,19 @@ Quat uniformRandomRotation(std::mt19937_64& rng);
 /// A vector of uniformly random direction and magnitude uniform in [0, maxLength].
 Vec3 randomVector(std::mt19937_64& rng, double maxLength);
 
-/// Places `count` grains of `shape` inside [boxMin, boxMax] (their bounding spheres inside
-/// when the box allows it, else their centres), avoiding `placed` and `walls`, and appends
+/// Where grains go: the box [boxMin, boxMax], or the ball of `radius` about `center`
+/// when radius > 0. Grains' bounding spheres stay inside the region when it allows it
+/// (else their centres do).
+struct InsertionRegion {
+  Vec3 boxMin = Vec3::Zero(), boxMax = Vec3::Zero();
+  Vec3 center = Vec3::Zero();
+  double radius = 0.0;
+  bool isBall() const { return radius > 0.0; }
+};
+
+/// Places `count` grains of `shape` in `region`, avoiding `placed` and `walls`, and appends
 /// them to `placed`. Returns how many it placed (fewer than count when maxAttempts failed).
-int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const Vec3& boxMin, const Vec3& boxMax,
+int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const InsertionRegion& region,
                    const std::vector<Wall>& walls, int maxAttemptsPerGrain, std::mt19937_64& rng,
                    std::vector<PlacedGrain>& placed);
 

@@ -17,6 +17,7 @@ void setUpSimulation(const CaseDescription& c, Simulation& sim) {
   sim.setTime(c.startTime, c.startStep);
   for (const Shape& s : c.shapes) sim.addShape(s);
   for (const Wall& w : c.walls) sim.addWall(w);
+  if (c.sphere) sim.setPressureSphere(*c.sphere);
 
   // Explicit grains come first in the numbering, then each insertion's grains in order.
   std::vector<PlacedGrain> placed;
@@ -28,8 +29,7 @@ void setUpSimulation(const CaseDescription& c, Simulation& sim) {
   for (size_t k = 0; k < c.insertions.size(); ++k) {
     const RandomInsertion& in = c.insertions[k];
     const size_t before = placed.size();
-    const int done = insertRandomly(c.shapes, in.shape, in.count, in.boxMin, in.boxMax, c.walls, in.maxAttemptsPerGrain,
-                                    rng, placed);
+    const int done = insertRandomly(c.shapes, in.shape, in.count, in.region, c.walls, in.maxAttemptsPerGrain, rng, placed);
     if (done < in.count) {
       std::ostringstream msg;
       msg << "insertion " << k << ": placed only " << done << " of " << in.count << " grains of shape '"

@@ -90,14 +90,20 @@ void Simulation::detectContacts() {
     for (const ContactGeometry& g : scratch_) grainContacts_.add(i, j, g);
   }
   grainContacts_.carryOverHistory();
-  wallContacts_.beginStep();
-  for (int g = 0; g < grains_.size(); ++g)
+  boundaryContacts_.beginStep();
+  for (int g = 0; g < grains_.size(); ++g) {
     for (int w = 0; w < static_cast<int>(walls_.size()); ++w) {
       scratch_.clear();
       findWallContacts(walls_[w], w, posed_.view(g), 0.0, scratch_);
-      for (const ContactGeometry& c : scratch_) wallContacts_.add(g, w, c);
+      for (const ContactGeometry& c : scratch_) boundaryContacts_.add(g, w, c);
     }
-  wallContacts_.carryOverHistory();
+    if (sphere_) {
+      scratch_.clear();
+      findSphereContacts(*sphere_, pressureSphereId(), posed_.view(g), 0.0, scratch_);
+      for (const ContactGeometry& c : scratch_) boundaryContacts_.add(g, pressureSphereId(), c);
+    }
+  }
+  boundaryContacts_.carryOverHistory();
 }
 
 void Simulation::computeForces() {
@@ -107,8 +113,18 @@ void Simulation::computeForces() {
     grains_.torque[g].setZero();
   }
   applyGrainContactForces(law_, grainContacts_.contacts(), grains_, dt_);
-  applyBoundaryContactForces(law_, wallContacts_.contacts(), grains_, dt_,
-                             [&](const Contact& c) { return walls_[c.j].velocity; });
+  const int sphereId = pressureSphereId();
+  applyBoundaryContactForces(law_, boundaryContacts_.contacts(), grains_, dt_, [&](const Contact& c) {
+    return c.j == sphereId ? sphere_->surfaceVelocity(c.geometry.point) : walls_[c.j].velocity;
+  });
+  if (sphere_) {
+    // F_out of eq. 6: the grains push the membrane outward with their normal forces (the
+    // contact normal points inward, from the membrane to the grain).
+    double outward = 0.0;
+    for (const Contact& c : boundaryContacts_.contacts())
+      if (c.j == sphereId) outward += c.normalForce;
+    sphere_->outwardForce = outward;
+  }
   checkState();
 }
 
@@ -125,13 +141,22 @@ void Simulation::checkState() const {
     const double r = wall ? ri : std::min(ri, shapes_[grains_.shape[c.j]].radius);
     if (-c.geometry.overlap > maxOverlapFraction_ * r) {
       std::ostringstream what;
-      what << "grain " << c.i << (wall ? " and wall " : " and grain ") << c.j << " overlap by " << -c.geometry.overlap
-           << ", more than " << maxOverlapFraction_ << " of the sweeping radius " << r;
+      const bool membrane = wall && c.geometry.type == ContactType::VertexSphere;
+      what << "grain " << c.i << (membrane ? " and the pressure sphere" : wall ? " and wall " : " and grain ");
+      if (!membrane) what << c.j;
+      what << " overlap by " << -c.geometry.overlap << ", more than " << maxOverlapFraction_
+           << " of the sweeping radius " << r;
+      if (membrane)
+        what << " (the membrane's fictitious mass " << sphere_->mass << " may be too small for the pressure "
+             << sphere_->pressure << ": it drags the grains it meets too hard)";
       fail(what.str());
     }
   };
   for (const Contact& c : grainContacts_.contacts()) checkOverlap(c, false);
-  for (const Contact& c : wallContacts_.contacts()) checkOverlap(c, true);
+  for (const Contact& c : boundaryContacts_.contacts()) checkOverlap(c, true);
+  if (sphere_ && !(std::isfinite(sphere_->radius) && sphere_->radius > 0.0 && std::isfinite(sphere_->radialVelocity)))
+    fail("the pressure sphere's radius became " + std::to_string(sphere_->radius) +
+         " (its fictitious mass may be too small for the pressure)");
   for (int g = 0; g < grains_.size(); ++g)
     if (!grains_.position[g].allFinite() || !grains_.velocity[g].allFinite() || !grains_.force[g].allFinite() ||
         !grains_.angularMomentum[g].allFinite())
@@ -145,6 +170,10 @@ void Simulation::step() {
     halfKick(grains_, dt_);
     drift(grains_, dt_);
     moveWalls(walls_, dt_);
+    if (sphere_) {
+      halfKick(*sphere_, dt_);
+      drift(*sphere_, dt_);
+    }
   }
   time_ += dt_;
   ++step_;
@@ -153,20 +182,21 @@ void Simulation::step() {
   computeForces();
   StageTimer timer(times_.integration);
   halfKick(grains_, dt_);
+  if (sphere_) halfKick(*sphere_, dt_);
   grains_.updateAngularVelocities();
 }
 
 Vec3 Simulation::wallForce(int w) const {
   Vec3 f = Vec3::Zero();
-  for (const Contact& c : wallContacts_.contacts())
-    if (c.j == w) f -= c.normalForce * c.geometry.normal + c.tangentialForce;
+  for (const Contact& c : boundaryContacts_.contacts())
+    if (c.j == w && c.geometry.type == ContactType::VertexWall) f -= c.normalForce * c.geometry.normal + c.tangentialForce;
   return f;
 }
 
 double Simulation::kineticEnergy() const { return translationalKineticEnergy(grains_) + rotationalKineticEnergy(grains_); }
 
 double Simulation::elasticEnergy() const {
-  return contactElasticEnergy(law_, grainContacts_.contacts()) + contactElasticEnergy(law_, wallContacts_.contacts());
+  return contactElasticEnergy(law_, grainContacts_.contacts()) + contactElasticEnergy(law_, boundaryContacts_.contacts());
 }
 
 double Simulation::potentialEnergy() const { return gravitationalPotentialEnergy(grains_, gravity_); }

@@ -1,12 +1,13 @@
 // One DEM system and its time step. The stages of a step run in this fixed order
 // (ARCHITECTURE.md):
 //   1. halfKick        v, L  += F, torque  * dt/2              physics/integrator
-//   2. drift           x, q  advance by dt; walls move           physics/integrator, boundary/wall
+//   2. drift           x, q  advance by dt; walls move, R moves  physics/integrator, boundary/
 //   3. pose            world vertices and normals of each grain contact/posed_shape
 //   4. broadPhase      Verlet list rebuilt only when needed      contact/neighbor_list
 //   5. narrowPhase     elementary contacts, history carried over contact/narrow_phase, contact_store
-//   6. forces          force law on every contact, gravity       physics/contact_forces
-//   7. halfKick        v, L  += F, torque  * dt/2
+//   6. forces          force law on every contact, gravity;      physics/contact_forces
+//                      the membrane's outward force F_out        boundary/pressure_sphere
+//   7. halfKick        v, L  += F, torque  * dt/2; R' by eq. 6
 // Forces of step n are those at positions n with the half-step velocities (the usual DEM
 // velocity Verlet). Units: any consistent set; the examples use SI.
 #pragma once
@@ -16,6 +17,9 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "boundary/pressure_sphere.hpp"
 #include "boundary/wall.hpp"
 #include "contact/contact_store.hpp"
 #include "contact/neighbor_list.hpp"
@@ -46,6 +50,8 @@ class Simulation {
   int addGrain(int shape, const Vec3& position, const Quat& orientation, const Vec3& velocity = Vec3::Zero(),
                const Vec3& angularVelocity = Vec3::Zero());
   void addWall(const Wall& wall) { walls_.push_back(wall); }
+  /// The pressure-controlled membrane (at most one); its boundary id follows the walls'.
+  void setPressureSphere(const PressureSphere& sphere) { sphere_ = sphere; }
   void setForceLaw(const ForceLaw& law) { law_ = law; }
   void setDensity(double density) { density_ = density; }
   void setGravity(const Vec3& g) { gravity_ = g; }
@@ -78,8 +84,16 @@ class Simulation {
   std::vector<Wall>& walls() { return walls_; }
   /// Force exerted by the grains on wall w during the last step.
   Vec3 wallForce(int w) const;
+  bool hasPressureSphere() const { return sphere_.has_value(); }
+  const PressureSphere& pressureSphere() const { return sphere_.value(); }
+  PressureSphere& pressureSphere() { return sphere_.value(); }
+  /// Boundary id of the membrane in boundary contacts (Contact::j).
+  int pressureSphereId() const { return static_cast<int>(walls_.size()); }
+  /// Grain g's skeleton in the world at the current step (valid after initialize()).
+  PosedShape posedGrain(int g) const { return posed_.view(g); }
   const ContactStore& grainContacts() const { return grainContacts_; }
-  const ContactStore& wallContacts() const { return wallContacts_; }
+  /// Grain-wall and grain-membrane contacts; Contact::j is the boundary id.
+  const ContactStore& boundaryContacts() const { return boundaryContacts_; }
   const ForceLaw& forceLaw() const { return law_; }
   double density() const { return density_; }
   const Vec3& gravity() const { return gravity_; }
@@ -104,6 +118,7 @@ class Simulation {
   std::vector<Shape> shapes_;
   GrainSet grains_;
   std::vector<Wall> walls_;
+  std::optional<PressureSphere> sphere_;
   ForceLaw law_{LinearSpringDashpot{}};
   double density_ = 1.0;
   Vec3 gravity_ = Vec3::Zero();
@@ -116,7 +131,7 @@ class Simulation {
   PosedShapeCache posed_;
   NeighborList neighbors_;
   std::vector<double> boundingRadii_;
-  ContactStore grainContacts_, wallContacts_;
+  ContactStore grainContacts_, boundaryContacts_;
   std::vector<ContactGeometry> scratch_;
   StageTimes times_;
   bool initialized_ = false;

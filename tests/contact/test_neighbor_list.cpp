@@ -57,8 +57,8 @@ TEST(NeighborList, RunFindsTheSameContactsAsAllPairs) {
   RandomInsertion in;
   in.shape = 0;
   in.count = 35;
-  in.boxMin = Vec3::Constant(-2.0);
-  in.boxMax = Vec3::Constant(2.0);
+  in.region.boxMin = Vec3::Constant(-2.0);
+  in.region.boxMax = Vec3::Constant(2.0);
   in.maxSpeed = 2.0;
   in.maxAngularSpeed = 5.0;
   c.insertions.push_back(in);

@@ -34,8 +34,8 @@ TEST(StateWriter, StateReadsBackToTheSameGrainsAndShapes) {
     RandomInsertion in;
     in.shape = k;
     in.count = 5;
-    in.boxMin = Vec3(-2, -2, 0);
-    in.boxMax = Vec3(2, 2, 3);
+    in.region.boxMin = Vec3(-2, -2, 0);
+    in.region.boxMax = Vec3(2, 2, 3);
     in.maxSpeed = 1.0;
     in.maxAngularSpeed = 1.0;
     c.insertions.push_back(in);

@@ -75,7 +75,7 @@ CollisionResult collide(bool againstWall, double en, double stepsPerCollision) {
   const long maxSteps = static_cast<long>(20 * stepsPerCollision);
   for (long s = 0; s < maxSteps; ++s) {
     sim.step();
-    const auto& contacts = againstWall ? sim.wallContacts().contacts() : sim.grainContacts().contacts();
+    const auto& contacts = againstWall ? sim.boundaryContacts().contacts() : sim.grainContacts().contacts();
     for (const Contact& c : contacts)
       if (c.normalForce > 0.0) {
         ++forceSteps;

@@ -46,8 +46,8 @@ CaseDescription gasOf(const ShapeSpec& spec, int count, std::uint64_t seed, doub
   RandomInsertion in;
   in.shape = 0;
   in.count = count;
-  in.boxMin = Vec3::Constant(-half);
-  in.boxMax = Vec3::Constant(half);
+  in.region.boxMin = Vec3::Constant(-half);
+  in.region.boxMax = Vec3::Constant(half);
   in.maxSpeed = 1.0;
   in.maxAngularSpeed = 2.0;
   c.insertions.push_back(in);
@@ -78,7 +78,7 @@ EnergyRun run(const CaseDescription& c, double stepsPerCollision, double duratio
     r.maxRelativeError = std::max(r.maxRelativeError, std::abs(sim.kineticEnergy() + sim.elasticEnergy() - e0) / e0);
     now.clear();
     for (const Contact& k : sim.grainContacts().contacts()) now.insert({k.i, k.j});
-    for (const Contact& k : sim.wallContacts().contacts()) now.insert({k.i, -1 - k.j});
+    for (const Contact& k : sim.boundaryContacts().contacts()) now.insert({k.i, -1 - k.j});
     for (const auto& p : now) r.collisions += touching.count(p) == 0;
     touching.swap(now);
   }

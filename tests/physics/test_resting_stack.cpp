@@ -56,7 +56,7 @@ TEST(RestingStack, TwoCubesFaceOnFaceAreStillAndBalanceTheWeight) {
   const long settle = static_cast<long>(3.0 / sim.timeStep());
   for (long n = 0; n < settle; ++n) sim.step();
   const std::set<ContactKey> grainContacts = keys(sim.grainContacts());
-  const std::set<ContactKey> wallContacts = keys(sim.wallContacts());
+  const std::set<ContactKey> wallContacts = keys(sim.boundaryContacts());
   ASSERT_GE(grainContacts.size(), 3u);  // a face on a face: at least three support corners
   ASSERT_GE(wallContacts.size(), 3u);
   double maxSpeed = 0.0;
@@ -65,11 +65,11 @@ TEST(RestingStack, TwoCubesFaceOnFaceAreStillAndBalanceTheWeight) {
   for (long n = 0; n < watch; ++n) {
     sim.step();
     ASSERT_EQ(keys(sim.grainContacts()), grainContacts) << "contact set changed at step " << sim.stepCount();
-    ASSERT_EQ(keys(sim.wallContacts()), wallContacts) << "wall contact set changed at step " << sim.stepCount();
+    ASSERT_EQ(keys(sim.boundaryContacts()), wallContacts) << "wall contact set changed at step " << sim.stepCount();
     for (int k = 0; k < 2; ++k) maxSpeed = std::max(maxSpeed, sim.grains().velocity[k].norm());
     for (const Contact& c : sim.grainContacts().contacts())
       between += (c.i == 1 ? 1.0 : -1.0) * (c.normalForce * c.geometry.normal + c.tangentialForce) / double(watch);
-    for (const Contact& c : sim.wallContacts().contacts())
+    for (const Contact& c : sim.boundaryContacts().contacts())
       onFloor += (c.normalForce * c.geometry.normal + c.tangentialForce) / double(watch);
   }
   // The law has no tangential damping (eq. 3), so the tangential springs loaded while the

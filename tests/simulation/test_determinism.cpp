@@ -28,8 +28,8 @@ CaseDescription pour(std::uint64_t seed) {
   RandomInsertion in;
   in.shape = 0;
   in.count = 40;
-  in.boxMin = Vec3(-1.5, -1.5, 0.0);
-  in.boxMax = Vec3(1.5, 1.5, 2.0);
+  in.region.boxMin = Vec3(-1.5, -1.5, 0.0);
+  in.region.boxMax = Vec3(1.5, 1.5, 2.0);
   in.maxSpeed = 0.5;
   in.maxAngularSpeed = 3.0;
   c.insertions.push_back(in);
@@ -59,7 +59,7 @@ std::uint64_t runAndHash(std::uint64_t seed) {
   setUpSimulation(pour(seed), sim);
   sim.initialize();
   for (int n = 0; n < 3000; ++n) sim.step();
-  EXPECT_GT(sim.grainContacts().size() + sim.wallContacts().size(), 0u);
+  EXPECT_GT(sim.grainContacts().size() + sim.boundaryContacts().size(), 0u);
   return stateHash(sim);
 }
 

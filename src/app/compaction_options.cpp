@@ -1,0 +1,111 @@
+#include "app/compaction_options.hpp"
+
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+
+namespace rdem {
+
+void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
+  shape.addTo(c, /*withAlpha=*/false);
+  c.get_option("--shape")->default_str("sphere");
+  if (withAlphaList) {
+    c.add_option("--alpha", alphas, "aspect ratios (L+d)/d >= 1, comma-separated")->delimiter(',')->required();
+    c.add_option("--seeds", seeds, "random seeds, comma-separated (one run per alpha and seed)")
+        ->delimiter(',')
+        ->capture_default_str();
+  } else {
+    c.add_option("--alpha", alpha, "aspect ratio (L+d)/d >= 1 (hexapod, pentagon, spherocylinder)")->capture_default_str();
+    c.add_option("--seed", seed, "random seed (placement, orientations, initial velocities)")->capture_default_str();
+  }
+  c.add_option("--np", np, "number of grains Np")->capture_default_str();
+  c.add_option("--mu", mu, "friction coefficient (eq. 3)")->capture_default_str();
+  c.add_option("--en", en, "normal restitution coefficient e_n in (0, 1] (eq. 2)")->capture_default_str();
+  c.add_option("--pressure", pressure, "confining pressure p (grain density is 1)")->capture_default_str();
+  c.add_option("--stiffness-level", stiffnessLevel, "k_n / (p d); >= 1e3 keeps grains effectively rigid")
+      ->capture_default_str();
+  c.add_option("--threads", threads, "OpenMP threads (the engine is not threaded yet: no effect)")->capture_default_str();
+  c.add_option("--max-steps", maxSteps, "stop after this many steps if the energy criterion has not")->capture_default_str();
+  c.add_flag("--quiet", quiet, "no progress line and no summary on stdout");
+  c.add_option("--out", outDirectory, "output directory")->capture_default_str();
+  c.add_option("--initial-packing-fraction", initialPackingFraction,
+               "packing fraction of the initial random state (0: min(0.3, 0.6 x the shape's bounding-sphere filling))")
+      ->capture_default_str();
+  c.add_option("--membrane-mass", membraneMassRatio, "fictitious mass M of eq. 6 / total grain mass (0: automatic, see README)")
+      ->capture_default_str();
+  c.add_option("--membrane-speed-limit", membraneSpeedLimit,
+               "terminal speed of the membrane's optional damping / (d sqrt(k_n/m)); 0: eq. 6 undamped")
+      ->capture_default_str();
+  c.add_option("--initial-speed", initialSpeed, "largest initial grain speed / sqrt(p / density)")->capture_default_str();
+  c.add_option("--dt-fraction", timeStepFraction, "time step / shortest collision time")->capture_default_str();
+  c.add_option("--ke-ratio", kineticRatio, "stop when E_kin < this x E_el ...")->capture_default_str();
+  c.add_option("--elastic-tolerance", elasticTolerance, "... and E_el varied less than this (relative) ...")
+      ->capture_default_str();
+  c.add_option("--window", window, "... over this many steps")->capture_default_str();
+  c.add_option("--sample-every", sampleEvery, "steps between energy samples and time-series rows")->capture_default_str();
+  c.add_option("--core-margin", coreMargin,
+               "phi_core, Z, Zc are measured in the ball of radius R - margin x (grain bounding diameter)")
+      ->capture_default_str();
+}
+
+CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValue, const std::string& directory) const {
+  auto bad = [](const std::string& option, const std::string& why) {
+    throw InputError("<command line>", 0, option, why);
+  };
+  if (np <= 0) bad("--np", "must be > 0");
+  if (!(pressure > 0.0)) bad("--pressure", "must be > 0");
+  if (!(mu >= 0.0)) bad("--mu", "must be >= 0");
+  if (!(en > 0.0 && en <= 1.0)) bad("--en", "must be in (0, 1]");
+  if (!(stiffnessLevel > 0.0)) bad("--stiffness-level", "must be > 0");
+  if (threads < 1) bad("--threads", "must be >= 1");
+  if (maxSteps < 0) bad("--max-steps", "must be >= 0 (0: no limit)");
+  if (!(initialPackingFraction >= 0.0 && initialPackingFraction < 0.5)) bad("--initial-packing-fraction", "must be in [0, 0.5)");
+  if (!(membraneMassRatio >= 0.0)) bad("--membrane-mass", "must be >= 0 (0: automatic)");
+  if (!(membraneSpeedLimit >= 0.0)) bad("--membrane-speed-limit", "must be >= 0 (0: no damping)");
+  if (!(initialSpeed >= 0.0)) bad("--initial-speed", "must be >= 0");
+  if (!(timeStepFraction > 0.0 && timeStepFraction <= 0.2)) bad("--dt-fraction", "must be in (0, 0.2]");
+  if (!(kineticRatio > 0.0)) bad("--ke-ratio", "must be > 0");
+  if (!(elasticTolerance > 0.0)) bad("--elastic-tolerance", "must be > 0");
+  if (window < 1) bad("--window", "must be >= 1");
+  if (sampleEvery < 1) bad("--sample-every", "must be >= 1");
+  if (!(coreMargin >= 0.0)) bad("--core-margin", "must be >= 0");
+
+  ShapeOptions s = shape;
+  if (s.kind.empty() && s.shapeFile.empty()) s.kind = "sphere";
+  if (s.diameter == 0.0 && s.radius == 0.0) s.diameter = 1.0;
+  s.alpha = alphaValue;
+  CompactionRun run;
+  run.settings.shape = s.build();
+  run.shapeLabel = s.shapeFile.empty() ? s.kind : s.libraryName;
+  // alpha is reported for the elongated generators; other shapes are the alpha = 1 point.
+  const bool elongated = s.shapeFile.empty() && (s.kind == "hexapod" || s.kind == "pentagon" || s.kind == "spherocylinder");
+  if (elongated && s.length > 0.0) alphaValue = 1.0 + s.length / (s.diameter > 0 ? s.diameter : 2.0 * s.radius);
+  run.alpha = elongated ? alphaValue : 1.0;
+  run.settings.count = np;
+  run.settings.pressure = pressure;
+  run.settings.stiffnessLevel = stiffnessLevel;
+  run.settings.restitution = en;
+  run.settings.friction = mu;
+  run.settings.initialPackingFraction = initialPackingFraction;
+  run.settings.membraneMassRatio = membraneMassRatio;
+  run.settings.initialSpeed = initialSpeed;
+  run.settings.membraneSpeedLimit = membraneSpeedLimit;
+  run.settings.timeStepFraction = timeStepFraction;
+  run.settings.seed = seedValue;
+  run.stop.kineticRatio = kineticRatio;
+  run.stop.elasticTolerance = elasticTolerance;
+  run.stop.window = window;
+  run.stop.maxSteps = maxSteps;
+  run.sampleEvery = sampleEvery;
+  run.coreMargin = coreMargin;
+  run.threads = threads;
+  run.quiet = quiet;
+  run.outDirectory = directory;
+  try {
+    prepareOutputDirectory(directory);
+  } catch (const std::exception& e) {
+    bad("--out", e.what());
+  }
+  return run;
+}
+
+}  // namespace rdem

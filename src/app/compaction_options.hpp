@@ -1,0 +1,38 @@
+// The command-line options of a compaction, shared by `rdem compact` and `rdem sweep`,
+// with their defaults (shown by --help) and their validation: every bad value becomes an
+// InputError naming the option, before any work is done.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/compaction_run.hpp"
+#include "app/shape_options.hpp"
+
+namespace rdem {
+
+struct CompactionOptions {
+  ShapeOptions shape;
+  double alpha = 1.0;
+  std::vector<double> alphas;                 // sweep
+  std::vector<std::uint64_t> seeds{1};        // sweep
+  int np = 500;
+  double mu = 0.0, en = 0.1, pressure = 1.0, stiffnessLevel = 1e3;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  long maxSteps = 3000000;
+  bool quiet = false;
+  std::string outDirectory = "compaction";
+  double initialPackingFraction = 0.0, membraneMassRatio = 0.0, initialSpeed = 0.1, timeStepFraction = 0.04;
+  double membraneSpeedLimit = 0.05, kineticRatio = 1e-4, elasticTolerance = 1e-3, coreMargin = 2.0;
+  long window = 2000, sampleEvery = 100;
+
+  /// withAlphaList: --alpha takes a comma-separated list and --seeds appears (sweep).
+  void addTo(CLI::App& command, bool withAlphaList);
+  /// The run for one alpha and seed into `directory`, validated (throws InputError).
+  CompactionRun toRun(double alphaValue, std::uint64_t seedValue, const std::string& directory) const;
+};
+
+}  // namespace rdem

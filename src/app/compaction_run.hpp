@@ -1,0 +1,30 @@
+// One radial compaction from settings to DIR/summary.json, DIR/timeseries.csv and
+// DIR/state.toml: shared by `rdem compact` and `rdem sweep`. The output directory is
+// checked before any work; results are written atomically at the end.
+#pragma once
+
+#include <string>
+
+#include "io/compaction_summary.hpp"
+#include "simulation/compaction_case.hpp"
+#include "simulation/stop_criterion.hpp"
+
+namespace rdem {
+
+struct CompactionRun {
+  CompactionSettings settings;
+  StopSettings stop;
+  std::string shapeLabel;  ///< "hexapod", "pentagon", "sphere", or the library name
+  double alpha = 1.0;      ///< for the summary (eta = 1 - 1/alpha)
+  std::string outDirectory = "compaction";
+  long sampleEvery = 100;  ///< steps between two energy samples / time-series rows
+  double coreMargin = 2.0; ///< core ball radius = R - coreMargin * (bounding diameter of the grain)
+  int threads = 1;
+  bool quiet = false;
+};
+
+/// Runs it; returns the summary (also written). Throws SimulationError when the run blows
+/// up (the partial time series is kept) and std::runtime_error on I/O failure.
+CompactionSummary runCompaction(const CompactionRun& run);
+
+}  // namespace rdem

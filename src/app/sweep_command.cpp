@@ -1,0 +1,93 @@
+// rdem sweep: one compaction per aspect ratio (and seed) into DIR/<shape>_a<alpha>_s<seed>/,
+// skipping the points whose summary.json already exists (so an interrupted sweep resumes),
+// then DIR/sweep.csv (one row per point) and DIR/figure4.png (tools/figure4.py: Phi, Z and
+// Zc against eta = 1 - 1/alpha with the fit of eq. 7).
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <omp.h>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "app/compaction_options.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "simulation/simulation.hpp"
+
+#ifndef RDEM_SOURCE_DIR
+#define RDEM_SOURCE_DIR "."
+#endif
+
+namespace rdem {
+namespace {
+
+std::string pointName(const std::string& shape, double alpha, std::uint64_t seed) {
+  std::ostringstream name;
+  name << shape << "_a" << alpha << "_s" << seed;
+  return name.str();
+}
+
+int runSweep(const CompactionOptions& options) {
+  namespace fs = std::filesystem;
+  std::vector<CompactionRun> runs;
+  try {
+    for (double alpha : options.alphas)
+      for (std::uint64_t seed : options.seeds) {
+        const std::string label = options.shape.shapeFile.empty() ? (options.shape.kind.empty() ? "sphere" : options.shape.kind)
+                                                                  : options.shape.libraryName;
+        runs.push_back(options.toRun(alpha, seed, (fs::path(options.outDirectory) / pointName(label, alpha, seed)).string()));
+      }
+  } catch (const InputError& e) {
+    std::cerr << "rdem: error: " << e.what() << std::endl;
+    return kExitBadInput;
+  }
+  omp_set_num_threads(options.threads);
+  std::vector<CompactionSummary> rows;
+  for (const CompactionRun& run : runs) {
+    const std::string summary = (fs::path(run.outDirectory) / "summary.json").string();
+    try {
+      if (fs::exists(summary)) {
+        rows.push_back(readSummary(summary));
+        if (!options.quiet) std::cerr << "rdem sweep: " << run.outDirectory << " already done, skipped\n";
+        continue;
+      }
+      if (!options.quiet) std::cerr << "rdem sweep: running " << run.outDirectory << "\n";
+      rows.push_back(runCompaction(run));
+    } catch (const SimulationError& e) {
+      std::cerr << "rdem sweep: " << run.outDirectory << " failed: " << e.what() << std::endl;
+      return kExitSimulationFailed;
+    } catch (const std::exception& e) {
+      std::cerr << "rdem: error: " << e.what() << std::endl;
+      return kExitBadInput;
+    }
+  }
+  std::ostringstream csv;
+  for (size_t k = 0; k < sweepColumns().size(); ++k) csv << (k ? "," : "") << sweepColumns()[k];
+  csv << "\n";
+  for (const CompactionSummary& s : rows) csv << sweepRow(s) << "\n";
+  const std::string csvPath = (fs::path(options.outDirectory) / "sweep.csv").string();
+  writeFileAtomically(csvPath, csv.str());
+  const std::string png = (fs::path(options.outDirectory) / "figure4.png").string();
+  const std::string command = "/usr/bin/python3 " + std::string(RDEM_SOURCE_DIR) + "/tools/figure4.py --out '" + png +
+                              "' '" + csvPath + "'";
+  if (std::system(command.c_str()) != 0) {
+    std::cerr << "rdem sweep: wrote " << csvPath << " but the figure failed (" << command << ")\n";
+    return kExitSimulationFailed;
+  }
+  if (!options.quiet) std::cout << "rdem sweep: wrote " << csvPath << " and " << png << "\n";
+  return kExitSuccess;
+}
+
+}  // namespace
+
+Command addSweepCommand(CLI::App& app) {
+  auto* c = app.add_subcommand("sweep", "compactions over a list of aspect ratios, sweep.csv and figure4.png");
+  auto options = std::make_shared<CompactionOptions>();
+  options->outDirectory = "sweep";
+  options->addTo(*c, /*withAlphaList=*/true);
+  return {c, [options]() { return runSweep(*options); }};
+}
+
+}  // namespace rdem

@@ -1,0 +1,51 @@
+// The pressure-controlled spherical membrane of the radial compaction (paper, eq. 6): a
+// sphere of centre c and radius R(t) holding the grains inside, pressed inward by the
+// pressure p and pushed outward by the grains. Its radius obeys
+//     M R'' = F_out - p 4 pi R^2,
+// where F_out = sum of the normal forces the grains exert on it, counted positive
+// outward (the paper writes sum f_i + p 4 pi R^2 = M R'' with f_i the grains' forces and the
+// pressure term counted inward). Equilibrium: F_out = p 4 pi R^2.
+// Optional damping: with terminalSpeed v* > 0 the term -(p 4 pi R^2 / v*) R' is added, so
+// that the membrane closing on the dilute initial gas never moves faster than v* under the
+// pressure alone (else it reaches speeds whose impacts crush the grains). It vanishes at
+// rest, so the final equilibrium is that of eq. 6; v* = 0 gives eq. 6 exactly.
+// Contacts: a grain touches the inner surface only at skeleton vertices (the distance to
+// the centre is convex, so on a segment or a convex polygon it is largest at a corner);
+// the normal points from the membrane into the grain (towards the centre); overlap < 0
+// means the grain crosses the surface.
+#pragma once
+
+#include <vector>
+
+#include "contact/contact_geometry.hpp"
+#include "contact/posed_shape.hpp"
+
+namespace rdem {
+
+struct PressureSphere {
+  Vec3 center = Vec3::Zero();
+  double radius = 1.0;         ///< R
+  double radialVelocity = 0.0; ///< R', > 0 when expanding
+  double mass = 1.0;           ///< fictitious mass M
+  double pressure = 0.0;       ///< p >= 0, pushes inward
+  double terminalSpeed = 0.0;  ///< v* of the optional damping; 0: none
+  double outwardForce = 0.0;   ///< F_out from the grains at the last force evaluation
+
+  double area() const;
+  /// R'' from eq. 6 with the current F_out.
+  double radialAcceleration() const;
+  /// Velocity of the surface at world point x (radial).
+  Vec3 surfaceVelocity(const Vec3& x) const;
+  /// Volume enclosed, 4/3 pi R^3.
+  double volume() const;
+};
+
+/// Append the vertex-membrane contacts of a posed grain with overlap below `range`.
+int findSphereContacts(const PressureSphere& sphere, int boundaryId, const PosedShape& grain, double range,
+                       std::vector<ContactGeometry>& out);
+
+/// The two halves of the velocity-Verlet step of R, run with the grains' (stages 1, 2, 7).
+void halfKick(PressureSphere& sphere, double dt);
+void drift(PressureSphere& sphere, double dt);
+
+}  // namespace rdem

@@ -1,0 +1,127 @@
+#include "io/compaction_summary.hpp"
+
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+
+namespace rdem {
+namespace {
+
+const char* const kKindNames[4] = {"vertex_vertex", "vertex_edge", "vertex_face", "edge_edge"};
+
+// One table drives the JSON writer, the reader and the CSV columns, so they cannot drift.
+struct Field {
+  const char* name;
+  std::function<nlohmann::ordered_json(const CompactionSummary&)> get;
+  std::function<void(CompactionSummary&, const nlohmann::json&)> set;
+};
+
+template <class T>
+Field field(const char* name, T CompactionSummary::*member) {
+  return {name, [member](const CompactionSummary& s) { return nlohmann::ordered_json(s.*member); },
+          [member](CompactionSummary& s, const nlohmann::json& j) { s.*member = j.get<T>(); }};
+}
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> f = {
+      field("shape", &CompactionSummary::shape), field("alpha", &CompactionSummary::alpha),
+      field("eta", &CompactionSummary::eta), field("d", &CompactionSummary::d), field("np", &CompactionSummary::np),
+      field("mu", &CompactionSummary::mu), field("en", &CompactionSummary::en),
+      field("pressure", &CompactionSummary::pressure), field("stiffness_level", &CompactionSummary::stiffnessLevel),
+      field("seed", &CompactionSummary::seed), field("threads", &CompactionSummary::threads),
+      field("initial_packing_fraction", &CompactionSummary::initialPackingFraction),
+      field("membrane_mass_ratio", &CompactionSummary::membraneMassRatio),
+      field("time_step", &CompactionSummary::timeStep), field("phi", &CompactionSummary::phi),
+      field("phi_core", &CompactionSummary::phiCore), field("phi_core_error", &CompactionSummary::phiCoreError),
+      field("core_radius", &CompactionSummary::coreRadius), field("sphere_radius", &CompactionSummary::sphereRadius),
+      field("Z", &CompactionSummary::Z), field("Zc", &CompactionSummary::Zc),
+      field("Z_all_grains", &CompactionSummary::ZAllGrains), field("Zc_all_grains", &CompactionSummary::ZcAllGrains),
+      field("core_grains", &CompactionSummary::coreGrains), field("n_simple", &CompactionSummary::nSimple),
+      field("n_double", &CompactionSummary::nDouble), field("n_triple", &CompactionSummary::nTriple),
+      {"contacts_by_type",
+       [](const CompactionSummary& s) {
+         nlohmann::ordered_json j;
+         for (int k = 0; k < 4; ++k) j[kKindNames[k]] = s.contactsByKind[k];
+         return j;
+       },
+       [](CompactionSummary& s, const nlohmann::json& j) {
+         for (int k = 0; k < 4; ++k) s.contactsByKind[k] = j.at(kKindNames[k]).get<long>();
+       }},
+      field("boundary_contacts", &CompactionSummary::boundaryContacts),
+      field("rattlers", &CompactionSummary::rattlers),
+      field("kinetic_over_elastic", &CompactionSummary::kineticOverElastic),
+      field("elastic_change", &CompactionSummary::elasticChange),
+      field("pressure_balance", &CompactionSummary::pressureBalance),
+      field("mean_overlap_over_d", &CompactionSummary::meanOverlapOverD),
+      field("max_overlap_over_d", &CompactionSummary::maxOverlapOverD),
+      field("stopped_by", &CompactionSummary::stoppedBy), field("steps", &CompactionSummary::steps),
+      field("simulated_time", &CompactionSummary::simulatedTime),
+      field("wall_seconds", &CompactionSummary::wallSeconds),
+      field("grain_steps_per_second", &CompactionSummary::grainStepsPerSecond),
+  };
+  return f;
+}
+
+}  // namespace
+
+std::string toJson(const CompactionSummary& s) {
+  nlohmann::ordered_json j;
+  for (const Field& f : fields()) j[f.name] = f.get(s);
+  return j.dump(2) + "\n";
+}
+
+void writeSummary(const std::string& path, const CompactionSummary& s) { writeFileAtomically(path, toJson(s)); }
+
+CompactionSummary readSummary(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  CompactionSummary s;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    for (const Field& f : fields()) f.set(s, j.at(f.name));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": not a complete rdem summary: " + e.what());
+  }
+  return s;
+}
+
+const std::vector<std::string>& sweepColumns() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c;
+    for (const Field& f : fields()) {
+      if (std::string(f.name) == "contacts_by_type")
+        for (const char* k : kKindNames) c.push_back(k);
+      else
+        c.push_back(f.name);
+    }
+    return c;
+  }();
+  return columns;
+}
+
+std::string sweepRow(const CompactionSummary& s) {
+  std::ostringstream row;
+  row << std::setprecision(10);
+  bool first = true;
+  auto put = [&](const nlohmann::ordered_json& v) {
+    if (!first) row << ',';
+    first = false;
+    if (v.is_string()) row << v.get<std::string>();
+    else row << v.dump();
+  };
+  for (const Field& f : fields()) {
+    const nlohmann::ordered_json v = f.get(s);
+    if (std::string(f.name) == "contacts_by_type")
+      for (const char* k : kKindNames) put(v.at(k));
+    else
+      put(v);
+  }
+  return row.str();
+}
+
+}  // namespace rdem

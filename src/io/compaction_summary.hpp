@@ -1,0 +1,47 @@
+// DIR/summary.json of a compaction: what was run and what the final packing is. Every
+// field is documented in the README ("summary.json"). Written atomically; read back by
+// `rdem sweep` to skip finished points and to assemble sweep.csv.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rdem {
+
+struct CompactionSummary {
+  // What was run.
+  std::string shape;
+  double alpha = 1.0, eta = 0.0, d = 1.0;
+  int np = 0;
+  double mu = 0.0, en = 0.0, pressure = 0.0, stiffnessLevel = 0.0;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  double initialPackingFraction = 0.0, membraneMassRatio = 0.0, timeStep = 0.0;
+  // The final packing.
+  double phi = 0.0, phiCore = 0.0, phiCoreError = 0.0, coreRadius = 0.0, sphereRadius = 0.0;
+  double Z = 0.0, Zc = 0.0, ZAllGrains = 0.0, ZcAllGrains = 0.0;
+  long coreGrains = 0;
+  long nSimple = 0, nDouble = 0, nTriple = 0;
+  std::array<long, 4> contactsByKind{};  ///< vertex-vertex, vertex-edge, vertex-face, edge-edge
+  long boundaryContacts = 0;
+  double rattlers = 0.0;
+  double kineticOverElastic = 0.0, elasticChange = 0.0, pressureBalance = 0.0;
+  double meanOverlapOverD = 0.0, maxOverlapOverD = 0.0;
+  // The run.
+  std::string stoppedBy;
+  long steps = 0;
+  double simulatedTime = 0.0, wallSeconds = 0.0, grainStepsPerSecond = 0.0;
+};
+
+std::string toJson(const CompactionSummary& s);
+void writeSummary(const std::string& path, const CompactionSummary& s);
+/// Throws std::runtime_error naming the file when it cannot be read or lacks a field.
+CompactionSummary readSummary(const std::string& path);
+
+/// The columns of sweep.csv, in order, and one summary as a row.
+const std::vector<std::string>& sweepColumns();
+std::string sweepRow(const CompactionSummary& s);
+
+}  // namespace rdem

@@ -1,0 +1,73 @@
+#include "simulation/compaction_case.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace rdem {
+
+double sweepingDiameter(const Shape& shape) { return 2.0 * shape.radius; }
+
+double initialPackingFractionFor(const Shape& shape) {
+  const double r = shape.boundingRadius;
+  const double filled = shape.volume / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+  return std::min(0.3, 0.6 * filled);
+}
+
+double membraneMass(const CompactionSettings& s, double initialRadius) {
+  const double grainMass = s.shape.volume;  // density 1
+  if (s.membraneMassRatio > 0.0) return s.membraneMassRatio * s.count * grainMass;
+  // Before the grains gather into a shell, the membrane pushes the few it meets with the
+  // whole p 4 pi R^2 and drags them at its own acceleration p 4 pi R^2 / M; keeping the
+  // force m p 4 pi R^2 / M on one grain below k_n d / 100 bounds its overlap to 1 % of d.
+  const double d = sweepingDiameter(s.shape);
+  const double area = 4.0 * std::numbers::pi * initialRadius * initialRadius;
+  const double kn = s.stiffnessLevel * s.pressure * d;
+  return std::max(0.1 * s.count * grainMass, 100.0 * grainMass * s.pressure * area / (kn * d));
+}
+
+CaseDescription compactionCase(const CompactionSettings& s) {
+  if (s.count <= 0) throw std::invalid_argument("the number of grains must be > 0");
+  if (!(s.pressure > 0.0)) throw std::invalid_argument("the pressure must be > 0");
+  if (!(s.stiffnessLevel > 0.0)) throw std::invalid_argument("the stiffness level must be > 0");
+  if (!(s.shape.volume > 0.0)) throw std::invalid_argument("the shape has no mass properties");
+  const double d = sweepingDiameter(s.shape);
+  const double phi0 = s.initialPackingFraction > 0.0 ? s.initialPackingFraction : initialPackingFractionFor(s.shape);
+
+  CaseDescription c;
+  c.sourceFile = "<compaction>";
+  c.seed = s.seed;
+  c.density = 1.0;
+  LinearSpringDashpot law;
+  law.normalStiffness = s.stiffnessLevel * s.pressure * d;
+  law.restitution = s.restitution;
+  law.tangentialStiffness = s.tangentialStiffnessRatio * law.normalStiffness;
+  law.friction = s.friction;
+  c.law = law;
+  c.shapes.push_back(s.shape);
+
+  const double grainVolume = s.count * s.shape.volume;
+  // phi0 is the packing fraction of the ball the centres are drawn in; the membrane
+  // starts a bounding radius further out, so that every grain fits inside it.
+  const double radius = std::cbrt(grainVolume / (4.0 / 3.0 * std::numbers::pi * phi0)) + s.shape.boundingRadius;
+  RandomInsertion in;
+  in.shape = 0;
+  in.count = s.count;
+  in.region.center = Vec3::Zero();
+  in.region.radius = radius;
+  in.maxSpeed = s.initialSpeed * std::sqrt(s.pressure / c.density);
+  in.maxAttemptsPerGrain = 100000;
+  c.insertions.push_back(in);
+
+  PressureSphere sphere;
+  sphere.center = Vec3::Zero();
+  sphere.radius = radius;
+  sphere.mass = membraneMass(s, radius);
+  sphere.pressure = s.pressure;
+  sphere.terminalSpeed = s.membraneSpeedLimit * d * std::sqrt(law.normalStiffness / s.shape.volume);
+  c.sphere = sphere;
+  return c;
+}
+
+}  // namespace rdem

@@ -1,0 +1,53 @@
+// The radial compaction of the paper (section 3.2) as a simulation case: Np grains of one
+// shape at random positions and orientations, without overlap, inside a sphere whose
+// radius obeys eq. 6 under the pressure p; frictional or frictionless contacts by the linear
+// spring-dashpot of eqs. 1-3; no gravity.
+// Units: the grain density is 1 and lengths are those of the shape (d its sweeping
+// diameter); k_n = stiffnessLevel * p * d, so stiffnessLevel = k_n / (p d) measures how
+// rigid the grains are (the typical overlap is f / k_n ~ d / stiffnessLevel for forces
+// f ~ p d^2).
+#pragma once
+
+#include <cstdint>
+
+#include "simulation/case_description.hpp"
+
+namespace rdem {
+
+struct CompactionSettings {
+  Shape shape;                          ///< principal frame, mass data set
+  int count = 500;                      ///< Np
+  double pressure = 1.0;                ///< p
+  double stiffnessLevel = 1e3;          ///< k_n / (p d)
+  double restitution = 0.1;             ///< e_n
+  double friction = 0.0;                ///< mu
+  double tangentialStiffnessRatio = 2.0 / 7.0;  ///< k_t / k_n
+  double initialPackingFraction = 0.0;  ///< 0: automatic, see initialPackingFractionFor()
+  double membraneMassRatio = 0.0;       ///< M / (total grain mass); 0: automatic, see membraneMass()
+  double initialSpeed = 0.1;            ///< largest initial grain speed, in units of sqrt(p / density)
+  double timeStepFraction = 1.0 / 25.0; ///< dt / shortest collision time
+  /// Membrane terminal speed v* (boundary/pressure_sphere.hpp) in units of
+  /// d sqrt(k_n / m): a grain hit at v* overlaps by about v* sqrt(m / k_n) = this x d.
+  /// 0: no damping, eq. 6 alone.
+  double membraneSpeedLimit = 0.05;
+  std::uint64_t seed = 1;
+};
+
+/// The sweeping diameter d of a shape (2R).
+double sweepingDiameter(const Shape& shape);
+
+/// Default initial packing fraction: low enough that random sequential placement
+/// succeeds quickly for long hexapods and thin plates. 0.6 of the fraction of its bounding
+/// sphere the shape fills, at most 0.3 (spheres: 0.3; hexapods alpha = 9: 0.03).
+double initialPackingFractionFor(const Shape& shape);
+
+/// The fictitious mass M of eq. 6: membraneMassRatio x the grains' mass, or by default the
+/// larger of 0.1 x the grains' mass and the mass that keeps the membrane from crushing
+/// the first grains it meets (overlap below d / 100 for a grain pushed alone).
+double membraneMass(const CompactionSettings& settings, double initialRadius);
+
+/// The case: one shape, one ball insertion of the initial sphere's size, the membrane.
+/// Throws std::invalid_argument on settings out of range (the CLI checks them first).
+CaseDescription compactionCase(const CompactionSettings& settings);
+
+}  // namespace rdem

@@ -1,0 +1,71 @@
+// Bad options to `rdem compact` and `rdem sweep` are refused with exit code 2 and a message
+// naming the option, before any work is done (no output directory is created).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int exitCode;
+  std::string stderrText;
+};
+
+Outcome runRdem(const std::string& arguments) {
+  const fs::path err = fs::temp_directory_path() / ("rdem_compact_stderr_" + std::to_string(::getpid()) + ".txt");
+  const std::string command = std::string(RDEM_BINARY) + " " + arguments + " > /dev/null 2> " + err.string();
+  const int status = std::system(command.c_str());
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  fs::remove(err);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+struct BadOption {
+  const char* arguments;
+  const char* named;  // what the message must mention
+};
+
+class CompactBadOptions : public ::testing::TestWithParam<BadOption> {};
+
+TEST_P(CompactBadOptions, RefusedBeforeAnyWork) {
+  const fs::path out = fs::temp_directory_path() / ("rdem_compact_bad_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const Outcome o = runRdem(std::string(GetParam().arguments) + " --out " + out.string());
+  EXPECT_EQ(o.exitCode, 2) << o.stderrText;
+  EXPECT_NE(o.stderrText.find(GetParam().named), std::string::npos) << o.stderrText;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  fs::remove_all(out);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Options, CompactBadOptions,
+    ::testing::Values(BadOption{"compact --shape sphere --pressure -1", "--pressure"},
+                      BadOption{"compact --shape hexapod --alpha 0.5", "alpha"},
+                      BadOption{"compact --shape sphere --np 0", "--np"},
+                      BadOption{"compact --shape sphere --np -5", "--np"},
+                      BadOption{"compact --shape trapezoid", "trapezoid"},
+                      BadOption{"compact --shape sphere --en 1.5", "--en"},
+                      BadOption{"compact --shape sphere --mu -0.1", "--mu"},
+                      BadOption{"sweep --shape hexapod --alpha 1,0.5 --np 10", "alpha"},
+                      BadOption{"compact --shape-file /nonexistent.shp --name x", "/nonexistent.shp"}));
+
+TEST(CompactBadOutput, UnwritableDirectoryIsRefused) {
+  // A path below a regular file can never be created, even by root.
+  const fs::path file = fs::temp_directory_path() / ("rdem_compact_file_" + std::to_string(::getpid()));
+  std::ofstream(file) << "x";
+  const Outcome o = runRdem("compact --shape sphere --np 10 --out " + (file / "sub").string());
+  EXPECT_EQ(o.exitCode, 2) << o.stderrText;
+  EXPECT_NE(o.stderrText.find("--out"), std::string::npos) << o.stderrText;
+  fs::remove(file);
+}
+
+}  // namespace
