@@ -1,13 +1,15 @@
 # rdem — the two commands of the quick start:
 #   make run    install missing Debian packages, build (Release), run the main example
+#               (a radial compaction of 300 hexapods, alpha = 1.5; `make box-example` runs
+#               the older example of hexapods poured into a box)
 #   make test   install missing Debian packages, build (Release), run the whole test suite
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 DEBIAN_PACKAGES = g++ cmake make libeigen3-dev libcli11-dev libtoml11-dev nlohmann-json3-dev \
                   libgtest-dev libbenchmark-dev python3 python3-numpy python3-matplotlib
-MAIN_EXAMPLE ?= examples/hexapods_in_a_box/case.toml
+BOX_EXAMPLE ?= examples/hexapods_in_a_box/case.toml
 
-.PHONY: deps build run test bench clean
+.PHONY: deps build run box-example test bench clean
 
 deps:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do \
@@ -23,7 +25,10 @@ build: deps
 	cmake --build $(BUILD) -j $(JOBS)
 
 run: build
-	./$(BUILD)/rdem run $(MAIN_EXAMPLE) --out out/main_example
+	./$(BUILD)/rdem compact --shape hexapod --alpha 1.5 --np 300 --seed 1 --out out/compaction
+
+box-example: build
+	./$(BUILD)/rdem run $(BOX_EXAMPLE) --out out/box_example
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

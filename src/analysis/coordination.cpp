@@ -94,6 +94,18 @@ Coordination measureCoordination(const Simulation& sim, const Vec3& center, doub
     zSum += neighbours[g];
     zcSum += weighted[g];
   }
+  long constraints = 0, nonRattlers = 0;
+  for (const Pair& p : pairs)
+    if (!rattler[p.i] && !rattler[p.j]) constraints += p.weighted;
+  for (int g = 0; g < n; ++g)
+    if (!rattler[g]) {
+      constraints += boundaryLoaded[g];
+      ++nonRattlers;
+    }
+  // Spheres (a single vertex) have no rotational constraint; every other shape has six.
+  bool spheres = true;
+  for (const Shape& s : sim.shapes()) spheres = spheres && s.vertexCount() == 1;
+  if (nonRattlers > 0) result.constraintsPerDegreeOfFreedom = static_cast<double>(constraints) / ((spheres ? 3 : 6) * nonRattlers);
   result.coreGrains = core;
   result.Z = core ? static_cast<double>(zSum) / core : 0.0;
   result.Zc = core ? static_cast<double>(zcSum) / core : 0.0;

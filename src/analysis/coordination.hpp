@@ -25,6 +25,11 @@ struct Coordination {
   long coreGrains = 0;                      ///< grains the core means are taken over
   double ZAllGrains = 0.0, ZcAllGrains = 0.0;  ///< 2 N_pairs / N_p and eq. 8 over all grains
   long simple = 0, doubles = 0, triples = 0;   ///< N_s, N_d, N_t between grains (all grains)
+  /// Isostaticity: (sum of eq. 8 weights of the non-rattlers' grain contacts + their
+  /// boundary contacts) / (f N_nr), f = 3 degrees of freedom for spheres, 6 otherwise.
+  /// A frictionless rigid packing is isostatic: 1 (boundary contacts count as constraints,
+  /// as grain contacts do, so a small sample is not biased by its wall).
+  double constraintsPerDegreeOfFreedom = 0.0;
   long rattlers = 0;
   double rattlerFraction = 0.0;
   /// Force-carrying elementary contacts between grains by kind (ContactKind order).

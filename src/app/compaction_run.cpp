@@ -134,6 +134,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   out.ZAllGrains = z.ZAllGrains;
   out.ZcAllGrains = z.ZcAllGrains;
   out.coreGrains = z.coreGrains;
+  out.isostaticity = z.constraintsPerDegreeOfFreedom;
   out.nSimple = z.simple;
   out.nDouble = z.doubles;
   out.nTriple = z.triples;

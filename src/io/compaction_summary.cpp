@@ -41,7 +41,7 @@ const std::vector<Field>& fields() {
       field("core_radius", &CompactionSummary::coreRadius), field("sphere_radius", &CompactionSummary::sphereRadius),
       field("Z", &CompactionSummary::Z), field("Zc", &CompactionSummary::Zc),
       field("Z_all_grains", &CompactionSummary::ZAllGrains), field("Zc_all_grains", &CompactionSummary::ZcAllGrains),
-      field("core_grains", &CompactionSummary::coreGrains), field("n_simple", &CompactionSummary::nSimple),
+      field("core_grains", &CompactionSummary::coreGrains), field("isostaticity", &CompactionSummary::isostaticity), field("n_simple", &CompactionSummary::nSimple),
       field("n_double", &CompactionSummary::nDouble), field("n_triple", &CompactionSummary::nTriple),
       {"contacts_by_type",
        [](const CompactionSummary& s) {

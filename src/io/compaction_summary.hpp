@@ -23,6 +23,7 @@ struct CompactionSummary {
   double phi = 0.0, phiCore = 0.0, phiCoreError = 0.0, coreRadius = 0.0, sphereRadius = 0.0;
   double Z = 0.0, Zc = 0.0, ZAllGrains = 0.0, ZcAllGrains = 0.0;
   long coreGrains = 0;
+  double isostaticity = 0.0;  ///< constraints per degree of freedom (analysis/coordination.hpp)
   long nSimple = 0, nDouble = 0, nTriple = 0;
   std::array<long, 4> contactsByKind{};  ///< vertex-vertex, vertex-edge, vertex-face, edge-edge
   long boundaryContacts = 0;
