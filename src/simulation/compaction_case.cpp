@@ -18,9 +18,14 @@ double initialPackingFractionFor(const Shape& shape) {
 double membraneMass(const CompactionSettings& s, double initialRadius) {
   const double grainMass = s.shape.volume;  // density 1
   if (s.membraneMassRatio > 0.0) return s.membraneMassRatio * s.count * grainMass;
-  // Before the grains gather into a shell, the membrane pushes the few it meets with the
-  // whole p 4 pi R^2 and drags them at its own acceleration p 4 pi R^2 / M; keeping the
-  // force m p 4 pi R^2 / M on one grain below k_n d / 100 bounds its overlap to 1 % of d.
+  // With the damping, the membrane closes at its terminal speed with the pressure balanced
+  // by the damping term: a grain it meets is only brought to that speed. A light membrane
+  // then also brings little kinetic energy, (1/2) M v*^2, into the packing when it jams.
+  if (s.membraneSpeedLimit > 0.0) return 0.1 * s.count * grainMass;
+  // Undamped, before the grains gather into a shell the membrane pushes the few it meets
+  // with the whole p 4 pi R^2 and drags them at its own acceleration p 4 pi R^2 / M;
+  // keeping the force m p 4 pi R^2 / M on one grain below k_n d / 100 bounds its overlap
+  // to 1 % of d.
   const double d = sweepingDiameter(s.shape);
   const double area = 4.0 * std::numbers::pi * initialRadius * initialRadius;
   const double kn = s.stiffnessLevel * s.pressure * d;

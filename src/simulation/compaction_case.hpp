@@ -41,9 +41,10 @@ double sweepingDiameter(const Shape& shape);
 /// sphere the shape fills, at most 0.3 (spheres: 0.3; hexapods alpha = 9: 0.03).
 double initialPackingFractionFor(const Shape& shape);
 
-/// The fictitious mass M of eq. 6: membraneMassRatio x the grains' mass, or by default the
-/// larger of 0.1 x the grains' mass and the mass that keeps the membrane from crushing
-/// the first grains it meets (overlap below d / 100 for a grain pushed alone).
+/// The fictitious mass M of eq. 6: membraneMassRatio x the grains' mass, or by default
+/// 0.1 x the grains' mass with the membrane's damping on, and without it the larger of
+/// that and the mass that keeps the membrane from crushing the first grains it meets
+/// (overlap below d / 100 for a grain pushed alone).
 double membraneMass(const CompactionSettings& settings, double initialRadius);
 
 /// The case: one shape, one ball insertion of the initial sphere's size, the membrane.
