@@ -59,7 +59,8 @@ if(RDEM_BUILD_TESTS)
     RDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RDEM_BINARY="$<TARGET_FILE:rdem>")
   add_dependencies(rdem_tests rdem)
   include(GoogleTest)
-  gtest_discover_tests(rdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # One thread per test: ctest runs tests side by side (the thread tests set their own count).
+  gtest_discover_tests(rdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 
 if(RDEM_BUILD_BENCH)

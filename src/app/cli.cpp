@@ -1,5 +1,8 @@
 #include "app/cli.hpp"
 
+#include <omp.h>
+
+#include <cstdlib>
 #include <iostream>
 #include <vector>
 
@@ -8,6 +11,9 @@
 namespace rdem {
 
 int runCommandLine(int argc, char** argv) {
+  // One thread unless asked (--threads, or OMP_NUM_THREADS): results never depend on it,
+  // and a user running several rdem side by side should not oversubscribe the cores.
+  if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);
   CLI::App app{"rdem: discrete element simulation of rigid R-shape grains (sphero-polyhedra)"};
   app.require_subcommand(1);
   const std::vector<Command> commands = {addRunCommand(app), addShapeInfoCommand(app), addCompactCommand(app),

@@ -1,5 +1,7 @@
 // rdem run CASE.toml: read and check the case, build the system, integrate for the
 // requested duration, write the time series and the final state.
+#include <omp.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -21,9 +23,15 @@ namespace {
 struct RunOptions {
   std::string caseFile, outDirectory;
   bool quiet = false;
+  int threads = 0;
 };
 
 int runCase(const RunOptions& options) {
+  if (options.threads < 0) {
+    std::cerr << "rdem: error: <command line>: option '--threads': must be >= 1" << std::endl;
+    return kExitBadInput;
+  }
+  if (options.threads > 0) omp_set_num_threads(options.threads);
   CaseDescription c;
   Simulation sim;
   std::string directory;
@@ -99,6 +107,7 @@ Command addRunCommand(CLI::App& app) {
   c->add_option("case", options->caseFile, "the case file (TOML; see the README for its keys)")->required();
   c->add_option("--out", options->outDirectory, "output directory (default: [output] directory of the case)");
   c->add_flag("--quiet", options->quiet, "print nothing but errors");
+  c->add_option("--threads", options->threads, "OpenMP threads (default 1, or OMP_NUM_THREADS); results do not depend on it");
   return {c, [options]() { return runCase(*options); }};
 }
 

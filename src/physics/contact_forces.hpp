@@ -54,13 +54,21 @@ inline void addContactForce(GrainSet& grains, int g, const Vec3& point, const Ve
   grains.torque[g] += (point - grains.position[g]).cross(f);
 }
 
+// Threads: the law is evaluated for the contacts in parallel (each writes only its own
+// contact), then the forces are gathered onto the grains in contact order on one thread,
+// so that the sums, and the run, do not depend on the number of threads.
 template <class Law>
 void applyGrainContactForces(const Law& law, std::vector<Contact>& contacts, GrainSet& grains, double dt) {
-  for (Contact& c : contacts) {
+  const long n = static_cast<long>(contacts.size());
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < n; ++k) {
+    Contact& c = contacts[k];
     const ContactForce f = law.evaluate(grainContactKinematics(c, grains, dt), c.tangentialSpring);
     c.normalForce = f.normal;
     c.tangentialForce = f.tangential;
-    const Vec3 total = f.normal * c.geometry.normal + f.tangential;
+  }
+  for (const Contact& c : contacts) {
+    const Vec3 total = c.normalForce * c.geometry.normal + c.tangentialForce;
     addContactForce(grains, c.i, c.geometry.point, total);
     addContactForce(grains, c.j, c.geometry.point, -total);
   }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <omp.h>
+
 #include "boundary/wall.hpp"
 #include "contact/narrow_phase.hpp"
 #include "physics/contact_forces.hpp"
@@ -74,6 +76,7 @@ void Simulation::initialize() {
 
 void Simulation::poseGrains() {
   StageTimer timer(times_.pose);
+#pragma omp parallel for schedule(static)
   for (int g = 0; g < grains_.size(); ++g) posed_.update(g, grains_.position[g], grains_.orientation[g]);
 }
 
@@ -83,12 +86,30 @@ void Simulation::detectContacts() {
     if (neighbors_.needsRebuild(grains_.position)) neighbors_.build(grains_.position, boundingRadii_);
   }
   StageTimer timer(times_.narrowPhase);
-  grainContacts_.beginStep();
-  for (const auto& [i, j] : neighbors_.pairs()) {
-    scratch_.clear();
-    findContacts(posed_.view(i), posed_.view(j), 0.0, scratch_);
-    for (const ContactGeometry& g : scratch_) grainContacts_.add(i, j, g);
+  // Each thread takes one contiguous slice of the (i, j)-sorted pairs into its own buffer;
+  // the buffers are then appended in slice order, so the contact array (and everything
+  // computed from it) is the same, bit for bit, for any number of threads.
+  const auto& pairs = neighbors_.pairs();
+  const int maxThreads = omp_get_max_threads();
+  if (static_cast<int>(threadContacts_.size()) < maxThreads) threadContacts_.resize(maxThreads);
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+    const size_t begin = pairs.size() * t / threads, end = pairs.size() * (t + 1) / threads;
+    ThreadContacts& mine = threadContacts_[t];
+    mine.found.clear();
+    for (size_t k = begin; k < end; ++k) {
+      const auto [i, j] = pairs[k];
+      mine.scratch.clear();
+      findContacts(posed_.view(i), posed_.view(j), 0.0, mine.scratch);
+      for (const ContactGeometry& g : mine.scratch) mine.found.push_back({i, j, g});
+    }
+#pragma omp single
+    threadsUsed_ = threads;
   }
+  grainContacts_.beginStep();
+  for (int t = 0; t < threadsUsed_; ++t)
+    for (const FoundContact& f : threadContacts_[t].found) grainContacts_.add(f.i, f.j, f.geometry);
   grainContacts_.carryOverHistory();
   boundaryContacts_.beginStep();
   for (int g = 0; g < grains_.size(); ++g) {

@@ -133,6 +133,17 @@ class Simulation {
   std::vector<double> boundingRadii_;
   ContactStore grainContacts_, boundaryContacts_;
   std::vector<ContactGeometry> scratch_;
+  // Narrow-phase buffers, one per thread (reused from step to step).
+  struct FoundContact {
+    int i, j;
+    ContactGeometry geometry;
+  };
+  struct ThreadContacts {
+    std::vector<ContactGeometry> scratch;
+    std::vector<FoundContact> found;
+  };
+  std::vector<ThreadContacts> threadContacts_;
+  int threadsUsed_ = 1;
   StageTimes times_;
   bool initialized_ = false;
 };

@@ -1,6 +1,8 @@
 // Bad input to `rdem run` and `rdem shape-info`: each case must be refused with exit
 // code 2, a message naming the file, the line and the key, and nothing written.
 #include <gtest/gtest.h>
+
+#include "support/run_rdem.hpp"
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -13,21 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int exitCode;
-  std::string stderrText;
-};
-
-Outcome runRdem(const std::string& arguments) {
-  const fs::path err = fs::temp_directory_path() / ("rdem_stderr_" + std::to_string(::getpid()) + ".txt");
-  const std::string command = std::string(RDEM_BINARY) + " " + arguments + " > /dev/null 2> " + err.string();
-  const int status = std::system(command.c_str());
-  std::ifstream in(err);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(err);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
+using rdem::support::Outcome;
+using rdem::support::runRdem;
 
 const char* kGoodCase = R"([simulation]
 duration = 0.001

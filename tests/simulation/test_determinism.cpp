@@ -1,6 +1,8 @@
 // Same input and seed give the same result, bit for bit; another seed gives another one.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cstring>
 
 #include "io/shape_input.hpp"
@@ -69,4 +71,20 @@ TEST(Determinism, SameSeedSameStateBitForBit) {
   const std::uint64_t a = runAndHash(7), b = runAndHash(7), c = runAndHash(8);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
+}
+
+// The narrow phase and the force law run on several threads; the contacts are gathered in
+// the same order and the forces summed on one thread, so the state is the same bit for
+// bit whatever the thread count.
+TEST(Determinism, OneAndTwoThreadsGiveTheSameStateBitForBit) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const std::uint64_t one = runAndHash(7);
+  omp_set_num_threads(2);
+  const std::uint64_t two = runAndHash(7);
+  omp_set_num_threads(3);  // more threads than cores, and uneven slices
+  const std::uint64_t three = runAndHash(7);
+  omp_set_num_threads(before);
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(one, three);
 }
