@@ -47,6 +47,11 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
       ->capture_default_str();
 }
 
+std::string CompactionOptions::shapeLabel() const {
+  if (!shape.shapeFile.empty()) return shape.libraryName;
+  return shape.kind.empty() ? "sphere" : shape.kind;
+}
+
 CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValue, const std::string& directory) const {
   auto bad = [](const std::string& option, const std::string& why) {
     throw InputError("<command line>", 0, option, why);
@@ -75,7 +80,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   s.alpha = alphaValue;
   CompactionRun run;
   run.settings.shape = s.build();
-  run.shapeLabel = s.shapeFile.empty() ? s.kind : s.libraryName;
+  run.shapeLabel = shapeLabel();
   // alpha is reported for the elongated generators; other shapes are the alpha = 1 point.
   const bool elongated = s.shapeFile.empty() && (s.kind == "hexapod" || s.kind == "pentagon" || s.kind == "spherocylinder");
   if (elongated && s.length > 0.0) alphaValue = 1.0 + s.length / (s.diameter > 0 ? s.diameter : 2.0 * s.radius);

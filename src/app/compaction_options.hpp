@@ -31,6 +31,8 @@ struct CompactionOptions {
 
   /// withAlphaList: --alpha takes a comma-separated list and --seeds appears (sweep).
   void addTo(CLI::App& command, bool withAlphaList);
+  /// The shape's label in summaries and sweep folder names ("sphere" when none is given).
+  std::string shapeLabel() const;
   /// The run for one alpha and seed into `directory`, validated (throws InputError).
   CompactionRun toRun(double alphaValue, std::uint64_t seedValue, const std::string& directory) const;
 };

@@ -34,11 +34,9 @@ int runSweep(const CompactionOptions& options) {
   std::vector<CompactionRun> runs;
   try {
     for (double alpha : options.alphas)
-      for (std::uint64_t seed : options.seeds) {
-        const std::string label = options.shape.shapeFile.empty() ? (options.shape.kind.empty() ? "sphere" : options.shape.kind)
-                                                                  : options.shape.libraryName;
-        runs.push_back(options.toRun(alpha, seed, (fs::path(options.outDirectory) / pointName(label, alpha, seed)).string()));
-      }
+      for (std::uint64_t seed : options.seeds)
+        runs.push_back(options.toRun(
+            alpha, seed, (fs::path(options.outDirectory) / pointName(options.shapeLabel(), alpha, seed)).string()));
   } catch (const InputError& e) {
     std::cerr << "rdem: error: " << e.what() << std::endl;
     return kExitBadInput;

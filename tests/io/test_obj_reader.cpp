@@ -2,6 +2,8 @@
 // coplanar faces (a triangulated cube must come out as a cube), and errors naming the line.
 #include <gtest/gtest.h>
 
+#include "support/scratch_directory.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,20 +19,10 @@ namespace {
 
 const std::string kExamples = std::string(RDEM_SOURCE_DIR) + "/examples/shapes/";
 
-class ObjReader : public ::testing::Test {
+class ObjReader : public support::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rdem_obj_" + std::string(info->name()) + "_" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string write(const std::string& text, const std::string& name = "mesh.obj") const {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << text;
-    return path;
+    return ScratchDirectoryTest::write(text, name);
   }
 
   void expectError(const std::string& text, int line, const std::string& key) const {
@@ -48,7 +40,6 @@ class ObjReader : public ::testing::Test {
     }
   }
 
-  fs::path dir_;
 };
 
 const std::string kCubeVertices =

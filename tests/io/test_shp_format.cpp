@@ -3,6 +3,8 @@
 // checking the file, line and key the error names.
 #include <gtest/gtest.h>
 
+#include "support/scratch_directory.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,20 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class ShpFormat : public ::testing::Test {
+class ShpFormat : public support::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rdem_shp_" + std::string(info->name()) + "_" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string write(const std::string& text, const std::string& name = "lib.shp") const {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << text;
-    return path;
+    return ScratchDirectoryTest::write(text, name);
   }
 
   /// Reading `text` must fail with an InputError naming this file, line and key.
@@ -51,7 +43,6 @@ class ShpFormat : public ::testing::Test {
     }
   }
 
-  fs::path dir_;
 };
 
 std::string join(const std::vector<std::string>& lines) {
