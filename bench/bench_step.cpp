@@ -28,6 +28,8 @@ void BM_JammedHexapodStep(benchmark::State& state) {
   state.counters["grain_steps_per_s"] = benchmark::Counter(double(count) * steps, benchmark::Counter::kIsRate);
   state.counters["contacts_per_grain"] = double(n.grainGrain + n.grainWall) / count;
   state.counters["pairs_per_grain"] = double(sim.neighborPairs()) / count;
+  state.counters["feature_pairs_per_grain"] = double(sim.featurePairs()) / count;
+  state.counters["rebuilds"] = double(sim.neighborListBuilds());
   state.counters["broad_%"] = 100.0 * (after.broadPhase - before.broadPhase) / total;
   state.counters["narrow_%"] = 100.0 * (after.narrowPhase - before.narrowPhase) / total;
   state.counters["forces_%"] = 100.0 * (after.forces - before.forces) / total;

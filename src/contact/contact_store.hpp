@@ -1,12 +1,15 @@
-// The contacts of one step in a contiguous array, in (i, j) order as the narrow phase
-// produced them, each with the history its force law carries from step to step (the
-// tangential spring). A contact keeps its identity (i, j, type, feature ids) while it
-// persists; carryOverHistory() matches this step's contacts to the previous step's.
+// The contacts of one step in a contiguous array, in (i, j) order, grouped: a group is a
+// Verlet pair for grain-grain contacts, a grain for grain-boundary contacts, and a group's
+// contacts are contiguous (groupBegin). Each contact carries the history its force law
+// keeps from step to step (the tangential spring); a contact keeps its identity (i, j,
+// type, feature ids) while it persists, and carryOverHistory() finds it in the previous
+// step's array. Filling runs on threads and gives the same array for any thread count.
 #pragma once
 
 #include <vector>
 
 #include "contact/contact_geometry.hpp"
+#include "support/parallel.hpp"
 
 namespace rdem {
 
@@ -21,26 +24,70 @@ struct Contact {
 
 class ContactStore {
  public:
-  /// Start a new detection: the current contacts become the previous ones.
-  void beginStep() {
-    previous_.swap(current_);
-    current_.clear();
-  }
-  /// Append a contact found this step. Calls must come in non-decreasing (i, j) order.
-  void add(int i, int j, const ContactGeometry& g) { current_.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()}); }
-  /// Give every contact that already existed last step its history.
-  void carryOverHistory();
+  /// Replace the contacts by this step's: find(group, out) appends the contacts of one
+  /// group to `out`, in (i, j) order; groups are examined in contiguous slices, one per
+  /// thread, and assembled in group order. The previous contacts are kept for
+  /// carryOverHistory().
+  template <class FindGroup>
+  void fill(int groups, FindGroup find);
+
+  /// Give every contact that already existed last step its history. `sameGroups`: the
+  /// groups are the same as last step's (no Verlet rebuild), so each group is matched
+  /// with its own previous contacts, on threads; otherwise the two (i, j)-sorted arrays
+  /// are merged.
+  void carryOverHistory(bool sameGroups);
 
   std::vector<Contact>& contacts() { return current_; }
   const std::vector<Contact>& contacts() const { return current_; }
+  /// Contacts of group g are [groupBegin()[g], groupBegin()[g + 1]).
+  const std::vector<size_t>& groupBegin() const { return groupBegin_; }
   size_t size() const { return current_.size(); }
   void clear() {
     current_.clear();
     previous_.clear();
+    groupBegin_.assign(1, 0);
+    previousGroupBegin_.assign(1, 0);
   }
 
  private:
+  void mergeHistory();
   std::vector<Contact> current_, previous_;
+  std::vector<size_t> groupBegin_{0}, previousGroupBegin_{0}, groupCount_;
+  std::vector<std::vector<Contact>> threadBuffers_;
+  std::vector<size_t> threadOffset_;
 };
+
+template <class FindGroup>
+void ContactStore::fill(int groups, FindGroup find) {
+  previous_.swap(current_);
+  previousGroupBegin_.swap(groupBegin_);
+  groupCount_.resize(groups);
+  groupBegin_.resize(groups + 1);
+  const int maxThreads = omp_get_max_threads();
+  if (static_cast<int>(threadBuffers_.size()) < maxThreads) threadBuffers_.resize(maxThreads);
+  threadOffset_.resize(maxThreads + 1);
+  const int threads = parallelSlices(groups, [&](int t, int slices) {
+    std::vector<Contact>& mine = threadBuffers_[t];
+    mine.clear();
+    for (long g = sliceBegin(groups, t, slices); g < sliceBegin(groups, t + 1, slices); ++g) {
+      const size_t before = mine.size();
+      find(static_cast<int>(g), mine);
+      groupCount_[g] = mine.size() - before;
+    }
+  });
+  threadOffset_[0] = 0;
+  for (int k = 0; k < threads; ++k) threadOffset_[k + 1] = threadOffset_[k] + threadBuffers_[k].size();
+  current_.resize(threadOffset_[threads]);
+  groupBegin_[groups] = threadOffset_[threads];
+  parallelSlices(groups, [&](int t, int slices) {
+    const std::vector<Contact>& mine = threadBuffers_[t];
+    std::copy(mine.begin(), mine.end(), current_.begin() + static_cast<long>(threadOffset_[t]));
+    size_t running = threadOffset_[t];
+    for (long g = sliceBegin(groups, t, slices); g < sliceBegin(groups, t + 1, slices); ++g) {
+      groupBegin_[g] = running;
+      running += groupCount_[g];
+    }
+  });
+}
 
 }  // namespace rdem

@@ -89,98 +89,94 @@ bool vertexFace(const PosedShape& P, int v, const PosedShape& Q, int f, double r
   return insideConvexPolygon(x, n, count, [&](int k) -> const Vec3& { return Q.vertices[face.loop[k]]; });
 }
 
+/// Edge ea of i against edge eb of j: the closest points of the two lines, when strictly
+/// inside both edges.
+void edgeEdge(PairContext& ctx, int ea, int eb) {
+  const Shape& sa = *ctx.a.shape;
+  const Shape& sb = *ctx.b.shape;
+  const Vec3& p0 = ctx.a.vertices[sa.edges[ea][0]];
+  const Vec3 u = ctx.a.vertices[sa.edges[ea][1]] - p0;
+  const Vec3& q0 = ctx.b.vertices[sb.edges[eb][0]];
+  const Vec3 v = ctx.b.vertices[sb.edges[eb][1]] - q0;
+  double s = 0.0, t = 0.0;
+  if (!closestLineParameters(p0, u, q0, v, s, t)) return;
+  if (s <= 0.0 || s >= 1.0 || t <= 0.0 || t >= 1.0) return;
+  const Vec3 onA = p0 + s * u, onB = q0 + t * v;
+  const Vec3 d = onA - onB;
+  const double dd = d.squaredNorm();
+  if (dd >= ctx.reach2) return;
+  const double dist = std::sqrt(dd);
+  Vec3 normal;
+  if (dist > 1e-12 * 0.5 * (u.norm() + v.norm())) {
+    normal = d / dist;
+  } else {  // the skeletons cross: push along the common perpendicular, towards i
+    normal = u.cross(v).normalized();
+    if (normal.dot(ctx.a.center - ctx.b.center) < 0.0) normal = -normal;
+  }
+  ctx.emit(ContactType::EdgeEdge, ea, eb, onB, normal, dist);
+}
+
+/// Examine one candidate feature pair with the rules of the header.
+void examine(PairContext& ctx, const FeaturePair& pair) {
+  Vec3 onEdge;
+  double d2 = 0.0, height = 0.0;
+  switch (pair.type) {
+    case ContactType::VertexVertex: vertexVertex(ctx, pair.featureI, pair.featureJ); break;
+    case ContactType::VertexEdge:
+      if (vertexEdge(ctx.a, pair.featureI, ctx.b, pair.featureJ, ctx.reach2, onEdge, d2)) {
+        const Vec3& x = ctx.a.vertices[pair.featureI];
+        const double dist = std::sqrt(d2);
+        ctx.emit(ContactType::VertexEdge, pair.featureI, pair.featureJ, onEdge,
+                 dist > 0.0 ? Vec3((x - onEdge) / dist) : ctx.fallbackNormal(), dist);
+      }
+      break;
+    case ContactType::EdgeVertex:
+      if (vertexEdge(ctx.b, pair.featureJ, ctx.a, pair.featureI, ctx.reach2, onEdge, d2)) {
+        const Vec3& y = ctx.b.vertices[pair.featureJ];
+        const double dist = std::sqrt(d2);
+        ctx.emit(ContactType::EdgeVertex, pair.featureI, pair.featureJ, y,
+                 dist > 0.0 ? Vec3((onEdge - y) / dist) : ctx.fallbackNormal(), dist);
+      }
+      break;
+    case ContactType::VertexFace:
+      if (vertexFace(ctx.a, pair.featureI, ctx.b, pair.featureJ, ctx.reach, height)) {
+        const Vec3& n = ctx.b.faceNormals[pair.featureJ];
+        const Vec3 normal = height > 0.0 ? n : height < 0.0 ? Vec3(-n) : ctx.fallbackNormal();
+        ctx.emit(ContactType::VertexFace, pair.featureI, pair.featureJ, ctx.a.vertices[pair.featureI] - height * n, normal,
+                 std::abs(height));
+      }
+      break;
+    case ContactType::FaceVertex:
+      if (vertexFace(ctx.b, pair.featureJ, ctx.a, pair.featureI, ctx.reach, height)) {
+        // height is measured from face fa (on i) to vertex y (on j); the normal points to i.
+        const Vec3& n = ctx.a.faceNormals[pair.featureI];
+        const Vec3 normal = height > 0.0 ? Vec3(-n) : height < 0.0 ? n : ctx.fallbackNormal();
+        ctx.emit(ContactType::FaceVertex, pair.featureI, pair.featureJ, ctx.b.vertices[pair.featureJ], normal,
+                 std::abs(height));
+      }
+      break;
+    case ContactType::EdgeEdge: edgeEdge(ctx, pair.featureI, pair.featureJ); break;
+    case ContactType::VertexWall:
+    case ContactType::VertexSphere: break;
+  }
+}
+
 }  // namespace
 
-int findContacts(const PosedShape& a, const PosedShape& b, double range, std::vector<ContactGeometry>& out) {
+int findContacts(const PosedShape& a, const PosedShape& b, double range, const FeaturePair* first,
+                 const FeaturePair* last, std::vector<ContactGeometry>& out) {
   const size_t before = out.size();
-  const Shape& sa = *a.shape;
-  const Shape& sb = *b.shape;
-  PairContext ctx{a, b, sa.radius, sb.radius, sa.radius + sb.radius + range, 0.0, out};
+  PairContext ctx{a, b, a.shape->radius, b.shape->radius, a.shape->radius + b.shape->radius + range, 0.0, out};
   ctx.reach2 = ctx.reach * ctx.reach;
-  const double skeletonA = sa.boundingRadius - sa.radius;
-  const double skeletonB = sb.boundingRadius - sb.radius;
-  if ((a.center - b.center).norm() >= skeletonA + skeletonB + ctx.reach) return 0;
-
-  // A vertex farther than this from the other grain's centre cannot reach its skeleton.
-  auto nearOther = [&](const Vec3& x, const PosedShape& other, double otherSkeleton) {
-    return (x - other.center).squaredNorm() < (otherSkeleton + ctx.reach) * (otherSkeleton + ctx.reach);
-  };
-  for (int va = 0; va < sa.vertexCount(); ++va) {
-    if (!nearOther(a.vertices[va], b, skeletonB)) continue;
-    for (int vb = 0; vb < sb.vertexCount(); ++vb) vertexVertex(ctx, va, vb);
-  }
-  Vec3 onEdge;
-  double d2 = 0.0;
-  for (int va = 0; va < sa.vertexCount(); ++va) {
-    const Vec3& x = a.vertices[va];
-    if (!nearOther(x, b, skeletonB)) continue;
-    for (int eb = 0; eb < sb.edgeCount(); ++eb)
-      if (vertexEdge(a, va, b, eb, ctx.reach2, onEdge, d2)) {
-        const double dist = std::sqrt(d2);
-        ctx.emit(ContactType::VertexEdge, va, eb, onEdge, dist > 0.0 ? Vec3((x - onEdge) / dist) : ctx.fallbackNormal(), dist);
-      }
-  }
-  for (int vb = 0; vb < sb.vertexCount(); ++vb) {
-    const Vec3& y = b.vertices[vb];
-    if (!nearOther(y, a, skeletonA)) continue;
-    for (int ea = 0; ea < sa.edgeCount(); ++ea)
-      if (vertexEdge(b, vb, a, ea, ctx.reach2, onEdge, d2)) {
-        const double dist = std::sqrt(d2);
-        ctx.emit(ContactType::EdgeVertex, ea, vb, y, dist > 0.0 ? Vec3((onEdge - y) / dist) : ctx.fallbackNormal(), dist);
-      }
-  }
-  double height = 0.0;
-  for (int va = 0; va < sa.vertexCount() && sb.faceCount() > 0; ++va) {
-    const Vec3& x = a.vertices[va];
-    if (!nearOther(x, b, skeletonB)) continue;
-    for (int fb = 0; fb < sb.faceCount(); ++fb)
-      if (vertexFace(a, va, b, fb, ctx.reach, height)) {
-        const Vec3& n = b.faceNormals[fb];
-        const Vec3 normal = height > 0.0 ? n : height < 0.0 ? Vec3(-n) : ctx.fallbackNormal();
-        ctx.emit(ContactType::VertexFace, va, fb, x - height * n, normal, std::abs(height));
-      }
-  }
-  for (int vb = 0; vb < sb.vertexCount() && sa.faceCount() > 0; ++vb) {
-    const Vec3& y = b.vertices[vb];
-    if (!nearOther(y, a, skeletonA)) continue;
-    for (int fa = 0; fa < sa.faceCount(); ++fa)
-      if (vertexFace(b, vb, a, fa, ctx.reach, height)) {
-        // height is measured from face fa (on i) to vertex y (on j); the normal points to i.
-        const Vec3& n = a.faceNormals[fa];
-        const Vec3 normal = height > 0.0 ? Vec3(-n) : height < 0.0 ? n : ctx.fallbackNormal();
-        ctx.emit(ContactType::FaceVertex, fa, vb, y, normal, std::abs(height));
-      }
-  }
-  for (int ea = 0; ea < sa.edgeCount(); ++ea) {
-    const Vec3& p0 = a.vertices[sa.edges[ea][0]];
-    const Vec3 u = a.vertices[sa.edges[ea][1]] - p0;
-    const Vec3 midA = p0 + 0.5 * u;
-    const double halfA = 0.5 * u.norm();
-    if ((midA - b.center).norm() >= skeletonB + halfA + ctx.reach) continue;
-    for (int eb = 0; eb < sb.edgeCount(); ++eb) {
-      const Vec3& q0 = b.vertices[sb.edges[eb][0]];
-      const Vec3 v = b.vertices[sb.edges[eb][1]] - q0;
-      const double halfB = 0.5 * v.norm();
-      if ((midA - (q0 + 0.5 * v)).norm() >= halfA + halfB + ctx.reach) continue;
-      double s = 0.0, t = 0.0;
-      if (!closestLineParameters(p0, u, q0, v, s, t)) continue;
-      if (s <= 0.0 || s >= 1.0 || t <= 0.0 || t >= 1.0) continue;
-      const Vec3 onA = p0 + s * u, onB = q0 + t * v;
-      const Vec3 d = onA - onB;
-      const double dd = d.squaredNorm();
-      if (dd >= ctx.reach2) continue;
-      const double dist = std::sqrt(dd);
-      Vec3 normal;
-      if (dist > 1e-12 * (halfA + halfB)) {
-        normal = d / dist;
-      } else {  // the skeletons cross: push along the common perpendicular, towards i
-        normal = u.cross(v).normalized();
-        if (normal.dot(a.center - b.center) < 0.0) normal = -normal;
-      }
-      ctx.emit(ContactType::EdgeEdge, ea, eb, onB, normal, dist);
-    }
-  }
+  for (const FeaturePair* p = first; p != last; ++p) examine(ctx, *p);
   return static_cast<int>(out.size() - before);
+}
+
+int findContacts(const PosedShape& a, const PosedShape& b, double range, std::vector<ContactGeometry>& out) {
+  thread_local std::vector<FeaturePair> candidates;
+  candidates.clear();
+  findFeaturePairs(a, b, range, candidates);
+  return findContacts(a, b, range, candidates.data(), candidates.data() + candidates.size(), out);
 }
 
 }  // namespace rdem

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "contact/contact_geometry.hpp"
+#include "contact/feature_pairs.hpp"
 #include "contact/posed_shape.hpp"
 
 namespace rdem {
@@ -40,5 +41,12 @@ namespace rdem {
 /// Append every elementary contact between grain i (`a`) and grain j (`b`) with overlap
 /// below `range` (range = 0: the touching ones). Returns how many were appended.
 int findContacts(const PosedShape& a, const PosedShape& b, double range, std::vector<ContactGeometry>& out);
+
+/// The same, examining only the candidate feature pairs [first, last) (from
+/// findFeaturePairs with a range >= `range`, still valid for the current poses): the
+/// contacts come out identical, bit for bit and in the same order, as long as the
+/// candidates hold every feature pair within reach.
+int findContacts(const PosedShape& a, const PosedShape& b, double range, const FeaturePair* first,
+                 const FeaturePair* last, std::vector<ContactGeometry>& out);
 
 }  // namespace rdem

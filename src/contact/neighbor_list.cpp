@@ -25,7 +25,10 @@ void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<d
   positionsAtBuild_ = positions;
   pairs_.clear();
   const int n = static_cast<int>(positions.size());
-  if (n < 2) return;
+  if (n < 2) {
+    indexPairsByGrain(n);
+    return;
+  }
   Vec3 lo = positions[0], hi = positions[0];
   double maxRadius = 0.0;
   for (int g = 0; g < n; ++g) {
@@ -79,6 +82,23 @@ void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<d
         }
     std::sort(candidates_.begin(), candidates_.end());
     for (int j : candidates_) pairs_.emplace_back(i, j);
+  }
+  indexPairsByGrain(n);
+}
+
+void NeighborList::indexPairsByGrain(int grains) {
+  pairsOfGrainBegin_.assign(grains + 1, 0);
+  for (const auto& [i, j] : pairs_) {
+    ++pairsOfGrainBegin_[i + 1];
+    ++pairsOfGrainBegin_[j + 1];
+  }
+  for (int g = 0; g < grains; ++g) pairsOfGrainBegin_[g + 1] += pairsOfGrainBegin_[g];
+  pairsOfGrain_.resize(2 * pairs_.size());
+  std::vector<int>& fill = candidates_;
+  fill.assign(pairsOfGrainBegin_.begin(), pairsOfGrainBegin_.end() - 1);
+  for (size_t p = 0; p < pairs_.size(); ++p) {
+    pairsOfGrain_[fill[pairs_[p].first]++] = static_cast<int>(2 * p);
+    pairsOfGrain_[fill[pairs_[p].second]++] = static_cast<int>(2 * p + 1);
   }
 }
 

@@ -23,13 +23,20 @@ class NeighborList {
 
   /// Candidate pairs, sorted by (i, j), i < j.
   const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
+  /// The pairs grain g belongs to, in increasing pair order: entries
+  /// [pairsOfGrainBegin()[g], pairsOfGrainBegin()[g + 1]) of pairsOfGrain(), each
+  /// 2 * pair + (g is the pair's j ? 1 : 0). Lets forces be gathered grain by grain.
+  const std::vector<int>& pairsOfGrainBegin() const { return pairsOfGrainBegin_; }
+  const std::vector<int>& pairsOfGrain() const { return pairsOfGrain_; }
   long rebuildCount() const { return rebuilds_; }
 
  private:
+  void indexPairsByGrain(int grains);
   double skin_ = 0.0;
   long rebuilds_ = 0;
   std::vector<std::pair<int, int>> pairs_;
   std::vector<Vec3> positionsAtBuild_;
+  std::vector<int> pairsOfGrainBegin_, pairsOfGrain_;
   // Cell grid scratch (kept between builds to avoid reallocation).
   std::vector<int> cellOfGrain_, cellStart_, grainsByCell_, candidates_;
 };

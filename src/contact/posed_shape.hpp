@@ -28,6 +28,17 @@ class PosedShapeCache {
     return {shapes_[g], vertices_.data() + vertexOffset_[g], normals_.data() + faceOffset_[g], centers_[g]};
   }
   int size() const { return static_cast<int>(shapes_.size()); }
+  /// Hint the cache to load grain g's world vertices (for loops that visit grains out of
+  /// memory order).
+  void prefetch(int g) const {
+    const char* first = reinterpret_cast<const char*>(vertices_.data() + vertexOffset_[g]);
+    const char* last = reinterpret_cast<const char*>(vertices_.data() + vertexOffset_[g] + shapes_[g]->vertexCount());
+    for (const char* p = first; p < last; p += 64) __builtin_prefetch(p);
+  }
+  /// Every grain's world vertices end to end; grain g's start at vertexOffset(g).
+  const std::vector<Vec3>& allVertices() const { return vertices_; }
+  const std::vector<Vec3>& centers() const { return centers_; }
+  int vertexOffset(int g) const { return vertexOffset_[g]; }
 
  private:
   std::vector<const Shape*> shapes_;

@@ -3,6 +3,8 @@
 // Algorithms after Ericson, Real-Time Collision Detection (2005), sections 5.1.2 and 5.1.9.
 #pragma once
 
+#include <algorithm>
+
 #include "geometry/math.hpp"
 
 namespace rdem {
@@ -23,6 +25,31 @@ inline bool closestLineParameters(const Vec3& p0, const Vec3& u, const Vec3& q0,
   s = (b * f - c * e) / denom;
   t = (a * f - b * c) / denom;
   return true;
+}
+
+/// Squared distance from point x to the segment q0 + t*u, t in [0, 1] (u != 0).
+inline double pointSegmentDistanceSquared(const Vec3& x, const Vec3& q0, const Vec3& u) {
+  const double t = std::clamp((x - q0).dot(u) / u.squaredNorm(), 0.0, 1.0);
+  return (x - (q0 + t * u)).squaredNorm();
+}
+
+/// Squared distance between the segments p0 + s*u and q0 + t*v, s, t in [0, 1], neither
+/// degenerate (Ericson, section 5.1.9: clamp s, solve t, re-clamp s when t was clamped).
+inline double segmentSegmentDistanceSquared(const Vec3& p0, const Vec3& u, const Vec3& q0, const Vec3& v) {
+  const Vec3 r = p0 - q0;
+  const double a = u.squaredNorm(), e = v.squaredNorm(), f = v.dot(r);
+  const double c = u.dot(r), b = u.dot(v);
+  const double denom = a * e - b * b;
+  double s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+  double t = (b * s + f) / e;
+  if (t < 0.0) {
+    t = 0.0;
+    s = std::clamp(-c / a, 0.0, 1.0);
+  } else if (t > 1.0) {
+    t = 1.0;
+    s = std::clamp((b - c) / a, 0.0, 1.0);
+  }
+  return ((p0 + s * u) - (q0 + t * v)).squaredNorm();
 }
 
 /// True when p lies strictly inside the convex polygon `loop` (counter-clockwise around

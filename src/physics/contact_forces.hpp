@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "contact/contact_store.hpp"
+#include "support/parallel.hpp"
 #include "physics/force_laws.hpp"
 #include "physics/grain_set.hpp"
 
@@ -48,62 +49,83 @@ inline ContactKinematics boundaryContactKinematics(const Contact& c, const Grain
   return k;
 }
 
-/// Apply the force f (on i) at the contact point to grain g with sign +1 or -1.
-inline void addContactForce(GrainSet& grains, int g, const Vec3& point, const Vec3& f) {
-  grains.force[g] += f;
-  grains.torque[g] += (point - grains.position[g]).cross(f);
-}
-
 // Threads: the law is evaluated for the contacts in parallel (each writes only its own
-// contact), then the forces are gathered onto the grains in contact order on one thread,
-// so that the sums, and the run, do not depend on the number of threads.
+// contact); gatherContactForces() then sums them grain by grain, each grain over its
+// contacts in a fixed order, so that the sums, and the run, do not depend on the number
+// of threads, and no two threads write the same grain.
 template <class Law>
-void applyGrainContactForces(const Law& law, std::vector<Contact>& contacts, GrainSet& grains, double dt) {
-  const long n = static_cast<long>(contacts.size());
-#pragma omp parallel for schedule(static)
-  for (long k = 0; k < n; ++k) {
+void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt) {
+  parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
     const ContactForce f = law.evaluate(grainContactKinematics(c, grains, dt), c.tangentialSpring);
     c.normalForce = f.normal;
     c.tangentialForce = f.tangential;
-  }
-  for (const Contact& c : contacts) {
-    const Vec3 total = c.normalForce * c.geometry.normal + c.tangentialForce;
-    addContactForce(grains, c.i, c.geometry.point, total);
-    addContactForce(grains, c.j, c.geometry.point, -total);
-  }
+  });
 }
 
-inline void applyGrainContactForces(const ForceLaw& law, std::vector<Contact>& contacts, GrainSet& grains, double dt) {
-  std::visit([&](const auto& l) { applyGrainContactForces(l, contacts, grains, dt); }, law);
+inline void evaluateGrainContactForces(const ForceLaw& law, std::vector<Contact>& contacts, const GrainSet& grains,
+                                       double dt) {
+  std::visit([&](const auto& l) { evaluateGrainContactForces(l, contacts, grains, dt); }, law);
 }
 
-/// Boundary contacts: partnerVelocity(c.j) gives the boundary's velocity at the contact.
+/// Boundary contacts: partnerVelocity(c) gives the boundary's velocity at the contact.
 template <class Law, class PartnerVelocity>
-void applyBoundaryContactForces(const Law& law, std::vector<Contact>& contacts, GrainSet& grains, double dt,
-                                PartnerVelocity partnerVelocity) {
-  for (Contact& c : contacts) {
+void evaluateBoundaryContactForces(const Law& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt,
+                                   PartnerVelocity partnerVelocity) {
+  parallelFor(static_cast<long>(contacts.size()), [&](long k) {
+    Contact& c = contacts[k];
     const ContactForce f =
         law.evaluate(boundaryContactKinematics(c, grains, partnerVelocity(c), dt), c.tangentialSpring);
     c.normalForce = f.normal;
     c.tangentialForce = f.tangential;
-    addContactForce(grains, c.i, c.geometry.point, f.normal * c.geometry.normal + f.tangential);
-  }
+  });
 }
 
 template <class PartnerVelocity>
-void applyBoundaryContactForces(const ForceLaw& law, std::vector<Contact>& contacts, GrainSet& grains, double dt,
-                                PartnerVelocity partnerVelocity) {
-  std::visit([&](const auto& l) { applyBoundaryContactForces(l, contacts, grains, dt, partnerVelocity); }, law);
+void evaluateBoundaryContactForces(const ForceLaw& law, std::vector<Contact>& contacts, const GrainSet& grains,
+                                   double dt, PartnerVelocity partnerVelocity) {
+  std::visit([&](const auto& l) { evaluateBoundaryContactForces(l, contacts, grains, dt, partnerVelocity); }, law);
+}
+
+/// Force and torque on every grain: gravity, then its grain contacts pair by pair (in the
+/// neighbour list's order, `pairsOfGrain` as in NeighborList), then its boundary contacts
+/// (the boundary store is grouped by grain).
+inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std::vector<Contact>& grainContacts,
+                                const std::vector<size_t>& pairContactBegin, const std::vector<int>& pairsOfGrainBegin,
+                                const std::vector<int>& pairsOfGrain, const std::vector<Contact>& boundaryContacts,
+                                const std::vector<size_t>& grainBoundaryBegin) {
+  parallelFor(grains.size(), [&](long g) {
+    Vec3 force = grains.mass[g] * gravity;
+    Vec3 torque = Vec3::Zero();
+    const Vec3& x = grains.position[g];
+    for (int e = pairsOfGrainBegin[g]; e < pairsOfGrainBegin[g + 1]; ++e) {
+      const int pair = pairsOfGrain[e] >> 1;
+      const double sign = (pairsOfGrain[e] & 1) ? -1.0 : 1.0;
+      for (size_t k = pairContactBegin[pair]; k < pairContactBegin[pair + 1]; ++k) {
+        const Contact& c = grainContacts[k];
+        const Vec3 f = sign * (c.normalForce * c.geometry.normal + c.tangentialForce);
+        force += f;
+        torque += (c.geometry.point - x).cross(f);
+      }
+    }
+    for (size_t k = grainBoundaryBegin[g]; k < grainBoundaryBegin[g + 1]; ++k) {
+      const Contact& c = boundaryContacts[k];
+      const Vec3 f = c.normalForce * c.geometry.normal + c.tangentialForce;
+      force += f;
+      torque += (c.geometry.point - x).cross(f);
+    }
+    grains.force[g] = force;
+    grains.torque[g] = torque;
+  });
 }
 
 /// Elastic energy stored in a set of contacts.
 inline double contactElasticEnergy(const ForceLaw& law, const std::vector<Contact>& contacts) {
   return std::visit(
       [&](const auto& l) {
-        double e = 0.0;
-        for (const Contact& c : contacts) e += l.elasticEnergy(c.geometry.overlap, c.tangentialSpring);
-        return e;
+        return deterministicSum(static_cast<long>(contacts.size()), [&](long k) {
+          return l.elasticEnergy(contacts[k].geometry.overlap, contacts[k].tangentialSpring);
+        });
       },
       law);
 }

@@ -1,23 +1,20 @@
 #include "physics/energy.hpp"
 
+#include "support/parallel.hpp"
+
 namespace rdem {
 
 double translationalKineticEnergy(const GrainSet& grains) {
-  double e = 0.0;
-  for (int g = 0; g < grains.size(); ++g) e += 0.5 * grains.mass[g] * grains.velocity[g].squaredNorm();
-  return e;
+  return deterministicSum(grains.size(), [&](long g) { return 0.5 * grains.mass[g] * grains.velocity[g].squaredNorm(); });
 }
 
 double rotationalKineticEnergy(const GrainSet& grains) {
-  double e = 0.0;
-  for (int g = 0; g < grains.size(); ++g) e += 0.5 * grains.angularMomentum[g].dot(grains.angularVelocity[g]);
-  return e;
+  return deterministicSum(grains.size(),
+                          [&](long g) { return 0.5 * grains.angularMomentum[g].dot(grains.angularVelocity[g]); });
 }
 
 double gravitationalPotentialEnergy(const GrainSet& grains, const Vec3& gravity) {
-  double e = 0.0;
-  for (int g = 0; g < grains.size(); ++g) e -= grains.mass[g] * gravity.dot(grains.position[g]);
-  return e;
+  return -deterministicSum(grains.size(), [&](long g) { return grains.mass[g] * gravity.dot(grains.position[g]); });
 }
 
 }  // namespace rdem

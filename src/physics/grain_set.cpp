@@ -1,4 +1,5 @@
 #include "physics/grain_set.hpp"
+#include "support/parallel.hpp"
 
 namespace rdem {
 
@@ -25,7 +26,7 @@ Vec3 GrainSet::computeAngularVelocity(int g) const {
 }
 
 void GrainSet::updateAngularVelocities() {
-  for (int g = 0; g < size(); ++g) angularVelocity[g] = computeAngularVelocity(g);
+  parallelFor(size(), [&](long g) { angularVelocity[g] = computeAngularVelocity(static_cast<int>(g)); });
 }
 
 }  // namespace rdem

@@ -1,4 +1,5 @@
 #include "physics/integrator.hpp"
+#include "support/parallel.hpp"
 
 #include <cmath>
 
@@ -19,10 +20,10 @@ void rotateAboutBodyAxis(int k, double angle, Quat& q, Vec3& bodyMomentum) {
 
 void halfKick(GrainSet& grains, double dt) {
   const double h = 0.5 * dt;
-  for (int g = 0; g < grains.size(); ++g) {
+  parallelFor(grains.size(), [&](long g) {
     grains.velocity[g] += grains.force[g] * (h / grains.mass[g]);
     grains.angularMomentum[g] += grains.torque[g] * h;
-  }
+  });
 }
 
 void freeRotation(Quat& q, const Vec3& angularMomentumWorld, const Vec3& inertia, double dt) {
@@ -38,10 +39,10 @@ void freeRotation(Quat& q, const Vec3& angularMomentumWorld, const Vec3& inertia
 }
 
 void drift(GrainSet& grains, double dt) {
-  for (int g = 0; g < grains.size(); ++g) {
+  parallelFor(grains.size(), [&](long g) {
     grains.position[g] += grains.velocity[g] * dt;
     freeRotation(grains.orientation[g], grains.angularMomentum[g], grains.principalInertia[g], dt);
-  }
+  });
   grains.updateAngularVelocities();
 }
 

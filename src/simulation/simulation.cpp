@@ -1,6 +1,7 @@
 #include "simulation/simulation.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "boundary/wall.hpp"
 #include "contact/narrow_phase.hpp"
 #include "physics/contact_forces.hpp"
+#include "support/parallel.hpp"
 #include "physics/energy.hpp"
 #include "physics/integrator.hpp"
 
@@ -59,6 +61,7 @@ void Simulation::initialize() {
   for (const Shape& s : shapes_) smallestRadius = std::min(smallestRadius, s.radius);
   if (skin_ < 0.0) skin_ = 0.5 * smallestRadius;
   neighbors_.setSkin(skin_);
+  features_.setSkin(skin_);
   std::vector<const Shape*> grainShapes;
   boundingRadii_.clear();
   for (int g = 0; g < grains_.size(); ++g) {
@@ -69,87 +72,108 @@ void Simulation::initialize() {
   grains_.updateAngularVelocities();
   initialized_ = true;
   poseGrains();
-  neighbors_.build(grains_.position, boundingRadii_);
   detectContacts();
   computeForces();
 }
 
 void Simulation::poseGrains() {
   StageTimer timer(times_.pose);
-#pragma omp parallel for schedule(static)
-  for (int g = 0; g < grains_.size(); ++g) posed_.update(g, grains_.position[g], grains_.orientation[g]);
+  parallelFor(grains_.size(), [&](long g) {
+    posed_.update(static_cast<int>(g), grains_.position[g], grains_.orientation[g]);
+  });
 }
 
 void Simulation::detectContacts() {
+  bool rebuilt = false;
   {
     StageTimer timer(times_.broadPhase);
-    if (neighbors_.needsRebuild(grains_.position)) neighbors_.build(grains_.position, boundingRadii_);
+    // The feature-pair list's criterion (vertex and centre displacements) implies the
+    // neighbour list's (centre displacements, same skin): both are rebuilt together.
+    if (features_.needsRebuild(posed_)) {
+      neighbors_.build(grains_.position, boundingRadii_);
+      features_.build(neighbors_.pairs(), posed_);
+      rebuilt = true;
+    }
   }
   StageTimer timer(times_.narrowPhase);
-  // Each thread takes one contiguous slice of the (i, j)-sorted pairs into its own buffer;
-  // the buffers are then appended in slice order, so the contact array (and everything
-  // computed from it) is the same, bit for bit, for any number of threads.
   const auto& pairs = neighbors_.pairs();
-  const int maxThreads = omp_get_max_threads();
-  if (static_cast<int>(threadContacts_.size()) < maxThreads) threadContacts_.resize(maxThreads);
-#pragma omp parallel
-  {
-    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
-    const size_t begin = pairs.size() * t / threads, end = pairs.size() * (t + 1) / threads;
-    ThreadContacts& mine = threadContacts_[t];
-    mine.found.clear();
-    for (size_t k = begin; k < end; ++k) {
-      const auto [i, j] = pairs[k];
-      mine.scratch.clear();
-      findContacts(posed_.view(i), posed_.view(j), 0.0, mine.scratch);
-      for (const ContactGeometry& g : mine.scratch) mine.found.push_back({i, j, g});
-    }
-#pragma omp single
-    threadsUsed_ = threads;
-  }
-  grainContacts_.beginStep();
-  for (int t = 0; t < threadsUsed_; ++t)
-    for (const FoundContact& f : threadContacts_[t].found) grainContacts_.add(f.i, f.j, f.geometry);
-  grainContacts_.carryOverHistory();
-  boundaryContacts_.beginStep();
-  for (int g = 0; g < grains_.size(); ++g) {
+  grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
+    thread_local std::vector<ContactGeometry> found;
+    found.clear();
+    const auto [i, j] = pairs[p];
+    // The partner's vertices are the one random access of the loop: fetch them ahead.
+    constexpr int kAhead = 4;
+    if (p + kAhead < static_cast<int>(pairs.size())) posed_.prefetch(pairs[p + kAhead].second);
+    findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found);
+    for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+  });
+  grainContacts_.carryOverHistory(!rebuilt);
+  boundaryContacts_.fill(grains_.size(), [&](int g, std::vector<Contact>& out) {
+    thread_local std::vector<ContactGeometry> found;
+    const PosedShape grain = posed_.view(g);
     for (int w = 0; w < static_cast<int>(walls_.size()); ++w) {
-      scratch_.clear();
-      findWallContacts(walls_[w], w, posed_.view(g), 0.0, scratch_);
-      for (const ContactGeometry& c : scratch_) boundaryContacts_.add(g, w, c);
+      found.clear();
+      findWallContacts(walls_[w], w, grain, 0.0, found);
+      for (const ContactGeometry& c : found) out.push_back(Contact{g, w, c, Vec3::Zero(), 0.0, Vec3::Zero()});
     }
     if (sphere_) {
-      scratch_.clear();
-      findSphereContacts(*sphere_, pressureSphereId(), posed_.view(g), 0.0, scratch_);
-      for (const ContactGeometry& c : scratch_) boundaryContacts_.add(g, pressureSphereId(), c);
+      found.clear();
+      findSphereContacts(*sphere_, pressureSphereId(), grain, 0.0, found);
+      for (const ContactGeometry& c : found)
+        out.push_back(Contact{g, pressureSphereId(), c, Vec3::Zero(), 0.0, Vec3::Zero()});
     }
-  }
-  boundaryContacts_.carryOverHistory();
+  });
+  boundaryContacts_.carryOverHistory(true);
 }
 
 void Simulation::computeForces() {
   StageTimer timer(times_.forces);
-  for (int g = 0; g < grains_.size(); ++g) {
-    grains_.force[g] = grains_.mass[g] * gravity_;
-    grains_.torque[g].setZero();
-  }
-  applyGrainContactForces(law_, grainContacts_.contacts(), grains_, dt_);
+  evaluateGrainContactForces(law_, grainContacts_.contacts(), grains_, dt_);
   const int sphereId = pressureSphereId();
-  applyBoundaryContactForces(law_, boundaryContacts_.contacts(), grains_, dt_, [&](const Contact& c) {
+  evaluateBoundaryContactForces(law_, boundaryContacts_.contacts(), grains_, dt_, [&](const Contact& c) {
     return c.j == sphereId ? sphere_->surfaceVelocity(c.geometry.point) : walls_[c.j].velocity;
   });
+  gatherContactForces(grains_, gravity_, grainContacts_.contacts(), grainContacts_.groupBegin(),
+                      neighbors_.pairsOfGrainBegin(), neighbors_.pairsOfGrain(), boundaryContacts_.contacts(),
+                      boundaryContacts_.groupBegin());
   if (sphere_) {
     // F_out of eq. 6: the grains push the membrane outward with their normal forces (the
     // contact normal points inward, from the membrane to the grain).
-    double outward = 0.0;
-    for (const Contact& c : boundaryContacts_.contacts())
-      if (c.j == sphereId) outward += c.normalForce;
-    sphere_->outwardForce = outward;
+    const std::vector<Contact>& boundary = boundaryContacts_.contacts();
+    sphere_->outwardForce = deterministicSum(static_cast<long>(boundary.size()), [&](long k) {
+      return boundary[k].j == sphereId ? boundary[k].normalForce : 0.0;
+    });
   }
   checkState();
 }
 
+bool Simulation::stateLooksSane() const {
+  const std::vector<Contact>& grain = grainContacts_.contacts();
+  const std::vector<Contact>& boundary = boundaryContacts_.contacts();
+  auto tooDeep = [&](const Contact& c, double r) { return !(-c.geometry.overlap <= maxOverlapFraction_ * r); };
+  const long ng = static_cast<long>(grain.size()), nb = static_cast<long>(boundary.size());
+  // A read-only scan; the flag is written only when something is wrong.
+  std::atomic<bool> bad{false};
+  parallelSlices(ng + nb + grains_.size(), [&](int t, int slices) {
+    char found = 0;
+    for (long k = sliceBegin(ng, t, slices); k < sliceBegin(ng, t + 1, slices); ++k)
+      found |= tooDeep(grain[k], std::min(shapes_[grains_.shape[grain[k].i]].radius, shapes_[grains_.shape[grain[k].j]].radius));
+    for (long k = sliceBegin(nb, t, slices); k < sliceBegin(nb, t + 1, slices); ++k)
+      found |= tooDeep(boundary[k], shapes_[grains_.shape[boundary[k].i]].radius);
+    const long n = grains_.size();
+    for (long g = sliceBegin(n, t, slices); g < sliceBegin(n, t + 1, slices); ++g)
+      found |= !(grains_.position[g].allFinite() && grains_.velocity[g].allFinite() && grains_.force[g].allFinite() &&
+                 grains_.angularMomentum[g].allFinite());
+    if (found) bad.store(true, std::memory_order_relaxed);
+  });
+  return !bad.load();
+}
+
 void Simulation::checkState() const {
+  // A parallel scan first; the (rare) failure is then located and described serially.
+  const bool sphereSane =
+      !sphere_ || (std::isfinite(sphere_->radius) && sphere_->radius > 0.0 && std::isfinite(sphere_->radialVelocity));
+  if (sphereSane && stateLooksSane()) return;
   auto fail = [&](const std::string& what) {
     std::ostringstream msg;
     msg << "step " << step_ << " (t = " << time_ << "): " << what << ". Likely cause: the time step " << dt_

@@ -22,6 +22,7 @@
 #include "boundary/pressure_sphere.hpp"
 #include "boundary/wall.hpp"
 #include "contact/contact_store.hpp"
+#include "contact/feature_pair_list.hpp"
 #include "contact/neighbor_list.hpp"
 #include "contact/posed_shape.hpp"
 #include "geometry/shape.hpp"
@@ -104,6 +105,8 @@ class Simulation {
   const StageTimes& stageTimes() const { return times_; }
   long neighborListBuilds() const { return neighbors_.rebuildCount(); }
   size_t neighborPairs() const { return neighbors_.pairs().size(); }
+  /// Candidate sub-element pairs over all neighbour pairs (contact/feature_pair_list).
+  size_t featurePairs() const { return features_.size(); }
 
   double kineticEnergy() const;
   double elasticEnergy() const;
@@ -114,6 +117,7 @@ class Simulation {
   void detectContacts();
   void computeForces();
   void checkState() const;
+  bool stateLooksSane() const;
 
   std::vector<Shape> shapes_;
   GrainSet grains_;
@@ -132,18 +136,7 @@ class Simulation {
   NeighborList neighbors_;
   std::vector<double> boundingRadii_;
   ContactStore grainContacts_, boundaryContacts_;
-  std::vector<ContactGeometry> scratch_;
-  // Narrow-phase buffers, one per thread (reused from step to step).
-  struct FoundContact {
-    int i, j;
-    ContactGeometry geometry;
-  };
-  struct ThreadContacts {
-    std::vector<ContactGeometry> scratch;
-    std::vector<FoundContact> found;
-  };
-  std::vector<ThreadContacts> threadContacts_;
-  int threadsUsed_ = 1;
+  FeaturePairList features_;
   StageTimes times_;
   bool initialized_ = false;
 };

@@ -1,0 +1,63 @@
+#include "contact/feature_pair_list.hpp"
+#include "support/parallel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rdem {
+
+bool FeaturePairList::needsRebuild(const PosedShapeCache& posed) {
+  const int n = posed.size();
+  if (static_cast<int>(centersAtBuild_.size()) != n) return true;
+  displacement_.resize(n);
+  const std::vector<Vec3>& vertices = posed.allVertices();
+  const std::vector<Vec3>& centers = posed.centers();
+  parallelFor(n, [&](long g) {
+    double d2 = (centers[g] - centersAtBuild_[g]).squaredNorm();
+    const int end = g + 1 < n ? posed.vertexOffset(g + 1) : static_cast<int>(vertices.size());
+    for (int v = posed.vertexOffset(g); v < end; ++v) d2 = std::max(d2, (vertices[v] - verticesAtBuild_[v]).squaredNorm());
+    displacement_[g] = d2;
+  });
+  double first = 0.0, second = 0.0;  // the two largest squared displacements
+  for (double d2 : displacement_) {
+    if (d2 > first) {
+      second = first;
+      first = d2;
+    } else if (d2 > second) {
+      second = d2;
+    }
+  }
+  return std::sqrt(first) + std::sqrt(second) >= skin_;
+}
+
+void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const PosedShapeCache& posed) {
+  ++rebuilds_;
+  verticesAtBuild_ = posed.allVertices();
+  centersAtBuild_ = posed.centers();
+  const long count = static_cast<long>(pairs.size());
+  const int maxThreads = omp_get_max_threads();
+  if (static_cast<int>(threadCandidates_.size()) < maxThreads) {
+    threadCandidates_.resize(maxThreads);
+    threadCounts_.resize(maxThreads);
+  }
+  // Contiguous slices of the pairs, one per thread, concatenated in order.
+  const int threadsUsed = parallelSlices(count, [&](int t, int threads) {
+    std::vector<FeaturePair>& mine = threadCandidates_[t];
+    std::vector<size_t>& counts = threadCounts_[t];
+    mine.clear();
+    counts.clear();
+    for (long p = sliceBegin(count, t, threads); p < sliceBegin(count, t + 1, threads); ++p) {
+      const size_t before = mine.size();
+      findFeaturePairs(posed.view(pairs[p].first), posed.view(pairs[p].second), skin_, mine);
+      counts.push_back(mine.size() - before);
+    }
+  });
+  candidates_.clear();
+  begin_.assign(1, 0);
+  for (int t = 0; t < threadsUsed; ++t) {
+    candidates_.insert(candidates_.end(), threadCandidates_[t].begin(), threadCandidates_[t].end());
+    for (size_t c : threadCounts_[t]) begin_.push_back(begin_.back() + c);
+  }
+}
+
+}  // namespace rdem
