@@ -90,3 +90,37 @@ inline std::string jammedHexapods(int count, const std::string& cacheDirectory) 
 }
 
 }  // namespace rdem::bench
+
+namespace rdem::bench {
+
+/// The cached jammed packing of `baseCount` grains repeated on an nx x ny x nz lattice of
+/// boxes, one set of six walls around the whole: a jammed load of any size without
+/// preparing it (the seams, where the walls were, are the only different regions).
+inline CaseDescription tiledJammedHexapods(int baseCount, int nx, int ny, int nz, const std::string& cacheDirectory) {
+  const CaseDescription base = readCaseFile(jammedHexapods(baseCount, cacheDirectory));
+  // The box is the six walls' planes (the state holds them where the servo left them);
+  // boxes touch, so grains across a seam overlap by the sum of their wall overlaps.
+  Vec3 lo, hi;
+  for (const Wall& w : base.walls)
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(w.normal[k]) > 0.5) (w.normal[k] > 0 ? lo[k] : hi[k]) = w.point[k];
+  const Vec3 period = hi - lo;
+  CaseDescription c = base;
+  c.grains.clear();
+  c.walls.clear();
+  for (int ix = 0; ix < nx; ++ix)
+    for (int iy = 0; iy < ny; ++iy)
+      for (int iz = 0; iz < nz; ++iz)
+        for (GrainPlacement g : base.grains) {
+          g.position += period.cwiseProduct(Vec3(ix, iy, iz));
+          c.grains.push_back(g);
+        }
+  const Vec3 top = lo + period.cwiseProduct(Vec3(nx, ny, nz));
+  for (int k = 0; k < 3; ++k) {
+    c.walls.push_back(Wall{lo, Vec3::Unit(k), Vec3::Zero()});
+    c.walls.push_back(Wall{top, -Vec3::Unit(k), Vec3::Zero()});
+  }
+  return c;
+}
+
+}  // namespace rdem::bench

@@ -23,7 +23,7 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
   c.add_option("--pressure", pressure, "confining pressure p (grain density is 1)")->capture_default_str();
   c.add_option("--stiffness-level", stiffnessLevel, "k_n / (p d); >= 1e3 keeps grains effectively rigid")
       ->capture_default_str();
-  c.add_option("--threads", threads, "OpenMP threads (narrow phase, poses, force law; the result does not depend on it)")->capture_default_str();
+  c.add_option("--threads", threads, "OpenMP threads for every stage of the step (the result does not depend on it)")->capture_default_str();
   c.add_option("--max-steps", maxSteps, "stop after this many steps if the energy criterion has not")->capture_default_str();
   c.add_flag("--quiet", quiet, "no progress line and no summary on stdout");
   c.add_option("--out", outDirectory, "output directory")->capture_default_str();
