@@ -21,6 +21,7 @@ int GrainSet::add(int shapeIndex, double m, const Vec3& inertia, const Vec3& x, 
 }
 
 Vec3 GrainSet::computeAngularVelocity(int g) const {
+  if (isIsotropic(principalInertia[g])) return angularMomentum[g] / principalInertia[g].x();
   const Mat3 r = orientation[g].toRotationMatrix();
   return r * (r.transpose() * angularMomentum[g]).cwiseQuotient(principalInertia[g]);
 }

@@ -11,6 +11,11 @@
 
 namespace rdem {
 
+/// Three equal principal moments (to 1e-12 relative): angular velocity = L / I.
+inline bool isIsotropic(const Vec3& inertia) {
+  return inertia.maxCoeff() - inertia.minCoeff() <= 1e-12 * inertia.maxCoeff();
+}
+
 struct GrainSet {
   // Bookkeeping.
   std::vector<int> shape;  ///< index into the simulation's shapes

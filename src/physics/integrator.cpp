@@ -27,6 +27,15 @@ void halfKick(GrainSet& grains, double dt) {
 }
 
 void freeRotation(Quat& q, const Vec3& angularMomentumWorld, const Vec3& inertia, double dt) {
+  if (isIsotropic(inertia)) {
+    // A spherical top (spheres, hexapods, cubes): omega = L / I is constant, and the exact
+    // flow is one rotation by |omega| dt about it (one sincos instead of five).
+    const Vec3 omega = angularMomentumWorld / inertia.x();
+    const double rate = omega.norm();
+    if (rate * dt > 0.0) q = Quat(Eigen::AngleAxisd(rate * dt, omega / rate)) * q;
+    q.normalize();
+    return;
+  }
   Vec3 body = q.conjugate() * angularMomentumWorld;
   // Symmetric Strang splitting: axis 1 (dt/2), axis 2 (dt/2), axis 3 (dt), axis 2, axis 1.
   // The largest moment (axis 3, slowest rotation rate) sits in the middle.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <vector>
 
+#include "physics/integrator.hpp"
 #include "simulation/simulation.hpp"
 #include "support/analytic_shapes.hpp"
 
@@ -111,4 +112,19 @@ TEST(FreeRotation, SpinAboutTheMajorAxisIsStable) {
   // The major axis stays within a small cone around L (half-angle < 3 degrees here).
   EXPECT_GT(r.minMajorAlongL, std::cos(3.0 * kPi / 180.0));
   EXPECT_LT(r.angularMomentumDrift, 1e-12);
+}
+
+TEST(FreeRotation, SphericalTopTurnsAtConstantOmegaExactly) {
+  // Equal moments (a sphere, a hexapod, a cube): omega = L / I stays constant and the
+  // orientation after time t is the rotation by |omega| t about omega, whatever dt.
+  const Vec3 inertia = Vec3::Constant(0.4);
+  const Vec3 momentum(0.3, -0.2, 0.5);
+  const Quat start(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
+  const double dt = 0.013;
+  const int steps = 5000;
+  Quat q = start;
+  for (int n = 0; n < steps; ++n) freeRotation(q, momentum, inertia, dt);
+  const Vec3 omega = momentum / 0.4;
+  const Quat exact = Quat(Eigen::AngleAxisd(omega.norm() * dt * steps, omega.normalized())) * start;
+  EXPECT_LT(q.angularDistance(exact), 1e-10);
 }
