@@ -1,8 +1,10 @@
 #include "contact/feature_pair_list.hpp"
-#include "support/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include "contact/verlet_criterion.hpp"
+#include "support/parallel.hpp"
 
 namespace rdem {
 
@@ -18,16 +20,7 @@ bool FeaturePairList::needsRebuild(const PosedShapeCache& posed) {
     for (int v = posed.vertexOffset(g); v < end; ++v) d2 = std::max(d2, (vertices[v] - verticesAtBuild_[v]).squaredNorm());
     displacement_[g] = d2;
   });
-  double first = 0.0, second = 0.0;  // the two largest squared displacements
-  for (double d2 : displacement_) {
-    if (d2 > first) {
-      second = first;
-      first = d2;
-    } else if (d2 > second) {
-      second = d2;
-    }
-  }
-  return std::sqrt(first) + std::sqrt(second) >= skin_;
+  return twoLargestDisplacements(n, [&](long g) { return displacement_[g]; }) >= skin_;
 }
 
 void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const PosedShapeCache& posed) {

@@ -1,5 +1,7 @@
 #include "contact/neighbor_list.hpp"
 
+#include "contact/verlet_criterion.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,17 +9,9 @@ namespace rdem {
 
 bool NeighborList::needsRebuild(const std::vector<Vec3>& positions) const {
   if (positions.size() != positionsAtBuild_.size()) return true;
-  double first = 0.0, second = 0.0;  // the two largest squared displacements
-  for (size_t g = 0; g < positions.size(); ++g) {
-    const double d2 = (positions[g] - positionsAtBuild_[g]).squaredNorm();
-    if (d2 > first) {
-      second = first;
-      first = d2;
-    } else if (d2 > second) {
-      second = d2;
-    }
-  }
-  return std::sqrt(first) + std::sqrt(second) >= skin_;
+  return twoLargestDisplacements(static_cast<long>(positions.size()), [&](long g) {
+           return (positions[g] - positionsAtBuild_[g]).squaredNorm();
+         }) >= skin_;
 }
 
 void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<double>& boundingRadii) {
