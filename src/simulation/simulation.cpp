@@ -6,7 +6,6 @@
 #include <cmath>
 #include <sstream>
 
-#include <omp.h>
 
 #include "boundary/wall.hpp"
 #include "contact/narrow_phase.hpp"
