@@ -6,7 +6,6 @@
 #include <cmath>
 #include <sstream>
 
-
 #include "boundary/wall.hpp"
 #include "contact/narrow_phase.hpp"
 #include "physics/contact_forces.hpp"
