@@ -1,26 +1,72 @@
 // rdem compact: the paper's radial compaction of Np grains of one shape under a constant
 // pressure (section 3.2), with the packing analysis of section 4 in DIR/summary.json.
-// Every option is checked before any work is done.
+// Every option is checked before any work is done. `--resume DIR` continues the run saved
+// in DIR/checkpoint.bin with the options saved there; only the cadences of output, the
+// step limit and the thread count may change.
 #include <iostream>
 #include <memory>
 #include <omp.h>
 
+#include <algorithm>
+
 #include "app/commands.hpp"
 #include "app/compaction_options.hpp"
 #include "app/compaction_run.hpp"
+#include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
 #include "simulation/simulation.hpp"
 
 namespace rdem {
+namespace {
+
+/// The options of the checkpoint in `directory`, with those the command line may change
+/// taken from it. Throws InputError.
+CompactionOptions resumedOptions(const CLI::App& command, const CompactionOptions& given, const std::string& directory,
+                                 const Checkpoint& checkpoint) {
+  const std::vector<std::string>& changeable = CompactionOptions::changeableOnResume();
+  for (const CLI::Option* option : command.get_options()) {
+    if (option->count() == 0 || option->get_lnames().empty()) continue;
+    const std::string name = option->get_lnames().front();
+    if (std::find(changeable.begin(), changeable.end(), name) == changeable.end())
+      throw InputError("<command line>", 0, "--" + name,
+                       "cannot be changed on --resume: the run goes on with the options saved in " +
+                           checkpointPath(directory) + " (only --max-steps, --threads, --quiet and the output cadences may change)");
+  }
+  if (checkpoint.command != "compact")
+    throw InputError(checkpointPath(directory), 0, "command",
+                     "this checkpoint belongs to `rdem " + checkpoint.command + "`; resume it with that command");
+  CompactionOptions o = CompactionOptions::fromJson(checkpoint.options, checkpointPath(directory));
+  auto given_ = [&](const char* name) { return command.get_option(name)->count() > 0; };
+  if (given_("--max-steps")) o.maxSteps = given.maxSteps;
+  if (given_("--threads")) o.threads = given.threads;
+  o.quiet = given.quiet;  // how it reports is not saved: a resumed run talks unless told not to
+  if (given_("--checkpoint-every")) o.checkpointEvery = given.checkpointEvery;
+  if (given_("--progress-interval")) o.progressInterval = given.progressInterval;
+  o.outDirectory = directory;
+  return o;
+}
+
+}  // namespace
 
 Command addCompactCommand(CLI::App& app) {
   auto* c = app.add_subcommand("compact", "radial compaction under constant pressure (paper, section 3.2)");
   auto options = std::make_shared<CompactionOptions>();
+  auto resume = std::make_shared<std::string>();
   options->addTo(*c, /*withAlphaList=*/false);
-  return {c, [options]() {
+  c->add_option("--resume", *resume,
+                "continue the run saved in DIR/checkpoint.bin (written with --checkpoint-every) and write its results in DIR");
+  return {c, [c, options, resume]() {
             CompactionRun run;
+            Checkpoint checkpoint;
             try {
-              run = options->toRun(options->alpha, options->seed, options->outDirectory);
+              if (resume->empty()) {
+                run = options->toRun(options->alpha, options->seed, options->outDirectory);
+              } else {
+                checkpoint = readCheckpoint(checkpointPath(*resume));
+                const CompactionOptions o = resumedOptions(*c, *options, *resume, checkpoint);
+                run = o.toRun(o.alpha, o.seed, *resume);
+                run.resume = &checkpoint;
+              }
             } catch (const InputError& e) {
               std::cerr << "rdem: error: " << e.what() << std::endl;
               return kExitBadInput;
@@ -32,6 +78,9 @@ Command addCompactCommand(CLI::App& app) {
             } catch (const SimulationError& e) {
               std::cerr << "\nrdem: compaction stopped: " << e.what() << std::endl;
               return kExitSimulationFailed;
+            } catch (const std::invalid_argument& e) {
+              std::cerr << "rdem: error: " << checkpointPath(*resume) << ": " << e.what() << std::endl;
+              return kExitBadInput;
             } catch (const std::exception& e) {
               std::cerr << "rdem: error: " << e.what() << std::endl;
               return kExitBadInput;

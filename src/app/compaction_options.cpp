@@ -1,5 +1,9 @@
 #include "app/compaction_options.hpp"
 
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 
@@ -42,6 +46,11 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
       ->capture_default_str();
   c.add_option("--window", window, "... over this many steps")->capture_default_str();
   c.add_option("--sample-every", sampleEvery, "steps between energy samples and time-series rows")->capture_default_str();
+  c.add_option("--checkpoint-every", checkpointEvery,
+               "steps between two checkpoints in DIR/checkpoint.bin (0: none); one is also written at the end")
+      ->capture_default_str();
+  c.add_option("--progress-interval", progressInterval, "seconds between two progress lines in a log or a pipe")
+      ->capture_default_str();
   c.add_option("--core-margin", coreMargin,
                "phi_core, Z, Zc are measured in the ball of radius R - margin x (grain bounding diameter)")
       ->capture_default_str();
@@ -73,6 +82,8 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (window < 1) bad("--window", "must be >= 1");
   if (sampleEvery < 1) bad("--sample-every", "must be >= 1");
   if (!(coreMargin >= 0.0)) bad("--core-margin", "must be >= 0");
+  if (checkpointEvery < 0) bad("--checkpoint-every", "must be >= 0 (0: no checkpoints)");
+  if (!(progressInterval > 0.0)) bad("--progress-interval", "must be > 0");
 
   ShapeOptions s = shape;
   if (s.kind.empty() && s.shapeFile.empty()) s.kind = "sphere";
@@ -104,6 +115,9 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   run.coreMargin = coreMargin;
   run.threads = threads;
   run.quiet = quiet;
+  run.progressInterval = progressInterval;
+  run.checkpointEvery = checkpointEvery;
+  run.optionsJson = toJson();
   run.outDirectory = directory;
   try {
     prepareOutputDirectory(directory);
@@ -111,6 +125,87 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
     bad("--out", e.what());
   }
   return run;
+}
+
+namespace {
+
+std::string absolute(const std::string& path) {
+  return path.empty() ? path : std::filesystem::absolute(path).lexically_normal().string();
+}
+
+// One list of (key, member) for both directions, so that they cannot drift apart.
+template <class Options, class Visit>
+void visitOptions(Options& o, Visit visit) {
+  visit("shape", o.shape.kind);
+  visit("shape_alpha", o.shape.alpha);
+  visit("L", o.shape.length);
+  visit("d", o.shape.diameter);
+  visit("radius", o.shape.radius);
+  visit("edge", o.shape.edge);
+  visit("size", o.shape.size);
+  visit("obj", o.shape.objFile);
+  visit("scale", o.shape.scale);
+  visit("shape_file", o.shape.shapeFile);
+  visit("name", o.shape.libraryName);
+  visit("alpha", o.alpha);
+  visit("seed", o.seed);
+  visit("np", o.np);
+  visit("mu", o.mu);
+  visit("en", o.en);
+  visit("pressure", o.pressure);
+  visit("stiffness_level", o.stiffnessLevel);
+  visit("threads", o.threads);
+  visit("max_steps", o.maxSteps);
+  visit("quiet", o.quiet);
+  visit("out", o.outDirectory);
+  visit("initial_packing_fraction", o.initialPackingFraction);
+  visit("membrane_mass", o.membraneMassRatio);
+  visit("initial_speed", o.initialSpeed);
+  visit("dt_fraction", o.timeStepFraction);
+  visit("membrane_speed_limit", o.membraneSpeedLimit);
+  visit("ke_ratio", o.kineticRatio);
+  visit("elastic_tolerance", o.elasticTolerance);
+  visit("core_margin", o.coreMargin);
+  visit("window", o.window);
+  visit("sample_every", o.sampleEvery);
+  visit("checkpoint_every", o.checkpointEvery);
+  visit("progress_interval", o.progressInterval);
+}
+
+}  // namespace
+
+std::string CompactionOptions::toJson() const {
+  CompactionOptions copy = *this;
+  copy.shape.objFile = absolute(copy.shape.objFile);
+  copy.shape.shapeFile = absolute(copy.shape.shapeFile);
+  nlohmann::json j;
+  visitOptions(copy, [&](const char* key, const auto& value) { j[key] = value; });
+  return j.dump(1);
+}
+
+CompactionOptions CompactionOptions::fromJson(const std::string& text, const std::string& file) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file, 0, "options", std::string("not JSON: ") + e.what());
+  }
+  CompactionOptions o;
+  visitOptions(o, [&](const char* key, auto& value) {
+    if (!j.contains(key)) throw InputError(file, 0, key, "missing from the saved options");
+    try {
+      j.at(key).get_to(value);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(file, 0, key, std::string("wrong type in the saved options: ") + e.what());
+    }
+  });
+  return o;
+}
+
+const std::vector<std::string>& CompactionOptions::changeableOnResume() {
+  static const std::vector<std::string> names = {"resume", "max-steps", "threads", "quiet", "checkpoint-every",
+                                                 "progress-interval", "vtk-every", "vtk-resolution"};
+  return names;
 }
 
 }  // namespace rdem

@@ -28,6 +28,8 @@ struct CompactionOptions {
   double initialPackingFraction = 0.0, membraneMassRatio = 0.0, initialSpeed = 0.1, timeStepFraction = 0.04;
   double membraneSpeedLimit = 0.05, kineticRatio = 1e-4, elasticTolerance = 1e-3, coreMargin = 2.0;
   long window = 2000, sampleEvery = 100;
+  long checkpointEvery = 0;
+  double progressInterval = 5.0;
 
   /// withAlphaList: --alpha takes a comma-separated list and --seeds appears (sweep).
   void addTo(CLI::App& command, bool withAlphaList);
@@ -35,6 +37,15 @@ struct CompactionOptions {
   std::string shapeLabel() const;
   /// The run for one alpha and seed into `directory`, validated (throws InputError).
   CompactionRun toRun(double alphaValue, std::uint64_t seedValue, const std::string& directory) const;
+
+  /// Every option, for a checkpoint (file paths made absolute, so that a resume from
+  /// another working directory finds them).
+  std::string toJson() const;
+  /// Throws InputError(file, 0, key, ...) when a key is missing or of the wrong type.
+  static CompactionOptions fromJson(const std::string& json, const std::string& file);
+  /// The options `--resume` lets the command line change (the cadences of what is written
+  /// and how fast it runs, never the physics): their long names, without dashes.
+  static const std::vector<std::string>& changeableOnResume();
 };
 
 }  // namespace rdem

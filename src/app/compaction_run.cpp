@@ -1,7 +1,5 @@
 #include "app/compaction_run.hpp"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,11 +9,13 @@
 
 #include "analysis/coordination.hpp"
 #include "analysis/packing_fraction.hpp"
+#include "app/progress_line.hpp"
 #include "io/atomic_file.hpp"
 #include "io/state_writer.hpp"
 #include "io/timeseries_writer.hpp"
 #include "physics/net_motion.hpp"
 #include "simulation/setup.hpp"
+#include "simulation/stop_estimate.hpp"
 
 namespace rdem {
 namespace {
@@ -24,74 +24,79 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-/// One line of progress: rewritten in place on a terminal, appended every few seconds
-/// otherwise (a log file or a pipe).
-class Progress {
- public:
-  explicit Progress(bool quiet) : quiet_(quiet), terminal_(isatty(fileno(stderr))) {}
-  bool due(Clock::time_point now) const { return !quiet_ && seconds(last_, now) >= (terminal_ ? 0.5 : 10.0); }
-  void show(Clock::time_point now, const std::string& line) {
-    last_ = now;
-    if (terminal_) std::cerr << "\r\033[K" << line << std::flush;
-    else std::cerr << line << "\n";
-  }
-  void end() const {
-    if (!quiet_ && terminal_) std::cerr << "\n";
-  }
-
- private:
-  bool quiet_, terminal_;
-  Clock::time_point last_ = Clock::now();
-};
+Checkpoint makeCheckpoint(const CompactionRun& run, const Simulation& sim, const StopCriterion& stop) {
+  Checkpoint c;
+  c.command = "compact";
+  c.options = run.optionsJson;
+  c.simulation = sim.restartState();
+  c.stop = stop.state();
+  return c;
+}
 
 }  // namespace
 
 CompactionSummary runCompaction(const CompactionRun& run) {
   const CompactionSettings& s = run.settings;
-  const CaseDescription c = compactionCase(s);
+  CaseDescription c = compactionCase(s);
   prepareOutputDirectory(run.outDirectory);
   const auto path = [&](const char* name) { return (std::filesystem::path(run.outDirectory) / name).string(); };
 
   const auto start = Clock::now();
   Simulation sim;
-  setUpSimulation(c, sim);
-  removeNetMotion(sim.grains());
-  sim.setTimeStep(s.timeStepFraction * sim.shortestCollisionTime());
-  sim.initialize();
+  StopCriterion stop(run.stop);
+  if (run.resume) {
+    c.insertions.clear();  // the grains come from the checkpoint
+    setUpSimulation(c, sim);
+    sim.restore(run.resume->simulation);
+    stop.restore(run.resume->stop);
+  } else {
+    setUpSimulation(c, sim);
+    removeNetMotion(sim.grains());
+    sim.setTimeStep(s.timeStepFraction * sim.shortestCollisionTime());
+    sim.initialize();
+  }
   const double placing = seconds(start, Clock::now());
-  if (!run.quiet)
-    std::cerr << "rdem compact: " << s.count << " " << run.shapeLabel << " (alpha " << run.alpha << ") placed in "
-              << placing << " s inside R = " << sim.pressureSphere().radius << "; dt = " << sim.timeStep()
-              << ", k_n/(p d) = " << s.stiffnessLevel << "\n";
+  if (!run.quiet) {
+    std::cerr << "rdem compact: " << s.count << " " << run.shapeLabel << " (alpha " << run.alpha << ") ";
+    if (run.resume) std::cerr << "resumed at step " << sim.stepCount() << " from " << checkpointPath(run.outDirectory);
+    else std::cerr << "placed in " << placing << " s inside R = " << sim.pressureSphere().radius;
+    std::cerr << "; dt = " << sim.timeStep() << ", k_n/(p d) = " << s.stiffnessLevel << "\n";
+  }
 
   double grainVolume = 0.0;
   for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
-  TimeSeriesWriter series(path("timeseries.csv"), sim);
-  series.write(sim);
-  StopCriterion stop(run.stop);
-  Progress progress(run.quiet);
+  TimeSeriesWriter series(path("timeseries.csv"), sim, run.resume ? sim.stepCount() : -1);
+  if (!run.resume) series.write(sim);
+  StopEstimate estimate(run.stop);
+  ProgressLine progress(run.quiet, run.progressInterval);
   const auto loopStart = Clock::now();
-  long stepsRun = 0;
+  const long firstStep = sim.stepCount();
+  bool done = false;
   try {
-    for (;;) {
+    while (!done) {
       sim.step();
-      ++stepsRun;
-      if (sim.stepCount() % run.sampleEvery != 0) continue;
-      series.write(sim);
-      const double kinetic = sim.kineticEnergy(), elastic = sim.elasticEnergy();
-      const bool done = stop.update(sim.stepCount(), kinetic, elastic);
-      const auto now = Clock::now();
-      if (progress.due(now) || (done && !run.quiet)) {
-        const double rate = stepsRun / seconds(loopStart, now);
-        std::ostringstream line;
-        line.precision(4);
-        line << "step " << sim.stepCount() << "  t " << sim.time() << "  phi " << grainVolume / sim.pressureSphere().volume()
-             << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY) << "  dEel " << stop.elasticChange()
-             << "  contacts " << sim.grainContacts().size() << "  " << rate << " steps/s";
-        if (run.stop.maxSteps > 0) line << "  <= " << (run.stop.maxSteps - sim.stepCount()) / rate << " s left";
-        progress.show(now, line.str());
+      if (sim.stepCount() % run.sampleEvery == 0) {
+        series.write(sim);
+        const double kinetic = sim.kineticEnergy(), elastic = sim.elasticEnergy();
+        done = stop.update(sim.stepCount(), kinetic, elastic);
+        estimate.add(sim.stepCount(), kinetic, elastic);
+        const auto now = Clock::now();
+        if (progress.due(now) || (done && !run.quiet)) {
+          const double rate = (sim.stepCount() - firstStep) / seconds(loopStart, now);
+          double left = estimate.stepsLeft(stop.elasticChange());
+          if (run.stop.maxSteps > 0) left = std::min(left < 0 ? 1e300 : left, double(run.stop.maxSteps - sim.stepCount()));
+          std::ostringstream line;
+          line.precision(4);
+          line << "step " << sim.stepCount() << "  t " << sim.time() << "  phi " << grainVolume / sim.pressureSphere().volume()
+               << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts "
+               << sim.grainContacts().size() << "  " << rate << " steps/s  ~" << formatDuration(left / rate) << " left";
+          progress.show(now, line.str());
+        }
       }
-      if (done) break;
+      if (run.checkpointEvery > 0 && (done || sim.stepCount() % run.checkpointEvery == 0)) {
+        series.flush();
+        writeCheckpoint(checkpointPath(run.outDirectory), makeCheckpoint(run, sim, stop));
+      }
     }
   } catch (const SimulationError&) {
     progress.end();
@@ -151,7 +156,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   out.steps = sim.stepCount();
   out.simulatedTime = sim.time();
   out.wallSeconds = wall;
-  out.grainStepsPerSecond = static_cast<double>(stepsRun) * s.count / seconds(loopStart, Clock::now());
+  out.grainStepsPerSecond = static_cast<double>(sim.stepCount() - firstStep) * s.count / seconds(loopStart, Clock::now());
 
   // The state is a case `rdem run` continues for as long again (duration must be > 0).
   CaseDescription forState = c;

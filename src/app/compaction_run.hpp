@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "io/checkpoint.hpp"
 #include "io/compaction_summary.hpp"
 #include "simulation/compaction_case.hpp"
 #include "simulation/stop_criterion.hpp"
@@ -21,9 +22,14 @@ struct CompactionRun {
   double coreMargin = 2.0; ///< core ball radius = R - coreMargin * (bounding diameter of the grain)
   int threads = 1;
   bool quiet = false;
+  double progressInterval = 5.0;  ///< seconds between two progress lines in a log or a pipe
+  long checkpointEvery = 0;       ///< steps between two checkpoints (0: none); the end writes one too
+  std::string optionsJson;        ///< the command's options, saved in each checkpoint for --resume
+  const Checkpoint* resume = nullptr;  ///< continue this checkpoint's run instead of starting one
 };
 
-/// Runs it; returns the summary (also written). Throws SimulationError when the run blows
+/// Runs it (or, with `resume`, continues it: the results are then bitwise those of the run
+/// straight through at the same thread count); returns the summary (also written). Throws SimulationError when the run blows
 /// up (the partial time series is kept) and std::runtime_error on I/O failure.
 CompactionSummary runCompaction(const CompactionRun& run);
 

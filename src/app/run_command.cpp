@@ -1,17 +1,27 @@
 // rdem run CASE.toml: read and check the case, build the system, integrate for the
-// requested duration, write the time series and the final state.
+// requested duration, write the time series and the final state. `--resume DIR` continues
+// the run saved in DIR/checkpoint.bin (which holds the case itself, so the original file
+// may have changed or gone); only the cadences of output, the step limit and the thread
+// count may then change.
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "analysis/contact_counts.hpp"
 #include "app/commands.hpp"
+#include "app/progress_line.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_reader.hpp"
+#include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
 #include "io/state_writer.hpp"
 #include "io/timeseries_writer.hpp"
@@ -21,30 +31,102 @@ namespace rdem {
 namespace {
 
 struct RunOptions {
-  std::string caseFile, outDirectory;
+  std::string caseFile, outDirectory, resumeDirectory;
   bool quiet = false;
   int threads = 0;
+  long maxSteps = 0;
+  long checkpointEvery = 0;
+  double progressInterval = 5.0;
 };
 
-int runCase(const RunOptions& options) {
-  if (options.threads < 0) {
-    std::cerr << "rdem: error: <command line>: option '--threads': must be >= 1" << std::endl;
-    return kExitBadInput;
-  }
-  if (options.threads > 0) omp_set_num_threads(options.threads);
+/// What a checkpoint of `rdem run` keeps besides the simulation: the case as it was at the
+/// start, written out whole (shapes included), and the options that shape the run.
+std::string savedOptions(const std::string& caseText, const RunOptions& o) {
+  nlohmann::json j;
+  j["case_file"] = o.caseFile;
+  j["case"] = caseText;
+  j["max_steps"] = o.maxSteps;
+  j["checkpoint_every"] = o.checkpointEvery;
+  j["progress_interval"] = o.progressInterval;
+  j["threads"] = o.threads;
+  return j.dump(1);
+}
+
+/// Options a resume may change (long names without dashes).
+const std::vector<std::string> kChangeableOnResume = {"resume", "max-steps", "threads", "quiet", "checkpoint-every",
+                                                      "progress-interval", "vtk-every", "vtk-resolution"};
+
+struct Prepared {
   CaseDescription c;
-  Simulation sim;
   std::string directory;
-  try {
-    c = readCaseFile(options.caseFile);
-    directory = options.outDirectory.empty() ? c.output.directory : options.outDirectory;
-    setUpSimulation(c, sim);
-    if (c.timeStep > 0.0 && c.timeStep > sim.shortestCollisionTime() / 10.0)
-      std::cerr << "rdem: warning: " << options.caseFile << ": key 'simulation.time_step': " << c.timeStep
+  std::string caseText;  ///< the case at its start, for checkpoints
+};
+
+/// Reads the case (or the checkpoint), sets the simulation up. Throws InputError,
+/// SimulationError (inadmissible initial state) or std::invalid_argument (a checkpoint that
+/// does not fit its case).
+Prepared prepare(const CLI::App& command, RunOptions& o, Simulation& sim) {
+  Prepared p;
+  if (o.resumeDirectory.empty()) {
+    if (o.caseFile.empty()) throw InputError("<command line>", 0, "case", "a case file is needed (or --resume DIR)");
+    p.c = readCaseFile(o.caseFile);
+    p.directory = o.outDirectory.empty() ? p.c.output.directory : o.outDirectory;
+    setUpSimulation(p.c, sim);
+    if (p.c.timeStep > 0.0 && p.c.timeStep > sim.shortestCollisionTime() / 10.0)
+      std::cerr << "rdem: warning: " << o.caseFile << ": key 'simulation.time_step': " << p.c.timeStep
                 << " is more than a tenth of the shortest collision time " << sim.shortestCollisionTime()
                 << "; contacts will be poorly resolved (the default is a 25th)\n";
     sim.initialize();
-    prepareOutputDirectory(directory);
+    p.caseText = formatState(sim, p.c);
+    return p;
+  }
+  for (const CLI::Option* option : command.get_options()) {
+    if (option->count() == 0) continue;
+    const std::string name = option->get_lnames().empty() ? "case" : option->get_lnames().front();
+    if (std::find(kChangeableOnResume.begin(), kChangeableOnResume.end(), name) == kChangeableOnResume.end())
+      throw InputError("<command line>", 0, name == "case" ? "case" : "--" + name,
+                       "cannot be given with --resume: the run goes on with the case and options saved in " +
+                           checkpointPath(o.resumeDirectory));
+  }
+  const std::string file = checkpointPath(o.resumeDirectory);
+  const Checkpoint checkpoint = readCheckpoint(file);
+  if (checkpoint.command != "run")
+    throw InputError(file, 0, "command", "this checkpoint belongs to `rdem " + checkpoint.command + "`; resume it with that command");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(checkpoint.options);
+    p.caseText = j.at("case").get<std::string>();
+    o.caseFile = j.at("case_file").get<std::string>();
+    // --max-steps is not inherited: a resumed run goes on to the case's duration unless told.
+    if (command.get_option("--checkpoint-every")->count() == 0) o.checkpointEvery = j.at("checkpoint_every").get<long>();
+    if (command.get_option("--progress-interval")->count() == 0) o.progressInterval = j.at("progress_interval").get<double>();
+    if (command.get_option("--threads")->count() == 0) o.threads = j.at("threads").get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file, 0, "options", std::string("the saved options cannot be read: ") + e.what());
+  }
+  p.c = readCaseText(p.caseText, file + " (its case)");
+  p.c.grains.clear();
+  p.c.insertions.clear();
+  p.directory = o.resumeDirectory;
+  setUpSimulation(p.c, sim);
+  sim.restore(checkpoint.simulation);
+  return p;
+}
+
+int runCase(const CLI::App& command, RunOptions options) {
+  auto bad = [](const std::string& option, const std::string& why) {
+    std::cerr << "rdem: error: <command line>: option '" << option << "': " << why << std::endl;
+    return kExitBadInput;
+  };
+  if (options.threads < 0) return bad("--threads", "must be >= 1");
+  if (options.maxSteps < 0) return bad("--max-steps", "must be >= 0 (0: the case's duration decides)");
+  if (options.checkpointEvery < 0) return bad("--checkpoint-every", "must be >= 0 (0: no checkpoints)");
+  if (!(options.progressInterval > 0.0)) return bad("--progress-interval", "must be > 0");
+  Simulation sim;
+  Prepared p;
+  try {
+    p = prepare(command, options, sim);
+    prepareOutputDirectory(p.directory);
   } catch (const InputError& e) {
     std::cerr << "rdem: error: " << e.what() << std::endl;
     return kExitBadInput;
@@ -52,44 +134,70 @@ int runCase(const RunOptions& options) {
     std::cerr << "rdem: error: " << options.caseFile << ": the initial state is not admissible: " << e.what() << std::endl;
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "rdem: error: " << e.what() << std::endl;
+    std::cerr << "rdem: error: " << (options.resumeDirectory.empty() ? "" : checkpointPath(options.resumeDirectory) + ": ")
+              << e.what() << std::endl;
     return kExitBadInput;
   }
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  const CaseDescription& c = p.c;
+  const bool resumed = !options.resumeDirectory.empty();
 
-  const auto path = [&](const char* name) { return (std::filesystem::path(directory) / name).string(); };
-  TimeSeriesWriter series(path("timeseries.csv"), sim);
-  series.write(sim);
-  const long steps = static_cast<long>(std::ceil(c.duration / sim.timeStep() - 1e-9));
+  const auto path = [&](const char* name) { return (std::filesystem::path(p.directory) / name).string(); };
+  TimeSeriesWriter series(path("timeseries.csv"), sim, resumed ? sim.stepCount() : -1);
+  if (!resumed) series.write(sim);
+  // The case's duration counts from its start (start_step), also when resumed.
+  const long endStep = c.startStep + static_cast<long>(std::ceil(c.duration / sim.timeStep() - 1e-9));
+  const long lastStep = options.maxSteps > 0 ? std::min(endStep, c.startStep + options.maxSteps) : endStep;
   if (!options.quiet)
-    std::cout << "rdem: " << sim.grains().size() << " grains, " << sim.shapes().size() << " shape(s), time step "
-              << sim.timeStep() << " (shortest collision time " << sim.shortestCollisionTime() << "), " << steps
-              << " steps\n";
+    std::cerr << "rdem: " << sim.grains().size() << " grains, " << sim.shapes().size() << " shape(s), time step "
+              << sim.timeStep() << " (shortest collision time " << sim.shortestCollisionTime() << "), steps "
+              << sim.stepCount() << " to " << lastStep << (resumed ? ", resumed from " + checkpointPath(p.directory) : "")
+              << "\n";
+  double grainVolume = 0.0;
+  for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
+  const std::string optionsJson = savedOptions(p.caseText, options);
   const auto start = std::chrono::steady_clock::now();
-  auto lastReport = start;
+  const long firstStep = sim.stepCount();
+  ProgressLine progress(options.quiet, options.progressInterval);
   try {
-    for (long n = 0; n < steps; ++n) {
+    while (sim.stepCount() < lastStep) {
       sim.step();
-      if ((n + 1) % c.output.every == 0 || n + 1 == steps) series.write(sim);
+      const long step = sim.stepCount();
+      if ((step - c.startStep) % c.output.every == 0 || step == endStep) series.write(sim);
+      if (options.checkpointEvery > 0 && (step % options.checkpointEvery == 0 || step == lastStep)) {
+        series.flush();
+        writeCheckpoint(checkpointPath(p.directory), Checkpoint{"run", optionsJson, sim.restartState(), {}});
+      }
       const auto now = std::chrono::steady_clock::now();
-      if (!options.quiet && std::chrono::duration<double>(now - lastReport).count() > 2.0) {
-        lastReport = now;
-        const double elapsed = std::chrono::duration<double>(now - start).count();
-        std::cout << "  step " << sim.stepCount() << "  t " << sim.time() << "  E_kin " << sim.kineticEnergy()
-                  << "  E_el " << sim.elasticEnergy() << "  contacts " << sim.grainContacts().size() << "  "
-                  << std::setprecision(3) << (n + 1) / elapsed << " steps/s" << std::setprecision(6) << std::endl;
+      if (progress.due(now)) {
+        const double rate = (step - firstStep) / std::chrono::duration<double>(now - start).count();
+        const double kinetic = sim.kineticEnergy(), elastic = sim.elasticEnergy();
+        std::ostringstream line;
+        line.precision(4);
+        line << "step " << step << "  t " << sim.time();
+        if (sim.hasPressureSphere()) line << "  phi " << grainVolume / sim.pressureSphere().volume();
+        line << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts "
+             << sim.grainContacts().size() << "  " << rate << " steps/s  " << formatDuration((lastStep - step) / rate)
+             << " left";
+        progress.show(now, line.str());
       }
     }
   } catch (const SimulationError& e) {
+    progress.end();
     series.finish();
     std::cerr << "rdem: simulation stopped: " << e.what() << std::endl;
     return kExitSimulationFailed;
   }
+  progress.end();
   series.finish();
-  writeState(path("final_state.toml"), sim, c);
+  CaseDescription forState = c;
+  forState.output.directory = p.directory;
+  writeState(path("final_state.toml"), sim, forState);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!options.quiet) {
     const ContactCounts n = countContacts(sim);
-    std::cout << "rdem: done, t = " << sim.time() << " after " << sim.stepCount() << " steps in " << elapsed << " s\n"
+    std::cout << "rdem: " << (sim.stepCount() < endStep ? "stopped by --max-steps" : "done") << ", t = " << sim.time()
+              << " after " << sim.stepCount() - firstStep << " steps in " << elapsed << " s\n"
               << "  kinetic energy " << sim.kineticEnergy() << ", elastic energy " << sim.elasticEnergy() << "\n"
               << "  contacts: " << n.grainGrain << " between grains (vertex-vertex " << n.of(ContactKind::VertexVertex)
               << ", vertex-edge " << n.of(ContactKind::VertexEdge) << ", vertex-face " << n.of(ContactKind::VertexFace)
@@ -104,11 +212,18 @@ int runCase(const RunOptions& options) {
 Command addRunCommand(CLI::App& app) {
   auto* c = app.add_subcommand("run", "run a simulation described by a TOML case file");
   auto options = std::make_shared<RunOptions>();
-  c->add_option("case", options->caseFile, "the case file (TOML; see the README for its keys)")->required();
+  c->add_option("case", options->caseFile, "the case file (TOML; see the README for its keys)");
   c->add_option("--out", options->outDirectory, "output directory (default: [output] directory of the case)");
   c->add_flag("--quiet", options->quiet, "print nothing but errors");
   c->add_option("--threads", options->threads, "OpenMP threads (default 1, or OMP_NUM_THREADS); results do not depend on it");
-  return {c, [options]() { return runCase(*options); }};
+  c->add_option("--max-steps", options->maxSteps, "stop after this many steps from the case's start (0: its duration decides)");
+  c->add_option("--checkpoint-every", options->checkpointEvery,
+                "steps between two checkpoints in DIR/checkpoint.bin (0: none); one is also written at the end");
+  c->add_option("--progress-interval", options->progressInterval, "seconds between two progress lines in a log or a pipe")
+      ->capture_default_str();
+  c->add_option("--resume", options->resumeDirectory,
+                "continue the run saved in DIR/checkpoint.bin and write its results in DIR");
+  return {c, [c, options]() { return runCase(*c, *options); }};
 }
 
 }  // namespace rdem

@@ -42,6 +42,14 @@ class ContactStore {
   /// Contacts of group g are [groupBegin()[g], groupBegin()[g + 1]).
   const std::vector<size_t>& groupBegin() const { return groupBegin_; }
   size_t size() const { return current_.size(); }
+  /// Put back the contacts of a checkpoint (Simulation::restore): `groupBegin` as
+  /// groupBegin() was; the next fill() then carries their histories over.
+  void restore(const std::vector<Contact>& contacts, const std::vector<size_t>& groupBegin) {
+    current_ = contacts;
+    groupBegin_ = groupBegin;
+    previous_.clear();
+    previousGroupBegin_.assign(1, 0);
+  }
   void clear() {
     current_.clear();
     previous_.clear();

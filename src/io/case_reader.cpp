@@ -39,8 +39,9 @@ int shapeIndex(const TomlTable& t, const std::map<std::string, int>& names) {
 
 }  // namespace
 
-CaseDescription readCaseFile(const std::string& path) {
-  const TomlTable root = parseTomlFile(path);
+namespace {
+
+CaseDescription readCase(const TomlTable& root, const std::string& path) {
   root.allowOnly({"simulation", "material", "shape", "grain", "insert", "wall", "sphere", "output"});
   CaseDescription c;
   c.sourceFile = path;
@@ -125,6 +126,14 @@ CaseDescription readCaseFile(const std::string& path) {
   c.output.directory = output.string("directory", "out");
   c.output.every = output.integer("every", 100, 1);
   return c;
+}
+
+}  // namespace
+
+CaseDescription readCaseFile(const std::string& path) { return readCase(parseTomlFile(path), path); }
+
+CaseDescription readCaseText(const std::string& text, const std::string& name) {
+  return readCase(parseTomlText(text, name), name);
 }
 
 }  // namespace rdem

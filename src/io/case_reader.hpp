@@ -10,5 +10,8 @@
 namespace rdem {
 
 CaseDescription readCaseFile(const std::string& path);
+/// A case held in memory (a checkpoint's); `name` stands for the file in error messages,
+/// and relative shape paths are taken from the working directory.
+CaseDescription readCaseText(const std::string& text, const std::string& name);
 
 }  // namespace rdem

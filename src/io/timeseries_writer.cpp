@@ -1,6 +1,8 @@
 #include "io/timeseries_writer.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <stdexcept>
@@ -9,15 +11,32 @@
 
 namespace rdem {
 
-TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const Simulation& sim)
+TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const Simulation& sim, long resumeAfterStep)
     : path_(path), partial_(path + ".partial"), sphereColumns_(sim.hasPressureSphere()) {
   for (int g = 0; g < sim.grains().size(); ++g) grainVolume_ += sim.shapes()[sim.grains().shape[g]].volume;
+  std::string header =
+      "step,time,kinetic_energy,elastic_energy,potential_energy,contacts,vertex_vertex,vertex_edge,vertex_face,"
+      "edge_edge,wall_contacts,neighbor_pairs";
+  header += sphereColumns_ ? ",sphere_radius,sphere_velocity,packing_fraction,pressure_balance" : "";
+  std::string kept = header + "\n";
+  if (resumeAfterStep >= 0) {
+    const std::string source = std::filesystem::exists(partial_) ? partial_ : path_;
+    std::ifstream old(source);
+    std::string line;
+    const long columns = std::count(header.begin(), header.end(), ',');
+    if (old && std::getline(old, line) && line == header) {
+      while (std::getline(old, line)) {
+        const size_t comma = line.find(',');
+        // A row cut short by a kill is the last one, and later than the checkpoint.
+        if (comma == std::string::npos || std::count(line.begin(), line.end(), ',') != columns) break;
+        if (std::stol(line.substr(0, comma)) > resumeAfterStep) break;
+        kept += line + "\n";
+      }
+    }
+  }
   out_.open(partial_, std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot create " + partial_);
-  out_ << "step,time,kinetic_energy,elastic_energy,potential_energy,contacts,vertex_vertex,vertex_edge,vertex_face,"
-          "edge_edge,wall_contacts,neighbor_pairs";
-  out_ << (sphereColumns_ ? ",sphere_radius,sphere_velocity,packing_fraction,pressure_balance\n" : "\n");
-  out_ << std::setprecision(std::numeric_limits<double>::max_digits10);
+  out_ << kept << std::setprecision(std::numeric_limits<double>::max_digits10);
 }
 
 void TimeSeriesWriter::write(const Simulation& sim) {

@@ -18,8 +18,14 @@ namespace rdem {
 class TimeSeriesWriter {
  public:
   /// The columns are chosen from `sim` (the membrane's appear when it has one).
-  TimeSeriesWriter(const std::string& path, const Simulation& sim);
+  /// resumeAfterStep >= 0 (a run resumed from a checkpoint): the rows already written up to
+  /// that step (from the .partial file of a run that was killed, else from the finished
+  /// file) are kept, the later ones dropped, and writing goes on after them.
+  TimeSeriesWriter(const std::string& path, const Simulation& sim, long resumeAfterStep = -1);
   void write(const Simulation& sim);
+  /// Push the rows written so far to the file (before a checkpoint, so that a resumed run
+  /// finds every row up to its step).
+  void flush() { out_.flush(); }
   /// Close and move into place (also after a failed run: its rows are still useful).
   void finish();
 

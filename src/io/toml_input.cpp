@@ -195,11 +195,9 @@ std::vector<TomlTable> TomlTable::tables(const std::string& key) const {
   return out;
 }
 
-TomlTable parseTomlFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, 0, "", "no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot be read");
+namespace {
+
+TomlTable parseTomlStream(std::istream& in, const std::string& path) {
   try {
     auto root = std::make_shared<const toml::value>(toml::parse(in, path));
     return TomlTable(root.get(), root, path, "");
@@ -209,6 +207,21 @@ TomlTable parseTomlFile(const std::string& path) {
   } catch (const std::exception& e) {
     throw InputError(path, 0, "", std::string("cannot be parsed: ") + e.what());
   }
+}
+
+}  // namespace
+
+TomlTable parseTomlFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, 0, "", "no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot be read");
+  return parseTomlStream(in, path);
+}
+
+TomlTable parseTomlText(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  return parseTomlStream(in, name);
 }
 
 }  // namespace rdem

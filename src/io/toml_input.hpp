@@ -66,5 +66,7 @@ class TomlTable {
 
 /// Parse a TOML file; syntax errors and missing files become InputErrors.
 TomlTable parseTomlFile(const std::string& path);
+/// The same for TOML held in memory; `name` stands for the file in error messages.
+TomlTable parseTomlText(const std::string& text, const std::string& name);
 
 }  // namespace rdem

@@ -58,6 +58,15 @@ void Simulation::initialize() {
   double smallestRadius = 1e300;
   for (const Shape& s : shapes_) smallestRadius = std::min(smallestRadius, s.radius);
   if (skin_ < 0.0) skin_ = 0.5 * smallestRadius;
+  prepareCaches();
+  grains_.updateAngularVelocities();
+  initialized_ = true;
+  poseGrains();
+  detectContacts();
+  computeForces();
+}
+
+void Simulation::prepareCaches() {
   neighbors_.setSkin(skin_);
   features_.setSkin(skin_);
   std::vector<const Shape*> grainShapes;
@@ -67,11 +76,75 @@ void Simulation::initialize() {
     boundingRadii_.push_back(shapes_[grains_.shape[g]].boundingRadius);
   }
   posed_.reserve(grainShapes);
-  grains_.updateAngularVelocities();
+}
+
+RestartState Simulation::restartState() const {
+  if (!initialized_) throw std::logic_error("Simulation::restartState() before initialize()");
+  RestartState s;
+  s.time = time_;
+  s.step = step_;
+  s.timeStep = dt_;
+  s.neighborSkin = skin_;
+  s.grains = grains_;
+  s.walls = walls_;
+  s.sphere = sphere_;
+  s.grainContacts = grainContacts_.contacts();
+  s.grainContactGroups = grainContacts_.groupBegin();
+  s.boundaryContacts = boundaryContacts_.contacts();
+  s.boundaryContactGroups = boundaryContacts_.groupBegin();
+  s.positionsAtListBuild = positionsAtListBuild_;
+  s.orientationsAtListBuild = orientationsAtListBuild_;
+  s.listBuilds = neighborListBuilds();
+  return s;
+}
+
+void Simulation::restore(const RestartState& s) {
+  const int n = s.grains.size();
+  auto fits = [&](size_t size) { return size == static_cast<size_t>(n); };
+  if (!fits(s.grains.shape.size()) || !fits(s.grains.position.size()) || !fits(s.grains.orientation.size()) ||
+      !fits(s.grains.velocity.size()) || !fits(s.grains.angularMomentum.size()) ||
+      !fits(s.grains.angularVelocity.size()) || !fits(s.grains.principalInertia.size()) ||
+      !fits(s.grains.force.size()) || !fits(s.grains.torque.size()) || !fits(s.positionsAtListBuild.size()) ||
+      !fits(s.orientationsAtListBuild.size()))
+    throw std::invalid_argument("restart state: the grain arrays do not have the same length");
+  for (int g = 0; g < n; ++g)
+    if (s.grains.shape[g] < 0 || s.grains.shape[g] >= static_cast<int>(shapes_.size()))
+      throw std::invalid_argument("restart state: grain " + std::to_string(g) + " has shape " +
+                                  std::to_string(s.grains.shape[g]) + ", but the case has " +
+                                  std::to_string(shapes_.size()) + " shape(s)");
+  for (int g = 0; g < n; ++g) {
+    const Shape& shape = shapes_[s.grains.shape[g]];
+    const double mass = density_ * shape.volume;
+    if (s.grains.mass[g] != mass || s.grains.principalInertia[g] != mass * shape.inertiaPerMass)
+      throw std::invalid_argument("restart state: the mass of grain " + std::to_string(g) + " is not that of its shape '" +
+                                  shape.name + "' (the shape or the density changed since it was saved)");
+  }
+  if (s.sphere.has_value() != sphere_.has_value() || s.walls.size() != walls_.size())
+    throw std::invalid_argument("restart state: its boundaries are not those of the case");
+  grains_ = s.grains;
+  walls_ = s.walls;
+  sphere_ = s.sphere;
+  dt_ = s.timeStep;
+  skin_ = s.neighborSkin;
+  time_ = s.time;
+  step_ = s.step;
+  prepareCaches();
+  // Both Verlet lists as they were built: from the poses of that step.
+  for (int g = 0; g < n; ++g) posed_.update(g, s.positionsAtListBuild[g], s.orientationsAtListBuild[g]);
+  neighbors_.build(s.positionsAtListBuild, boundingRadii_);
+  features_.build(neighbors_.pairs(), posed_);
+  positionsAtListBuild_ = s.positionsAtListBuild;
+  orientationsAtListBuild_ = s.orientationsAtListBuild;
+  listBuildOffset_ = s.listBuilds - neighbors_.rebuildCount();
+  if (s.grainContactGroups.size() != neighbors_.pairs().size() + 1 ||
+      s.boundaryContactGroups.size() != static_cast<size_t>(n) + 1 ||
+      s.grainContactGroups.back() != s.grainContacts.size() ||
+      s.boundaryContactGroups.back() != s.boundaryContacts.size())
+    throw std::invalid_argument("restart state: the saved contacts do not match the rebuilt neighbour list");
+  grainContacts_.restore(s.grainContacts, s.grainContactGroups);
+  boundaryContacts_.restore(s.boundaryContacts, s.boundaryContactGroups);
   initialized_ = true;
   poseGrains();
-  detectContacts();
-  computeForces();
 }
 
 void Simulation::poseGrains() {
@@ -90,6 +163,8 @@ void Simulation::detectContacts() {
     if (features_.needsRebuild(posed_)) {
       neighbors_.build(grains_.position, boundingRadii_);
       features_.build(neighbors_.pairs(), posed_);
+      positionsAtListBuild_ = grains_.position;
+      orientationsAtListBuild_ = grains_.orientation;
       rebuilt = true;
     }
   }

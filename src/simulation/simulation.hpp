@@ -28,6 +28,7 @@
 #include "geometry/shape.hpp"
 #include "physics/force_laws.hpp"
 #include "physics/grain_set.hpp"
+#include "simulation/restart_state.hpp"
 
 namespace rdem {
 
@@ -76,6 +77,14 @@ class Simulation {
   void initialize();
   void step();
 
+  /// What a checkpoint saves (simulation/restart_state.hpp); valid after initialize().
+  RestartState restartState() const;
+  /// Instead of initialize(): continue from a saved state. The shapes, force law, density
+  /// and gravity must be set as they were (the set-up of the same case); the grains,
+  /// boundaries, contacts, time and step are replaced. Throws std::invalid_argument when
+  /// the state does not fit the shapes.
+  void restore(const RestartState& state);
+
   // ---- state ----
   const std::vector<Shape>& shapes() const { return shapes_; }
   const GrainSet& grains() const { return grains_; }
@@ -103,7 +112,7 @@ class Simulation {
   double time() const { return time_; }
   long stepCount() const { return step_; }
   const StageTimes& stageTimes() const { return times_; }
-  long neighborListBuilds() const { return neighbors_.rebuildCount(); }
+  long neighborListBuilds() const { return listBuildOffset_ + neighbors_.rebuildCount(); }
   size_t neighborPairs() const { return neighbors_.pairs().size(); }
   /// Candidate sub-element pairs over all neighbour pairs (contact/feature_pair_list).
   size_t featurePairs() const { return features_.size(); }
@@ -113,6 +122,7 @@ class Simulation {
   double potentialEnergy() const;
 
  private:
+  void prepareCaches();
   void poseGrains();
   void detectContacts();
   void computeForces();
@@ -137,6 +147,10 @@ class Simulation {
   std::vector<double> boundingRadii_;
   ContactStore grainContacts_, boundaryContacts_;
   FeaturePairList features_;
+  // Grain poses at the last build of the two Verlet lists (for restartState()).
+  std::vector<Vec3> positionsAtListBuild_;
+  std::vector<Quat> orientationsAtListBuild_;
+  long listBuildOffset_ = 0;  // builds before a restore, so that the count survives it
   StageTimes times_;
   bool initialized_ = false;
 };

@@ -28,4 +28,19 @@ bool StopCriterion::update(long step, double kinetic, double elastic) {
   return false;
 }
 
+StopCriterion::State StopCriterion::state() const {
+  State s;
+  for (const Sample& sample : samples_) s.samples.emplace_back(sample.step, sample.elastic);
+  s.elasticChange = change_;
+  s.reason = reason_;
+  return s;
+}
+
+void StopCriterion::restore(const State& s) {
+  samples_.clear();
+  for (const auto& [step, elastic] : s.samples) samples_.push_back({step, elastic});
+  change_ = s.elasticChange;
+  reason_ = s.reason;
+}
+
 }  // namespace rdem

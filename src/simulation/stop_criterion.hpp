@@ -7,6 +7,8 @@
 
 #include <deque>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace rdem {
 
@@ -19,12 +21,21 @@ struct StopSettings {
 
 class StopCriterion {
  public:
+  /// What a checkpoint keeps: the samples of the current window and the last verdict.
+  struct State {
+    std::vector<std::pair<long, double>> samples;  ///< (step, E_el)
+    double elasticChange = 0.0;
+    std::string reason;
+  };
+
   explicit StopCriterion(const StopSettings& s) : settings_(s) {}
   /// Feed a sample; true when the run should stop. reason() then says why.
   bool update(long step, double kinetic, double elastic);
   const std::string& reason() const { return reason_; }
   /// Largest relative change of E_el over the window at the last sample (inf before a full window).
   double elasticChange() const { return change_; }
+  State state() const;
+  void restore(const State& state);
 
  private:
   StopSettings settings_;

@@ -1,0 +1,35 @@
+// Checkpoints: a complete, binary snapshot of a run (its Simulation's RestartState, the
+// stop criterion's window, the command and its options as JSON) from which `--resume`
+// continues bitwise as if never stopped. Written atomically (temp + rename), so a run killed
+// while writing leaves the previous checkpoint whole; a checksum closes the file, so a
+// damaged one is refused instead of resumed.
+// Layout (README, "checkpoint.bin"): the 8 bytes "RDEMCKPT", a uint32 version, a uint32
+// 0x01020304 (byte order: only the machine's own is read), then the fields in the order of
+// writeCheckpoint, doubles as IEEE-754 binary64, and a final uint64 FNV-1a of all bytes before.
+#pragma once
+
+#include <string>
+
+#include "simulation/restart_state.hpp"
+#include "simulation/stop_criterion.hpp"
+
+namespace rdem {
+
+struct Checkpoint {
+  std::string command;  ///< "compact" or "run": which command may resume it
+  std::string options;  ///< that command's options, JSON (app/ writes and reads them)
+  RestartState simulation;
+  StopCriterion::State stop;  ///< empty for `run`
+};
+
+/// The checkpoint file of an output directory.
+std::string checkpointPath(const std::string& directory);
+
+std::string encodeCheckpoint(const Checkpoint& checkpoint);
+/// Throws InputError(fileName, 0, field, why) on a truncated, damaged or foreign file.
+Checkpoint decodeCheckpoint(const std::string& bytes, const std::string& fileName);
+
+void writeCheckpoint(const std::string& path, const Checkpoint& checkpoint);
+Checkpoint readCheckpoint(const std::string& path);
+
+}  // namespace rdem

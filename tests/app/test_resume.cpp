@@ -1,0 +1,157 @@
+// `--checkpoint-every` and `--resume DIR` through the rdem binary: a run stopped at a
+// checkpoint and resumed (here on another thread count) ends exactly as the run straight
+// through; a run killed with SIGKILL, even while writing, leaves a checkpoint that resumes;
+// a resume that would change the physics is refused with exit code 2 and touches nothing.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "io/checkpoint.hpp"
+#include "support/run_rdem.hpp"
+#include "support/scratch_directory.hpp"
+
+namespace fs = std::filesystem;
+using rdem::support::runRdem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The file without the lines containing any of `skip` (the output directory's name,
+/// timings): what must be identical between two runs.
+std::string without(const fs::path& p, const std::vector<std::string>& skip) {
+  std::istringstream in(slurp(p));
+  std::string line, out;
+  while (std::getline(in, line)) {
+    bool drop = false;
+    for (const std::string& s : skip) drop |= line.find(s) != std::string::npos;
+    if (!drop) out += line + "\n";
+  }
+  return out;
+}
+
+const std::vector<std::string> kVarying = {"directory =", "wall_seconds", "grain_steps_per_second", "\"threads\""};
+
+void expectSameResults(const fs::path& a, const fs::path& b, const std::vector<std::string>& files) {
+  for (const std::string& f : files) {
+    ASSERT_TRUE(fs::exists(a / f) && fs::exists(b / f)) << f;
+    EXPECT_EQ(without(a / f, kVarying), without(b / f, kVarying)) << f << " differs";
+  }
+}
+
+class Resume : public rdem::support::ScratchDirectoryTest {};
+
+const std::string kCompaction = "compact --shape hexapod --alpha 2 --np 60 --mu 0.3 --seed 4 --quiet ";
+
+}  // namespace
+
+TEST_F(Resume, CompactionStoppedAtACheckpointEndsAsTheRunStraightThrough) {
+  const fs::path straight = dir_ / "straight", split = dir_ / "split";
+  ASSERT_EQ(runRdem(kCompaction + "--max-steps 3000 --out " + straight.string()).exitCode, 0);
+  ASSERT_EQ(runRdem(kCompaction + "--max-steps 1400 --checkpoint-every 700 --out " + split.string()).exitCode, 0);
+  EXPECT_NE(slurp(straight / "state.toml"), slurp(split / "state.toml"));
+  const auto o = runRdem("compact --resume " + split.string() + " --max-steps 3000 --threads 2");
+  ASSERT_EQ(o.exitCode, 0) << o.stderrText;
+  expectSameResults(straight, split, {"state.toml", "timeseries.csv", "summary.json"});
+}
+
+TEST_F(Resume, RunStoppedAtACheckpointEndsAsTheRunStraightThrough) {
+  std::string text = slurp(fs::path(RDEM_SOURCE_DIR) / "examples/hexapods_in_a_box/case.toml");
+  const size_t at = text.find("duration = 0.5");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 14, "duration = 0.06");
+  const std::string caseFile = write(text, "case.toml");
+  const fs::path straight = dir_ / "straight", split = dir_ / "split";
+  ASSERT_EQ(runRdem("run " + caseFile + " --quiet --out " + straight.string()).exitCode, 0);
+  ASSERT_EQ(runRdem("run " + caseFile + " --quiet --max-steps 1500 --checkpoint-every 500 --out " + split.string()).exitCode, 0);
+  fs::remove(caseFile);  // the checkpoint holds the case
+  const auto o = runRdem("run --resume " + split.string() + " --quiet --threads 2");
+  ASSERT_EQ(o.exitCode, 0) << o.stderrText;
+  expectSameResults(straight, split, {"final_state.toml", "timeseries.csv"});
+}
+
+TEST_F(Resume, ChangingThePhysicsOnResumeIsRefusedAndTouchesNothing) {
+  const fs::path out = dir_ / "run";
+  ASSERT_EQ(runRdem(kCompaction + "--max-steps 500 --checkpoint-every 500 --out " + out.string()).exitCode, 0);
+  const std::string state = slurp(out / "state.toml"), checkpoint = slurp(out / "checkpoint.bin");
+  for (const char* change : {"--np 10", "--mu 0.5", "--pressure 2", "--out elsewhere"}) {
+    const auto o = runRdem("compact --resume " + out.string() + " " + change);
+    EXPECT_EQ(o.exitCode, 2) << change;
+    EXPECT_NE(o.stderrText.find(std::string(change).substr(0, std::string(change).find(' '))), std::string::npos)
+        << o.stderrText;
+  }
+  const auto asRun = runRdem("run --resume " + out.string());
+  EXPECT_EQ(asRun.exitCode, 2);
+  EXPECT_NE(asRun.stderrText.find("rdem compact"), std::string::npos) << asRun.stderrText;
+  const auto missing = runRdem("compact --resume " + (dir_ / "nothing").string());
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_NE(missing.stderrText.find("checkpoint.bin"), std::string::npos) << missing.stderrText;
+  EXPECT_EQ(slurp(out / "state.toml"), state);
+  EXPECT_EQ(slurp(out / "checkpoint.bin"), checkpoint);
+}
+
+// A run killed while it writes a checkpoint (the write is held half done by the test hook
+// RDEM_CHECKPOINT_WRITE_PAUSE_MS, so the kill lands in it for certain) leaves the previous
+// checkpoint whole; after three such kills and resumes the run still ends as the run
+// straight through.
+TEST_F(Resume, KilledWhileWritingLeavesThePreviousCheckpointAndStillEndsAsTheRunStraightThrough) {
+  const std::string args = "compact --shape sphere --np 300 --seed 9 --quiet --max-steps 3000 ";
+  const fs::path straight = dir_ / "straight", killed = dir_ / "killed";
+  ASSERT_EQ(runRdem(args + "--out " + straight.string()).exitCode, 0);
+  const std::string checkpoint = rdem::checkpointPath(killed.string());
+  auto temporary = [&]() -> fs::path {
+    if (fs::exists(killed))
+      for (const auto& entry : fs::directory_iterator(killed))
+        if (entry.path().filename().string().rfind("checkpoint.bin.tmp", 0) == 0) return entry.path();
+    return {};
+  };
+  long lastStep = -1;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const std::string command = std::string(RDEM_BINARY) + " " +
+                                (attempt == 0 ? args + "--checkpoint-every 250 --out " + killed.string()
+                                              : "compact --resume " + killed.string() + " --quiet");
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      setenv("RDEM_CHECKPOINT_WRITE_PAUSE_MS", "300", 1);
+      execl("/bin/sh", "sh", "-c", ("exec " + command + " >/dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    // Wait for a write in progress while an earlier checkpoint exists, then kill.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    const std::string before = fs::exists(checkpoint) ? slurp(checkpoint) : "";
+    while (!(fs::exists(checkpoint) && slurp(checkpoint) != before && !temporary().empty()) &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    const fs::path halfWritten = temporary();
+    ASSERT_FALSE(halfWritten.empty()) << "no checkpoint was being written within 120 s";
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+    // The half-written file is there, and it is not a checkpoint; the previous one is.
+    ASSERT_TRUE(fs::exists(halfWritten));
+    EXPECT_ANY_THROW(rdem::decodeCheckpoint(slurp(halfWritten), halfWritten.string()));
+    fs::remove(halfWritten);
+    long step = -1;
+    EXPECT_NO_THROW(step = rdem::readCheckpoint(checkpoint).simulation.step) << "after kill " << attempt;
+    EXPECT_GT(step, lastStep) << "each resumed run must get further";
+    lastStep = step;
+  }
+  const auto o = runRdem("compact --resume " + killed.string() + " --quiet");
+  ASSERT_EQ(o.exitCode, 0) << o.stderrText;
+  expectSameResults(straight, killed, {"state.toml", "timeseries.csv", "summary.json"});
+}

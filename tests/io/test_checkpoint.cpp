@@ -1,0 +1,170 @@
+// Checkpoints: a run saved at step K, encoded, decoded and restored into a freshly set-up
+// simulation goes on bit for bit as the run that never stopped (also on another thread
+// count, since results do not depend on it); a damaged or truncated file is refused.
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <cstring>
+
+#include "io/checkpoint.hpp"
+#include "io/input_error.hpp"
+#include "io/shape_input.hpp"
+#include "simulation/compaction_case.hpp"
+#include "simulation/setup.hpp"
+
+using namespace rdem;
+
+namespace {
+
+/// Frictional pentagons poured on a floor: tangential springs, walls, grain-grain contacts.
+CaseDescription pour() {
+  CaseDescription c;
+  ShapeSpec spec;
+  spec.kind = "pentagon";
+  spec.alpha = 3.0;
+  spec.diameter = 0.2;
+  c.shapes.push_back(makePreparedShape(spec));
+  LinearSpringDashpot law;
+  law.normalStiffness = 1e4;
+  law.restitution = 0.4;
+  law.tangentialStiffness = 2e3;
+  law.friction = 0.5;
+  c.law = law;
+  c.gravity = Vec3(0, 0, -9.81);
+  c.seed = 5;
+  RandomInsertion in;
+  in.shape = 0;
+  in.count = 40;
+  in.region.boxMin = Vec3(-1.5, -1.5, 0.0);
+  in.region.boxMax = Vec3(1.5, 1.5, 2.0);
+  in.maxSpeed = 0.5;
+  in.maxAngularSpeed = 3.0;
+  c.insertions.push_back(in);
+  c.walls.push_back(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
+  return c;
+}
+
+/// Frictional hexapods squeezed by the pressure sphere (eq. 6).
+CaseDescription compaction() {
+  CompactionSettings s;
+  ShapeSpec spec;
+  spec.kind = "hexapod";
+  spec.alpha = 2.0;
+  spec.diameter = 1.0;
+  s.shape = makePreparedShape(spec);
+  s.count = 60;
+  s.friction = 0.3;
+  s.seed = 2;
+  return compactionCase(s);
+}
+
+bool sameBits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
+
+void expectSameState(const Simulation& a, const Simulation& b) {
+  ASSERT_EQ(a.stepCount(), b.stepCount());
+  ASSERT_EQ(a.time(), b.time());
+  ASSERT_EQ(a.grains().size(), b.grains().size());
+  for (int g = 0; g < a.grains().size(); ++g) {
+    ASSERT_TRUE(sameBits(a.grains().position[g], b.grains().position[g])) << "grain " << g;
+    ASSERT_TRUE(sameBits(a.grains().velocity[g], b.grains().velocity[g])) << "grain " << g;
+    ASSERT_TRUE(sameBits(a.grains().angularMomentum[g], b.grains().angularMomentum[g])) << "grain " << g;
+    ASSERT_EQ(std::memcmp(a.grains().orientation[g].coeffs().data(), b.grains().orientation[g].coeffs().data(), 32), 0);
+    ASSERT_TRUE(sameBits(a.grains().force[g], b.grains().force[g])) << "grain " << g;
+  }
+  const auto& ca = a.grainContacts().contacts();
+  const auto& cb = b.grainContacts().contacts();
+  ASSERT_EQ(ca.size(), cb.size());
+  for (size_t k = 0; k < ca.size(); ++k) ASSERT_TRUE(sameBits(ca[k].tangentialSpring, cb[k].tangentialSpring)) << k;
+  if (a.hasPressureSphere()) {
+    EXPECT_EQ(a.pressureSphere().radius, b.pressureSphere().radius);
+    EXPECT_EQ(a.pressureSphere().radialVelocity, b.pressureSphere().radialVelocity);
+  }
+  EXPECT_EQ(a.neighborListBuilds(), b.neighborListBuilds());
+}
+
+void expectResumeIsExact(const CaseDescription& c, int stepsBefore, int stepsAfter, int threadsAfter) {
+  Simulation straight, first;
+  setUpSimulation(c, straight);
+  straight.initialize();
+  setUpSimulation(c, first);
+  first.initialize();
+  for (int n = 0; n < stepsBefore; ++n) first.step();
+  ASSERT_GT(first.grainContacts().size(), 0u) << "no contact carries a history across the checkpoint";
+  Checkpoint saved{"test", "{}", first.restartState(), {}};
+  const Checkpoint read = decodeCheckpoint(encodeCheckpoint(saved), "memory");
+
+  CaseDescription bare = c;
+  bare.insertions.clear();
+  bare.grains.clear();
+  Simulation resumed;
+  setUpSimulation(bare, resumed);
+  resumed.restore(read.simulation);
+
+  const int before = omp_get_max_threads();
+  for (int n = 0; n < stepsBefore + stepsAfter; ++n) straight.step();
+  omp_set_num_threads(threadsAfter);
+  for (int n = 0; n < stepsAfter; ++n) resumed.step();
+  omp_set_num_threads(before);
+  // Frictional contacts kept their springs across the checkpoint (else forces differ).
+  bool sliding = false;
+  for (const Contact& k : straight.grainContacts().contacts()) sliding |= k.tangentialSpring.norm() > 0.0;
+  EXPECT_TRUE(sliding);
+  expectSameState(straight, resumed);
+}
+
+}  // namespace
+
+TEST(Checkpoint, PourResumedGoesOnBitForBit) { expectResumeIsExact(pour(), 3000, 2000, 1); }
+
+TEST(Checkpoint, CompactionResumedOnTwoThreadsGoesOnBitForBit) { expectResumeIsExact(compaction(), 2000, 2000, 2); }
+
+TEST(Checkpoint, StopCriterionWindowAndOptionsSurvive) {
+  Simulation sim;
+  setUpSimulation(pour(), sim);
+  sim.initialize();
+  Checkpoint c{"compact", "{\"np\": 40}", sim.restartState(), {{{100, 1.5}, {200, 2.25}}, 0.125, "max_steps"}};
+  const Checkpoint r = decodeCheckpoint(encodeCheckpoint(c), "memory");
+  EXPECT_EQ(r.command, "compact");
+  EXPECT_EQ(r.options, c.options);
+  EXPECT_EQ(r.stop.samples, c.stop.samples);
+  EXPECT_EQ(r.stop.elasticChange, 0.125);
+  EXPECT_EQ(r.stop.reason, "max_steps");
+}
+
+TEST(Checkpoint, DamagedOrTruncatedFilesAreRefused) {
+  Simulation sim;
+  setUpSimulation(pour(), sim);
+  sim.initialize();
+  const std::string bytes = encodeCheckpoint(Checkpoint{"run", "{}", sim.restartState(), {}});
+  auto refused = [](const std::string& b, const std::string& why) {
+    try {
+      decodeCheckpoint(b, "ck.bin");
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "ck.bin");
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+      return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(refused(bytes.substr(0, bytes.size() / 2), "checksum"));
+  std::string flipped = bytes;
+  flipped[bytes.size() / 3] ^= 0x10;
+  EXPECT_TRUE(refused(flipped, "checksum"));
+  EXPECT_TRUE(refused("RDEMCKP", "not an rdem checkpoint"));
+  EXPECT_TRUE(refused("hello, world, this is not a checkpoint", "not an rdem checkpoint"));
+  EXPECT_FALSE(refused(bytes, ""));
+}
+
+TEST(Checkpoint, RestoreRefusesAStateOfOtherShapes) {
+  Simulation sim;
+  setUpSimulation(pour(), sim);
+  sim.initialize();
+  const RestartState state = sim.restartState();
+  CaseDescription other = pour();
+  other.insertions.clear();
+  other.density = 2.0;  // same shapes, other grain masses
+  Simulation wrong;
+  setUpSimulation(other, wrong);
+  EXPECT_THROW(wrong.restore(state), std::invalid_argument);
+}
