@@ -117,7 +117,12 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   run.quiet = quiet;
   run.progressInterval = progressInterval;
   run.checkpointEvery = checkpointEvery;
-  run.optionsJson = toJson();
+  // Saved as the single run it is (a sweep point resumes with `rdem compact --resume`).
+  CompactionOptions point = *this;
+  point.alpha = alphaValue;
+  point.seed = seedValue;
+  point.outDirectory = directory;
+  run.optionsJson = point.toJson();
   run.outDirectory = directory;
   try {
     prepareOutputDirectory(directory);
@@ -200,6 +205,12 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
     }
   });
   return o;
+}
+
+std::string CompactionOptions::physicsJson() const {
+  nlohmann::json j = nlohmann::json::parse(toJson());
+  for (const char* key : {"max_steps", "threads", "quiet", "checkpoint_every", "progress_interval"}) j.erase(key);
+  return j.dump();
 }
 
 const std::vector<std::string>& CompactionOptions::changeableOnResume() {

@@ -46,6 +46,8 @@ struct CompactionOptions {
   /// The options `--resume` lets the command line change (the cadences of what is written
   /// and how fast it runs, never the physics): their long names, without dashes.
   static const std::vector<std::string>& changeableOnResume();
+  /// toJson() without the options a resume may change: equal for two runs of one physics.
+  std::string physicsJson() const;
 };
 
 }  // namespace rdem

@@ -13,6 +13,7 @@
 #include "app/commands.hpp"
 #include "app/compaction_options.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
 #include "simulation/simulation.hpp"
 
@@ -51,8 +52,21 @@ int runSweep(const CompactionOptions& options) {
         if (!options.quiet) std::cerr << "rdem sweep: " << run.outDirectory << " already done, skipped\n";
         continue;
       }
-      if (!options.quiet) std::cerr << "rdem sweep: running " << run.outDirectory << "\n";
-      rows.push_back(runCompaction(run));
+      // A point interrupted after a checkpoint goes on from it.
+      const std::string checkpointFile = checkpointPath(run.outDirectory);
+      Checkpoint checkpoint;
+      CompactionRun point = run;
+      if (fs::exists(checkpointFile)) {
+        checkpoint = readCheckpoint(checkpointFile);
+        if (CompactionOptions::fromJson(checkpoint.options, checkpointFile).physicsJson() !=
+            CompactionOptions::fromJson(run.optionsJson, checkpointFile).physicsJson())
+          throw InputError(checkpointFile, 0, "options",
+                           "saved by a sweep with other options; remove it or run the sweep with the same options");
+        point.resume = &checkpoint;
+      }
+      if (!options.quiet)
+        std::cerr << "rdem sweep: " << (point.resume ? "resuming " : "running ") << run.outDirectory << "\n";
+      rows.push_back(runCompaction(point));
     } catch (const SimulationError& e) {
       std::cerr << "rdem sweep: " << run.outDirectory << " failed: " << e.what() << std::endl;
       return kExitSimulationFailed;

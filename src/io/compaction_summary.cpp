@@ -3,6 +3,8 @@
 #include <fstream>
 #include <functional>
 #include <iomanip>
+#include <limits>
+#include <type_traits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -24,7 +26,17 @@ struct Field {
 template <class T>
 Field field(const char* name, T CompactionSummary::*member) {
   return {name, [member](const CompactionSummary& s) { return nlohmann::ordered_json(s.*member); },
-          [member](CompactionSummary& s, const nlohmann::json& j) { s.*member = j.get<T>(); }};
+          [member](CompactionSummary& s, const nlohmann::json& j) {
+            // JSON has no infinity: the writer puts null for a number that is not finite
+            // (elastic_change before a whole window, E_kin/E_el without contacts).
+            if constexpr (std::is_floating_point_v<T>) {
+              if (j.is_null()) {
+                s.*member = std::numeric_limits<T>::infinity();
+                return;
+              }
+            }
+            s.*member = j.get<T>();
+          }};
 }
 
 const std::vector<Field>& fields() {

@@ -155,3 +155,18 @@ TEST_F(Resume, KilledWhileWritingLeavesThePreviousCheckpointAndStillEndsAsTheRun
   ASSERT_EQ(o.exitCode, 0) << o.stderrText;
   expectSameResults(straight, killed, {"state.toml", "timeseries.csv", "summary.json"});
 }
+
+// A sweep skips its finished points (reading their summaries back, null numbers included)
+// and resumes an interrupted one from its checkpoint, ending as the point run straight.
+TEST_F(Resume, SweepResumesAnInterruptedPointFromItsCheckpoint) {
+  const std::string shape = "--shape hexapod --np 40 ";
+  const fs::path sweep = dir_ / "sweep", straight = dir_ / "straight";
+  ASSERT_EQ(runRdem("sweep " + shape + "--seeds 1 --quiet --alpha 2,3 --max-steps 600 --checkpoint-every 300 --out " + sweep.string()).exitCode, 0);
+  fs::remove(sweep / "hexapod_a3_s1" / "summary.json");  // as if killed after its last checkpoint
+  const auto o = runRdem("sweep " + shape + "--seeds 1 --alpha 2,3 --max-steps 1200 --out " + sweep.string());
+  ASSERT_EQ(o.exitCode, 0) << o.stderrText;
+  EXPECT_NE(o.stderrText.find("hexapod_a2_s1 already done"), std::string::npos) << o.stderrText;
+  EXPECT_NE(o.stderrText.find("resuming " + (sweep / "hexapod_a3_s1").string()), std::string::npos) << o.stderrText;
+  ASSERT_EQ(runRdem("compact " + shape + "--seed 1 --quiet --alpha 3 --max-steps 1200 --out " + straight.string()).exitCode, 0);
+  expectSameResults(straight, sweep / "hexapod_a3_s1", {"state.toml", "timeseries.csv", "summary.json"});
+}
