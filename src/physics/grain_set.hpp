@@ -11,9 +11,12 @@
 
 namespace rdem {
 
-/// Three equal principal moments (to 1e-12 relative): angular velocity = L / I.
+/// Three equal principal moments: angular velocity = L / I. "Equal" to 1e-9 relative: the
+/// moments of curved shapes come from adaptive quadrature good to about 1e-11 (hexapods,
+/// equal by symmetry, come out 1e-12 to 6e-12 apart), and treating moments 1e-9 apart as
+/// equal changes omega by 1e-9 relative, far below the time integration's error.
 inline bool isIsotropic(const Vec3& inertia) {
-  return inertia.maxCoeff() - inertia.minCoeff() <= 1e-12 * inertia.maxCoeff();
+  return inertia.maxCoeff() - inertia.minCoeff() <= 1e-9 * inertia.maxCoeff();
 }
 
 struct GrainSet {

@@ -5,7 +5,7 @@
 // (Dullweber, Reich & Leimkuhler, J. Chem. Phys. 107, 5840 (1997); "NO_SQUISH", Miller et
 // al., J. Chem. Phys. 116, 8649 (2002)): symplectic, time-reversible, keeps |L| exactly and
 // the kinetic energy without drift, so a free asymmetric body precesses correctly. A body
-// whose three moments are equal (to 1e-12) turns at constant omega: one exact rotation.
+// whose three moments are equal (to 1e-9, see isIsotropic) turns at constant omega: one exact rotation.
 #pragma once
 
 #include "physics/grain_set.hpp"

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <vector>
 
+#include "io/shape_input.hpp"
 #include "physics/integrator.hpp"
 #include "simulation/simulation.hpp"
 #include "support/analytic_shapes.hpp"
@@ -127,4 +128,27 @@ TEST(FreeRotation, SphericalTopTurnsAtConstantOmegaExactly) {
   const Vec3 omega = momentum / 0.4;
   const Quat exact = Quat(Eigen::AngleAxisd(omega.norm() * dt * steps, omega.normalized())) * start;
   EXPECT_LT(q.angularDistance(exact), 1e-10);
+}
+
+TEST(FreeRotation, HexapodsAndCubesAreRecognisedAsSphericalTops) {
+  // Their three moments are equal by symmetry (three orthogonal arms; a cube's octahedral
+  // group); the quadrature gives them equal to its accuracy, and they must take the
+  // spherical-top path. A pentagonal plate (two equal moments, one different) must not.
+  for (double alpha : {1.5, 3.0, 5.0, 9.0}) {
+    ShapeSpec spec;
+    spec.kind = "hexapod";
+    spec.alpha = alpha;
+    spec.diameter = 1.0;
+    EXPECT_TRUE(isIsotropic(makePreparedShape(spec).inertiaPerMass)) << "hexapod alpha " << alpha;
+  }
+  ShapeSpec cube;
+  cube.kind = "cube";
+  cube.edge = 1.0;
+  cube.radius = 0.1;
+  EXPECT_TRUE(isIsotropic(makePreparedShape(cube).inertiaPerMass));
+  ShapeSpec plate;
+  plate.kind = "pentagon";
+  plate.alpha = 1.5;
+  plate.diameter = 1.0;
+  EXPECT_FALSE(isIsotropic(makePreparedShape(plate).inertiaPerMass));
 }
