@@ -1,5 +1,6 @@
-// rdem run CASE.toml: read and check the case, build the system, integrate for the
-// requested duration, write the time series and the final state.
+// rdem run CASE: read and check the case (rdem's TOML, or a Rockable conf recognised by its
+// first word), build the system, integrate for the requested duration, write the time
+// series and the final state (also as a Rockable run folder with --rockable).
 #include <omp.h>
 
 #include <chrono>
@@ -11,8 +12,9 @@
 #include "analysis/contact_counts.hpp"
 #include "app/commands.hpp"
 #include "io/atomic_file.hpp"
-#include "io/case_reader.hpp"
+#include "io/case_format.hpp"
 #include "io/input_error.hpp"
+#include "io/rockable_export.hpp"
 #include "io/state_writer.hpp"
 #include "io/timeseries_writer.hpp"
 #include "simulation/setup.hpp"
@@ -21,10 +23,12 @@ namespace rdem {
 namespace {
 
 struct RunOptions {
-  std::string caseFile, outDirectory;
-  bool quiet = false;
+  std::string caseFile, outDirectory, format = "auto";
+  bool quiet = false, rockable = false;
   int threads = 0;
 };
+
+constexpr const char* kRockableSubdirectory = "rockable";
 
 int runCase(const RunOptions& options) {
   if (options.threads < 0) {
@@ -34,16 +38,21 @@ int runCase(const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   CaseDescription c;
   Simulation sim;
-  std::string directory;
+  std::string directory, timeStepKey;
   try {
-    c = readCaseFile(options.caseFile);
+    LoadedCase loaded = readCase(options.caseFile, caseFormatFromName(options.format));
+    c = std::move(loaded.description);
+    timeStepKey = loaded.timeStepKey;
+    for (const std::string& w : loaded.warnings) std::cerr << "rdem: warning: " << w << "\n";
     directory = options.outDirectory.empty() ? c.output.directory : options.outDirectory;
     setUpSimulation(c, sim);
     if (c.timeStep > 0.0 && c.timeStep > sim.shortestCollisionTime() / 10.0)
-      std::cerr << "rdem: warning: " << options.caseFile << ": key 'simulation.time_step': " << c.timeStep
+      std::cerr << "rdem: warning: " << options.caseFile << ": key '" << timeStepKey << "': " << c.timeStep
                 << " is more than a tenth of the shortest collision time " << sim.shortestCollisionTime()
                 << "; contacts will be poorly resolved (the default is a 25th)\n";
     sim.initialize();
+    // The export checks its input (shape names) now, so that a refusal comes before any output.
+    if (options.rockable) makeRockableExport(sim, c);
     prepareOutputDirectory(directory);
   } catch (const InputError& e) {
     std::cerr << "rdem: error: " << e.what() << std::endl;
@@ -86,6 +95,12 @@ int runCase(const RunOptions& options) {
   }
   series.finish();
   writeState(path("final_state.toml"), sim, c);
+  std::string rockableFiles;
+  if (options.rockable) {
+    const RockableExport exported = makeRockableExport(sim, c);
+    for (const std::string& d : exported.dropped) std::cerr << "rdem: warning: Rockable export: dropped " << d << "\n";
+    for (const std::string& p : writeRockableExport(path(kRockableSubdirectory), exported)) rockableFiles += ", " + p;
+  }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!options.quiet) {
     const ContactCounts n = countContacts(sim);
@@ -94,7 +109,7 @@ int runCase(const RunOptions& options) {
               << "  contacts: " << n.grainGrain << " between grains (vertex-vertex " << n.of(ContactKind::VertexVertex)
               << ", vertex-edge " << n.of(ContactKind::VertexEdge) << ", vertex-face " << n.of(ContactKind::VertexFace)
               << ", edge-edge " << n.of(ContactKind::EdgeEdge) << "), " << n.grainWall << " with walls\n"
-              << "  wrote " << path("timeseries.csv") << " and " << path("final_state.toml") << std::endl;
+              << "  wrote " << path("timeseries.csv") << ", " << path("final_state.toml") << rockableFiles << std::endl;
   }
   return kExitSuccess;
 }
@@ -102,9 +117,13 @@ int runCase(const RunOptions& options) {
 }  // namespace
 
 Command addRunCommand(CLI::App& app) {
-  auto* c = app.add_subcommand("run", "run a simulation described by a TOML case file");
+  auto* c = app.add_subcommand("run", "run a simulation described by a TOML case file or a Rockable conf");
   auto options = std::make_shared<RunOptions>();
-  c->add_option("case", options->caseFile, "the case file (TOML; see the README for its keys)")->required();
+  c->add_option("case", options->caseFile, "the case file (TOML, or a Rockable conf; see the README)")->required();
+  c->add_option("--format", options->format,
+                "auto (a file starting with the word Rockable is a Rockable conf), toml or rockable");
+  c->add_flag("--rockable", options->rockable,
+              "also write the final state as a Rockable run folder, DIR/rockable/{conf0,shapes.shp,drivingSystem.txt}");
   c->add_option("--out", options->outDirectory, "output directory (default: [output] directory of the case)");
   c->add_flag("--quiet", options->quiet, "print nothing but errors");
   c->add_option("--threads", options->threads, "OpenMP threads (default 1, or OMP_NUM_THREADS); results do not depend on it");

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <climits>
 #include <cmath>
 #include <fstream>
@@ -15,6 +14,7 @@
 #include "geometry/mass_properties.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "io/text_tokens.hpp"
 
 namespace rdem {
 namespace {
@@ -35,52 +35,9 @@ std::string keywordList() {
 // Rockable's kwParser treats these as the start of a comment where a keyword is expected.
 bool isComment(const std::string& t) { return t[0] == '#' || t[0] == '/' || t[0] == '!'; }
 
-struct Token {
-  std::string text;
-  int line;
-};
+using Token = TextToken;
 
-std::vector<Token> tokenize(std::istream& in) {
-  std::vector<Token> tokens;
-  std::string text;
-  int line = 0;
-  while (std::getline(in, text)) {
-    ++line;
-    std::istringstream words(text);  // splits on any whitespace, so CRLF files are fine
-    std::string word;
-    while (words >> word) tokens.push_back({word, line});
-  }
-  return tokens;
-}
-
-// The whole token must be the number: "1.5x" is an error, not 1.5 followed by garbage.
-std::optional<double> toDouble(const std::string& s) {
-  const char* first = s.data();
-  const char* last = first + s.size();
-  if (first != last && *first == '+') ++first;  // istream (Rockable) accepts a leading '+'
-  if (first == last || *first == '+' || (*first == '-' && s[0] == '+')) return std::nullopt;
-  double x = 0.0;
-  const auto [end, ec] = std::from_chars(first, last, x);
-  if (ec != std::errc() || end != last || !std::isfinite(x)) return std::nullopt;
-  return x;
-}
-
-std::optional<long long> toInteger(const std::string& s) {
-  const char* first = s.data();
-  const char* last = first + s.size();
-  if (first != last && *first == '+') ++first;
-  if (first == last || *first == '+' || (*first == '-' && s[0] == '+')) return std::nullopt;
-  long long x = 0;
-  const auto [end, ec] = std::from_chars(first, last, x);
-  if (ec != std::errc() || end != last) return std::nullopt;
-  return x;
-}
-
-std::string num(double x) {
-  char buf[32];  // shortest representation that reads back to the same double
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, end);
-}
+std::string num(double x) { return shortestNumber(x); }
 
 /// One block as the file gives it, with the lines needed to point at its parts.
 struct Block {
@@ -153,7 +110,7 @@ class LibraryParser {
   template <class Describe>
   double number(const Token& key, Describe describe) {
     const Token& t = value(key, describe);
-    if (const auto x = toDouble(t.text)) return *x;
+    if (const auto x = parseFiniteNumber(t.text)) return *x;
     fail(t.line, key.text, "expected " + describe() + " (a finite number), got '" + t.text + "'");
   }
 
@@ -166,7 +123,7 @@ class LibraryParser {
   template <class Describe>
   long long integer(const Token& key, long long minValue, Describe describe) {
     const Token& t = value(key, describe);
-    const auto x = toInteger(t.text);
+    const auto x = parseInteger(t.text);
     if (!x) fail(t.line, key.text, "expected " + describe() + " (an integer), got '" + t.text + "'");
     if (*x < minValue || *x > INT_MAX)
       fail(t.line, key.text, "expected " + describe() + " >= " + std::to_string(minValue) + ", got " + t.text);
@@ -365,7 +322,7 @@ std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + nu
 }  // namespace
 
 std::vector<ShapeLibraryEntry> parseShapeLibraryEntries(std::istream& in, const std::string& fileName) {
-  return LibraryParser(tokenize(in), fileName).parse();
+  return LibraryParser(tokenizeLines(in), fileName).parse();
 }
 
 std::vector<Shape> parseShapeLibrary(std::istream& in, const std::string& fileName) {
