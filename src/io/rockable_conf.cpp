@@ -283,7 +283,7 @@ class ConfParser {
         skipRestOfLine(name.line);
         continue;
       }
-      if (isConfKey(name.text))
+      if (isRockableConfKeyword(name.text))
         fail(key.line, "Particles",
              progress + "keyword '" + name.text + "' on line " + std::to_string(name.line) + " comes after " + given);
       conf_.particles.push_back(readParticle(name));
@@ -361,8 +361,6 @@ class ConfParser {
     }
   }
 
-  static bool isConfKey(const std::string& word) { return contains(rockableConfKeys(), word); }
-
   std::vector<TextToken> tokens_;
   size_t pos_ = 0;
   RockableConf conf_;
@@ -384,6 +382,11 @@ const std::vector<std::string>& rockableConfKeys() {
     return k;
   }();
   return keys;
+}
+
+bool isRockableConfKeyword(const std::string& word) {
+  return contains(rockableConfKeys(), word) ||
+         std::any_of(kRefused.begin(), kRefused.end(), [&](const auto& r) { return r.first == word; });
 }
 
 RockableConf parseRockableConf(std::istream& in, const std::string& fileName) {

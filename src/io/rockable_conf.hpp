@@ -71,8 +71,10 @@ struct RockableConf {
   std::vector<std::string> warnings;  ///< e.g. a key given twice (the last value is used)
 };
 
-/// The keys parseRockableConf knows (for messages).
+/// The keys parseRockableConf reads (for messages).
 const std::vector<std::string>& rockableConfKeys();
+/// Any keyword of a Rockable conf, read or refused: such a word cannot name a particle's shape.
+bool isRockableConfKeyword(const std::string& word);
 
 /// Parse a whole conf. fileName is used in error messages only.
 RockableConf parseRockableConf(std::istream& in, const std::string& fileName);

@@ -31,8 +31,7 @@ std::string quat(const Quat& q) { return num(q.w()) + " " + num(q.x()) + " " + n
 
 void checkParticleName(const std::string& name, const CaseDescription& original) {
   const bool comment = !name.empty() && (name[0] == '#' || name[0] == '!');
-  const auto& keys = rockableConfKeys();
-  if (comment || std::find(keys.begin(), keys.end(), name) != keys.end())
+  if (comment || isRockableConfKeyword(name))
     throw InputError(original.sourceFile, 0, "name",
                      "shape '" + name + "' cannot be exported to Rockable: in a conf's particle list a name starting "
                      "with '#' or '!' is a comment and a keyword ends the list; rename the shape");

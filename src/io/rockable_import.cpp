@@ -230,10 +230,17 @@ class Importer {
   }
 
   void readForceLaw(CaseDescription& c) {
-    const std::set<GroupPair> pairs = touchingPairs();
-    if (pairs.empty()) {  // a single free grain and nothing driven: no contact can occur
-      c.law = LinearSpringDashpot{};
-      return;
+    std::set<GroupPair> pairs = touchingPairs();
+    if (pairs.empty()) {
+      // A single free grain and nothing driven: no contact can occur, but the parameters of its
+      // group, when given, are kept (a state written from this case will carry them).
+      const long long g = freeGroups_.begin()->first;
+      const auto kn = conf_.contactParameters.find("knContact");
+      if (kn == conf_.contactParameters.end() || !kn->second.count({g, g})) {
+        c.law = LinearSpringDashpot{};
+        return;
+      }
+      pairs.insert({g, g});
     }
     const GivenValue<double> kn = uniform("knContact", pairs);
     const GivenValue<double> en2 = uniform("en2Contact", pairs);
