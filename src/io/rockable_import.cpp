@@ -129,7 +129,12 @@ class Importer {
       for (const Vec3& v : base.vertices) vertices.push_back(h * v);
       std::vector<std::vector<int>> loops;
       for (const Face& f : base.faces) loops.push_back(f.loop);
-      s = Shape::build(base.name + "@" + shortestNumber(h), h * base.radius, vertices, base.edges, loops, !base.solid);
+      try {
+        s = Shape::build(base.name + "@" + shortestNumber(h), h * base.radius, vertices, base.edges, loops,
+                         !base.solid);
+      } catch (const ShapeError& e) {  // e.g. a homothety so small that edges vanish
+        fail(p.line, "Particles", "the shape scaled by the homothety is not an R-shape: " + std::string(e.what()));
+      }
       // The products in Rockable's order (Particles reader): mass = (h h h V) rho, I = (h h I/m) m.
       s.volume = h * h * h * base.volume;
       s.inertiaPerMass = (h * h) * base.inertiaPerMass;

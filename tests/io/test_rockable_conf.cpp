@@ -395,6 +395,12 @@ TEST_F(RockableConfReader, DrivingSystemOnAFreeGrain) {
   write("Control _y_Vel_ 1 0.5\n", "drivingSystem.txt");
   expectError(conf(), 1, "Control", "drivingSystem.txt");
 }
+TEST_F(RockableConfReader, HomothetyMustBePositive) {
+  expectError(replaced(conf(), 31, "Ball 1 5 0  0.5 0.3 0.1  -1 0 0  0 0 0  1 0 0 0  0 0 4  0 0 0"), 31, "Particles");
+}
+TEST_F(RockableConfReader, NegativeGroup) {
+  expectError(replaced(conf(), 31, "Ball -1 5 1  0.5 0.3 0.1  -1 0 0  0 0 0  1 0 0 0  0 0 4  0 0 0"), 31, "Particles");
+}
 TEST_F(RockableConfReader, TmaxBeforeT) { expectError(replaced(conf(), 4, "tmax 0.25"), 4, "tmax"); }
 
 // ---- export ----
