@@ -136,8 +136,9 @@ RockableExport makeRockableExport(const Simulation& sim, const CaseDescription& 
   else
     o << "No walls.\n";
   for (const std::string& d : out.dropped) o << "# Not representable in Rockable, dropped: " << d << "\n";
-  o << "# rdem's force law is Rockable's Default law, except the Coulomb threshold: mu times the whole normal force\n"
-       "# in rdem, mu times its elastic part kn |dn| in Rockable. Contact histories are not exported (Interactions 0).\n"
+  o << "# rdem's force law is Rockable's Default law, except the Coulomb threshold (mu times the whole normal force\n"
+       "# in rdem, mu times its elastic part kn |dn| in Rockable) and the tangential spring (kept in the tangent plane\n"
+       "# by rdem, not by Rockable unless built with FT_CORR). Contact histories are not exported (Interactions 0).\n"
        "# interVerlet, interConf, DVerlet and dVerlet are rdem's choices (rdem has no such settings): neighbour\n"
     << "# lists every " << kVerletPeriodSteps << " steps with rdem's skin " << num(skin) << ", a conf every "
     << kConfsPerRun << "th of the duration.\n";

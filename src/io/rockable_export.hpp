@@ -6,7 +6,7 @@
 //     principal frame (the shapes are written in it, preCompDone y), vel and vrot in the world
 //     frame, acc = F/m and arot from Euler's equations (Rockable recomputes both on loading);
 //   - material: density 0, and knContact, en2Contact = en^2, ktContact, muContact for groups
-//     0 0, under forceLaw Default (see io/rockable_import.hpp for the one difference left);
+//     0 0, under forceLaw Default (io/rockable_import.hpp says what differs);
 //   - walls: the first nDriven particles, square plates (one face) in group 0 whose surface
 //     lies on the wall's plane, ten times as wide as the grains' extent; a moving wall
 //     gets velocity controls in drivingSystem.txt;

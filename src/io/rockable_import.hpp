@@ -18,8 +18,10 @@
 //     sqrt(1 - rate^2)), the e_n of that damping ratio rather than its square, so that Rockable
 //     (and rdem with it) damps less than the rate says (0.155 for 0.3). Every group
 //     pair that can touch must have the same values; rolling resistance (krContact and
-//     murContact both > 0) is refused. Known difference left: Rockable's Coulomb threshold is
-//     mu times the elastic part k_n |dn|, rdem's mu times the whole normal force;
+//     murContact both > 0) is refused. Differences left: Rockable's Coulomb threshold is mu
+//     times the elastic part k_n |dn|, rdem's mu times the whole normal force; Rockable adds
+//     k_t v_t dt to the tangential force without turning it with the contact (unless built
+//     with FT_CORR), rdem keeps its spring in the tangent plane;
 //   - driven bodies (index < nDriven) that are flat plates (one face, every vertex in its
 //     plane) → infinite walls on the side of the grains, at the plate's radius from its plane,
 //     fixed or translating as drivingSystem.txt (next to the conf) says; any other driven body
