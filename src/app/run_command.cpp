@@ -1,5 +1,6 @@
-// rdem run CASE.toml: read and check the case, build the system, integrate for the
-// requested duration, write the time series and the final state. `--resume DIR` continues
+// rdem run CASE: read and check the case (rdem's TOML, or a Rockable conf recognised by its
+// first word), build the system, integrate for the requested duration, write the time
+// series and the final state (also as a Rockable run folder with --rockable). `--resume DIR` continues
 // the run saved in DIR/checkpoint.bin (which holds the case itself, so the original file
 // may have changed or gone); only the cadences of output, the step limit and the thread
 // count may then change.
@@ -20,9 +21,11 @@
 #include "app/commands.hpp"
 #include "app/progress_line.hpp"
 #include "io/atomic_file.hpp"
+#include "io/case_format.hpp"
 #include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
+#include "io/rockable_export.hpp"
 #include "io/state_writer.hpp"
 #include "io/timeseries_writer.hpp"
 #include "simulation/setup.hpp"
@@ -31,8 +34,8 @@ namespace rdem {
 namespace {
 
 struct RunOptions {
-  std::string caseFile, outDirectory, resumeDirectory;
-  bool quiet = false;
+  std::string caseFile, outDirectory, resumeDirectory, format = "auto";
+  bool quiet = false, rockable = false;
   int threads = 0;
   long maxSteps = 0;
   long checkpointEvery = 0;
@@ -49,8 +52,11 @@ std::string savedOptions(const std::string& caseText, const RunOptions& o) {
   j["checkpoint_every"] = o.checkpointEvery;
   j["progress_interval"] = o.progressInterval;
   j["threads"] = o.threads;
+  j["rockable"] = o.rockable;
   return j.dump(1);
 }
+
+constexpr const char* kRockableSubdirectory = "rockable";
 
 /// Options a resume may change (long names without dashes).
 const std::vector<std::string> kChangeableOnResume = {"resume", "max-steps", "threads", "quiet", "checkpoint-every",
@@ -69,14 +75,18 @@ Prepared prepare(const CLI::App& command, RunOptions& o, Simulation& sim) {
   Prepared p;
   if (o.resumeDirectory.empty()) {
     if (o.caseFile.empty()) throw InputError("<command line>", 0, "case", "a case file is needed (or --resume DIR)");
-    p.c = readCaseFile(o.caseFile);
+    LoadedCase loaded = readCase(o.caseFile, caseFormatFromName(o.format));
+    p.c = std::move(loaded.description);
+    for (const std::string& w : loaded.warnings) std::cerr << "rdem: warning: " << w << "\n";
     p.directory = o.outDirectory.empty() ? p.c.output.directory : o.outDirectory;
     setUpSimulation(p.c, sim);
     if (p.c.timeStep > 0.0 && p.c.timeStep > sim.shortestCollisionTime() / 10.0)
-      std::cerr << "rdem: warning: " << o.caseFile << ": key 'simulation.time_step': " << p.c.timeStep
+      std::cerr << "rdem: warning: " << o.caseFile << ": key '" << loaded.timeStepKey << "': " << p.c.timeStep
                 << " is more than a tenth of the shortest collision time " << sim.shortestCollisionTime()
                 << "; contacts will be poorly resolved (the default is a 25th)\n";
     sim.initialize();
+    // The export checks its input (shape names) now, so that a refusal comes before any output.
+    if (o.rockable) makeRockableExport(sim, p.c);
     p.caseText = formatState(sim, p.c);
     return p;
   }
@@ -101,6 +111,7 @@ Prepared prepare(const CLI::App& command, RunOptions& o, Simulation& sim) {
     if (command.get_option("--checkpoint-every")->count() == 0) o.checkpointEvery = j.at("checkpoint_every").get<long>();
     if (command.get_option("--progress-interval")->count() == 0) o.progressInterval = j.at("progress_interval").get<double>();
     if (command.get_option("--threads")->count() == 0) o.threads = j.at("threads").get<int>();
+    o.rockable = j.at("rockable").get<bool>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, 0, "options", std::string("the saved options cannot be read: ") + e.what());
   }
@@ -193,6 +204,12 @@ int runCase(const CLI::App& command, RunOptions options) {
   CaseDescription forState = c;
   forState.output.directory = p.directory;
   writeState(path("final_state.toml"), sim, forState);
+  std::string rockableFiles;
+  if (options.rockable) {
+    const RockableExport exported = makeRockableExport(sim, c);
+    for (const std::string& d : exported.dropped) std::cerr << "rdem: warning: Rockable export: dropped " << d << "\n";
+    for (const std::string& f : writeRockableExport(path(kRockableSubdirectory), exported)) rockableFiles += ", " + f;
+  }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!options.quiet) {
     const ContactCounts n = countContacts(sim);
@@ -202,7 +219,7 @@ int runCase(const CLI::App& command, RunOptions options) {
               << "  contacts: " << n.grainGrain << " between grains (vertex-vertex " << n.of(ContactKind::VertexVertex)
               << ", vertex-edge " << n.of(ContactKind::VertexEdge) << ", vertex-face " << n.of(ContactKind::VertexFace)
               << ", edge-edge " << n.of(ContactKind::EdgeEdge) << "), " << n.grainWall << " with walls\n"
-              << "  wrote " << path("timeseries.csv") << " and " << path("final_state.toml") << std::endl;
+              << "  wrote " << path("timeseries.csv") << ", " << path("final_state.toml") << rockableFiles << std::endl;
   }
   return kExitSuccess;
 }
@@ -210,9 +227,13 @@ int runCase(const CLI::App& command, RunOptions options) {
 }  // namespace
 
 Command addRunCommand(CLI::App& app) {
-  auto* c = app.add_subcommand("run", "run a simulation described by a TOML case file");
+  auto* c = app.add_subcommand("run", "run a simulation described by a TOML case file or a Rockable conf");
   auto options = std::make_shared<RunOptions>();
-  c->add_option("case", options->caseFile, "the case file (TOML; see the README for its keys)");
+  c->add_option("case", options->caseFile, "the case file (TOML, or a Rockable conf; see the README)");
+  c->add_option("--format", options->format,
+                "auto (a file starting with the word Rockable is a Rockable conf), toml or rockable");
+  c->add_flag("--rockable", options->rockable,
+              "also write the final state as a Rockable run folder, DIR/rockable/{conf0,shapes.shp,drivingSystem.txt}");
   c->add_option("--out", options->outDirectory, "output directory (default: [output] directory of the case)");
   c->add_flag("--quiet", options->quiet, "print nothing but errors");
   c->add_option("--threads", options->threads, "OpenMP threads (default 1, or OMP_NUM_THREADS); results do not depend on it");

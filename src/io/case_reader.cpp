@@ -41,7 +41,7 @@ int shapeIndex(const TomlTable& t, const std::map<std::string, int>& names) {
 
 namespace {
 
-CaseDescription readCase(const TomlTable& root, const std::string& path) {
+CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
   root.allowOnly({"simulation", "material", "shape", "grain", "insert", "wall", "sphere", "output"});
   CaseDescription c;
   c.sourceFile = path;
@@ -130,10 +130,10 @@ CaseDescription readCase(const TomlTable& root, const std::string& path) {
 
 }  // namespace
 
-CaseDescription readCaseFile(const std::string& path) { return readCase(parseTomlFile(path), path); }
+CaseDescription readCaseFile(const std::string& path) { return readCaseTable(parseTomlFile(path), path); }
 
 CaseDescription readCaseText(const std::string& text, const std::string& name) {
-  return readCase(parseTomlText(text, name), name);
+  return readCaseTable(parseTomlText(text, name), name);
 }
 
 }  // namespace rdem
