@@ -4,6 +4,7 @@
 // output of `run --rockable` and `export-rockable` reads back.
 #include <gtest/gtest.h>
 
+#include "support/rockable_library.hpp"
 #include "support/run_rdem.hpp"
 #include "support/scratch_directory.hpp"
 
@@ -21,50 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kLibrary = R"(<
-name Rod
-radius 0.05
-preCompDone y
-volume 0.0020943951023931952
-I/m 0.001 0.0052 0.0052
-nv 2
--0.1 0 0
-0.1 0 0
-ne 1
-0 1
-nf 0
->
-<
-name Ball
-radius 0.1
-preCompDone y
-volume 0.004188790204786391
-I/m 0.004 0.004 0.004
-nv 1
-0 0 0
-ne 0
-nf 0
->
-<
-name Ground
-radius 0.01
-preCompDone y
-volume 1
-I/m 1 1 1
-nv 4
--2 0 -2
-2 0 -2
-2 0 2
--2 0 2
-ne 4
-0 1
-1 2
-2 3
-3 0
-nf 1
-4 0 1 2 3
->
-)";
+const std::string kLibrary = rdem::support::kRockableLibrary;
 
 // The rod spins about z while the ball comes at its tip, 0.05 off its axis: the contact
 // turns and pushes both. Surfaces 0.05 apart at 2 m/s: contact after 25 ms, lasting about

@@ -6,38 +6,14 @@
 #include <cstring>
 
 #include "io/shape_input.hpp"
+#include "support/frictional_pour.hpp"
 #include "simulation/setup.hpp"
 
 using namespace rdem;
 
 namespace {
 
-CaseDescription pour(std::uint64_t seed) {
-  CaseDescription c;
-  ShapeSpec spec;
-  spec.kind = "pentagon";
-  spec.alpha = 3.0;
-  spec.diameter = 0.2;
-  c.shapes.push_back(makePreparedShape(spec));
-  LinearSpringDashpot law;
-  law.normalStiffness = 1e4;
-  law.restitution = 0.4;
-  law.tangentialStiffness = 2e3;
-  law.friction = 0.5;
-  c.law = law;
-  c.gravity = Vec3(0, 0, -9.81);
-  c.seed = seed;
-  RandomInsertion in;
-  in.shape = 0;
-  in.count = 40;
-  in.region.boxMin = Vec3(-1.5, -1.5, 0.0);
-  in.region.boxMax = Vec3(1.5, 1.5, 2.0);
-  in.maxSpeed = 0.5;
-  in.maxAngularSpeed = 3.0;
-  c.insertions.push_back(in);
-  c.walls.push_back(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
-  return c;
-}
+CaseDescription pour(std::uint64_t seed) { return support::frictionalPentagonPour(seed); }
 
 /// FNV-1a over the bytes of every grain's position, orientation and velocities.
 std::uint64_t stateHash(const Simulation& sim) {
