@@ -18,6 +18,7 @@ find_package(CLI11 REQUIRED)
 find_package(toml11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(ZLIB REQUIRED)  # compressed VTK output (io/vtk_xml_appended)
 
 # No -ffast-math: results must be reproducible and NaN checks must work.
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -42,7 +43,7 @@ add_library(rdem_core STATIC ${RDEM_SOURCES})
 target_include_directories(rdem_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(rdem_core PRIVATE RDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(rdem_core PUBLIC Eigen3::Eigen CLI11::CLI11 toml11::toml11
-                      nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+                      nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX ZLIB::ZLIB)
 
 add_executable(rdem src/app/main.cpp)
 target_link_libraries(rdem PRIVATE rdem_core)

@@ -6,7 +6,8 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 DEBIAN_PACKAGES = g++ cmake make libeigen3-dev libcli11-dev libtoml11-dev nlohmann-json3-dev \
-                  libgtest-dev libbenchmark-dev python3 python3-numpy python3-matplotlib
+                  libgtest-dev libbenchmark-dev python3 python3-numpy python3-matplotlib \
+                  zlib1g-dev paraview xvfb
 BOX_EXAMPLE ?= examples/hexapods_in_a_box/case.toml
 
 .PHONY: deps build run box-example test bench clean
