@@ -6,6 +6,10 @@
 #include <filesystem>
 #include <sstream>
 
+#ifndef RDEM_SOURCE_DIR
+#define RDEM_SOURCE_DIR "."
+#endif
+
 namespace rdem {
 
 bool onPath(const std::string& program) {
@@ -21,11 +25,8 @@ bool onPath(const std::string& program) {
 std::optional<std::string> pvpythonCommand() {
   if (!onPath("pvpython")) return std::nullopt;
   const char* display = std::getenv("DISPLAY");
-  if ((display == nullptr || *display == '\0') && onPath("xvfb-run")) {
-    // -a takes the first free display from -n on: start from one of our own so that runs side
-    // by side rarely race for the same; 24-bit colour (xvfb-run's default is 8-bit).
-    return "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) + " -s '-screen 0 1600x1200x24' pvpython";
-  }
+  if ((display == nullptr || *display == '\0') && onPath("Xvfb"))
+    return "sh " + shellQuoted(std::string(RDEM_SOURCE_DIR) + "/tools/offscreen.sh") + " pvpython";
   return std::string("pvpython");
 }
 
