@@ -17,7 +17,7 @@ int runCommandLine(int argc, char** argv) {
   CLI::App app{"rdem: discrete element simulation of rigid R-shape grains (sphero-polyhedra)"};
   app.require_subcommand(1);
   const std::vector<Command> commands = {addRunCommand(app), addShapeInfoCommand(app), addCompactCommand(app),
-                                         addSweepCommand(app)};
+                                         addSweepCommand(app), addRenderCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -22,5 +22,6 @@ Command addRunCommand(CLI::App& app);
 Command addShapeInfoCommand(CLI::App& app);
 Command addCompactCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
 
 }  // namespace rdem

@@ -42,6 +42,10 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
       ->capture_default_str();
   c.add_option("--window", window, "... over this many steps")->capture_default_str();
   c.add_option("--sample-every", sampleEvery, "steps between energy samples and time-series rows")->capture_default_str();
+  c.add_option("--vtk-every", vtkEvery, "steps between VTK frames in DIR/vtk, also at step 0 and the end (0: none)")
+      ->capture_default_str();
+  c.add_option("--vtk-resolution", vtkResolution, "segments around a grain's spheres and cylinders in VTK frames")
+      ->capture_default_str();
   c.add_option("--core-margin", coreMargin,
                "phi_core, Z, Zc are measured in the ball of radius R - margin x (grain bounding diameter)")
       ->capture_default_str();
@@ -73,6 +77,10 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (window < 1) bad("--window", "must be >= 1");
   if (sampleEvery < 1) bad("--sample-every", "must be >= 1");
   if (!(coreMargin >= 0.0)) bad("--core-margin", "must be >= 0");
+  if (vtkEvery < 0) bad("--vtk-every", "must be >= 0 (0: no VTK frames)");
+  if (vtkResolution < kMinimumMeshResolution || vtkResolution > kMaximumMeshResolution)
+    bad("--vtk-resolution", "must be in [" + std::to_string(kMinimumMeshResolution) + ", " +
+                                std::to_string(kMaximumMeshResolution) + "]");
 
   ShapeOptions s = shape;
   if (s.kind.empty() && s.shapeFile.empty()) s.kind = "sphere";
@@ -104,6 +112,8 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   run.coreMargin = coreMargin;
   run.threads = threads;
   run.quiet = quiet;
+  run.vtkEvery = vtkEvery;
+  run.vtkResolution = vtkResolution;
   run.outDirectory = directory;
   try {
     prepareOutputDirectory(directory);

@@ -28,6 +28,8 @@ struct CompactionOptions {
   double initialPackingFraction = 0.0, membraneMassRatio = 0.0, initialSpeed = 0.1, timeStepFraction = 0.04;
   double membraneSpeedLimit = 0.05, kineticRatio = 1e-4, elasticTolerance = 1e-3, coreMargin = 2.0;
   long window = 2000, sampleEvery = 100;
+  long vtkEvery = 0;
+  int vtkResolution = kDefaultMeshResolution;
 
   /// withAlphaList: --alpha takes a comma-separated list and --seeds appears (sweep).
   void addTo(CLI::App& command, bool withAlphaList);

@@ -14,6 +14,7 @@
 #include "io/atomic_file.hpp"
 #include "io/state_writer.hpp"
 #include "io/timeseries_writer.hpp"
+#include "io/vtk_frame_writer.hpp"
 #include "physics/net_motion.hpp"
 #include "simulation/setup.hpp"
 
@@ -68,6 +69,9 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
   TimeSeriesWriter series(path("timeseries.csv"), sim);
   series.write(sim);
+  std::optional<VtkFrameWriter> vtk;
+  if (run.vtkEvery > 0) vtk.emplace(path("vtk"), sim, run.vtkEvery, run.vtkResolution);
+  if (vtk) vtk->write(sim);
   StopCriterion stop(run.stop);
   Progress progress(run.quiet);
   const auto loopStart = Clock::now();
@@ -76,6 +80,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
     for (;;) {
       sim.step();
       ++stepsRun;
+      if (vtk) vtk->writeIfDue(sim);
       if (sim.stepCount() % run.sampleEvery != 0) continue;
       series.write(sim);
       const double kinetic = sim.kineticEnergy(), elastic = sim.elasticEnergy();
@@ -100,6 +105,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   }
   progress.end();
   series.finish();
+  if (vtk) vtk->write(sim);
   const double wall = seconds(start, Clock::now());
 
   const PressureSphere& sphere = sim.pressureSphere();

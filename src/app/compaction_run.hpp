@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "geometry/rshape_mesh.hpp"
 #include "io/compaction_summary.hpp"
 #include "simulation/compaction_case.hpp"
 #include "simulation/stop_criterion.hpp"
@@ -21,6 +22,8 @@ struct CompactionRun {
   double coreMargin = 2.0; ///< core ball radius = R - coreMargin * (bounding diameter of the grain)
   int threads = 1;
   bool quiet = false;
+  long vtkEvery = 0;  ///< steps between VTK frames in DIR/vtk (0: none); also step 0 and the end
+  int vtkResolution = kDefaultMeshResolution;
 };
 
 /// Runs it; returns the summary (also written). Throws SimulationError when the run blows

@@ -15,6 +15,7 @@
 #include "io/input_error.hpp"
 #include "io/state_writer.hpp"
 #include "io/timeseries_writer.hpp"
+#include "io/vtk_frame_writer.hpp"
 #include "simulation/setup.hpp"
 
 namespace rdem {
@@ -24,6 +25,8 @@ struct RunOptions {
   std::string caseFile, outDirectory;
   bool quiet = false;
   int threads = 0;
+  long vtkEvery = -1;      ///< -1: [output] vtk_every of the case
+  int vtkResolution = -1;  ///< -1: [output] vtk_resolution of the case
 };
 
 int runCase(const RunOptions& options) {
@@ -31,12 +34,23 @@ int runCase(const RunOptions& options) {
     std::cerr << "rdem: error: <command line>: option '--threads': must be >= 1" << std::endl;
     return kExitBadInput;
   }
+  const auto badOption = [](const char* option, const std::string& why) {
+    std::cerr << "rdem: error: <command line>: option '" << option << "': " << why << std::endl;
+    return kExitBadInput;
+  };
+  if (options.vtkEvery < -1) return badOption("--vtk-every", "must be >= 0");
+  if (options.vtkResolution != -1 &&
+      (options.vtkResolution < kMinimumMeshResolution || options.vtkResolution > kMaximumMeshResolution))
+    return badOption("--vtk-resolution", "must be in [" + std::to_string(kMinimumMeshResolution) + ", " +
+                                             std::to_string(kMaximumMeshResolution) + "]");
   if (options.threads > 0) omp_set_num_threads(options.threads);
   CaseDescription c;
   Simulation sim;
   std::string directory;
   try {
     c = readCaseFile(options.caseFile);
+    if (options.vtkEvery >= 0) c.output.vtkEvery = options.vtkEvery;
+    if (options.vtkResolution != -1) c.output.vtkResolution = options.vtkResolution;
     directory = options.outDirectory.empty() ? c.output.directory : options.outDirectory;
     setUpSimulation(c, sim);
     if (c.timeStep > 0.0 && c.timeStep > sim.shortestCollisionTime() / 10.0)
@@ -59,6 +73,9 @@ int runCase(const RunOptions& options) {
   const auto path = [&](const char* name) { return (std::filesystem::path(directory) / name).string(); };
   TimeSeriesWriter series(path("timeseries.csv"), sim);
   series.write(sim);
+  std::optional<VtkFrameWriter> vtk;  // frames at the start, every vtk_every steps, at the end
+  if (c.output.vtkEvery > 0) vtk.emplace(path("vtk"), sim, c.output.vtkEvery, c.output.vtkResolution);
+  if (vtk) vtk->write(sim);
   const long steps = static_cast<long>(std::ceil(c.duration / sim.timeStep() - 1e-9));
   if (!options.quiet)
     std::cout << "rdem: " << sim.grains().size() << " grains, " << sim.shapes().size() << " shape(s), time step "
@@ -70,6 +87,7 @@ int runCase(const RunOptions& options) {
     for (long n = 0; n < steps; ++n) {
       sim.step();
       if ((n + 1) % c.output.every == 0 || n + 1 == steps) series.write(sim);
+      if (vtk) vtk->writeIfDue(sim);
       const auto now = std::chrono::steady_clock::now();
       if (!options.quiet && std::chrono::duration<double>(now - lastReport).count() > 2.0) {
         lastReport = now;
@@ -85,6 +103,7 @@ int runCase(const RunOptions& options) {
     return kExitSimulationFailed;
   }
   series.finish();
+  if (vtk) vtk->write(sim);
   writeState(path("final_state.toml"), sim, c);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!options.quiet) {
@@ -108,6 +127,9 @@ Command addRunCommand(CLI::App& app) {
   c->add_option("--out", options->outDirectory, "output directory (default: [output] directory of the case)");
   c->add_flag("--quiet", options->quiet, "print nothing but errors");
   c->add_option("--threads", options->threads, "OpenMP threads (default 1, or OMP_NUM_THREADS); results do not depend on it");
+  c->add_option("--vtk-every", options->vtkEvery, "steps between VTK frames in DIR/vtk (default: [output] vtk_every; 0: none)");
+  c->add_option("--vtk-resolution", options->vtkResolution,
+                "segments around a grain's spheres and cylinders in VTK frames (default: [output] vtk_resolution)");
   return {c, [options]() { return runCase(*options); }};
 }
 

@@ -42,6 +42,8 @@ struct RShapeMesh {
 inline constexpr int kMinimumMeshResolution = 4;
 /// The default for output: 12 segments (30 degrees) around a sphere or a cylinder.
 inline constexpr int kDefaultMeshResolution = 12;
+/// Largest accepted by the readers: a sphere of 256 segments already has 65 000 triangles.
+inline constexpr int kMaximumMeshResolution = 256;
 
 /// The mesh of `shape` in its frame. Throws std::invalid_argument for a resolution below
 /// kMinimumMeshResolution.

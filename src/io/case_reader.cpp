@@ -121,9 +121,13 @@ CaseDescription readCaseFile(const std::string& path) {
   if (c.grains.empty() && c.insertions.empty()) throw InputError(path, 0, "grain", "the case has no grains ([[grain]] or [[insert]])");
 
   const TomlTable output = root.table("output");
-  output.allowOnly({"directory", "every"});
+  output.allowOnly({"directory", "every", "vtk_every", "vtk_resolution"});
   c.output.directory = output.string("directory", "out");
   c.output.every = output.integer("every", 100, 1);
+  c.output.vtkEvery = output.integer("vtk_every", 0, 0);
+  c.output.vtkResolution = static_cast<int>(output.integer("vtk_resolution", kDefaultMeshResolution, kMinimumMeshResolution));
+  if (c.output.vtkResolution > kMaximumMeshResolution)
+    output.fail("vtk_resolution", "must be at most " + std::to_string(kMaximumMeshResolution));
   return c;
 }
 

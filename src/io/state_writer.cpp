@@ -87,6 +87,8 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
       << vec(g.velocity[k]) << "\nangular_velocity = " << vec(g.angularVelocity[k]) << "\n";
   }
   o << "\n[output]\ndirectory = " << quoted(original.output.directory) << "\nevery = " << original.output.every << "\n";
+  if (original.output.vtkEvery > 0)
+    o << "vtk_every = " << original.output.vtkEvery << "\nvtk_resolution = " << original.output.vtkResolution << "\n";
   return o.str();
 }
 

@@ -12,6 +12,7 @@
 #include "boundary/pressure_sphere.hpp"
 #include "boundary/wall.hpp"
 #include "simulation/random_insertion.hpp"
+#include "geometry/rshape_mesh.hpp"
 #include "geometry/shape.hpp"
 #include "physics/force_laws.hpp"
 
@@ -41,6 +42,8 @@ struct RandomInsertion {
 struct OutputSettings {
   std::string directory = "out";
   long every = 100;  ///< steps between two rows of the time series
+  long vtkEvery = 0;  ///< steps between two VTK frames (io/vtk_frame_writer); 0: none
+  int vtkResolution = kDefaultMeshResolution;  ///< segments around a grain's spheres and cylinders
 };
 
 struct CaseDescription {
