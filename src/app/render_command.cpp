@@ -1,5 +1,6 @@
-// rdem render DIR: a picture of the final state of a compaction (DIR/state.toml), like the
-// paper's Figure 3: an outside view and a cut through the centre, grains coloured by a field.
+// rdem render DIR: a picture of the final state of a compaction (DIR/state.toml, or the
+// DIR/final_state.toml of rdem run), like the paper's Figure 3: an outside view and a cut
+// through the centre, grains coloured by a field.
 // The state is set up as `rdem run` would (so contacts are those of that state), one VTK
 // frame of all grains and one of the grains whose centre lies within a bounding radius of
 // the plane y = centre (the membrane's centre, else the grains' centroid) go to a temporary
@@ -85,7 +86,10 @@ int render(const RenderOptions& o) {
   const std::optional<std::string> pvpython = pvpythonCommand();
   if (!pvpython) return bad("rdem render needs pvpython (Debian package paraview), which is not installed");
 
-  const std::string statePath = (fs::path(o.directory) / "state.toml").string();
+  // rdem compact writes state.toml, rdem run final_state.toml.
+  std::string statePath = (fs::path(o.directory) / "state.toml").string();
+  if (!fs::exists(statePath) && fs::exists(fs::path(o.directory) / "final_state.toml"))
+    statePath = (fs::path(o.directory) / "final_state.toml").string();
   const std::string png = o.out.empty() ? (fs::path(o.directory) / "render.png").string() : o.out;
   Simulation sim;
   try {
@@ -133,7 +137,7 @@ int render(const RenderOptions& o) {
 }  // namespace
 
 Command addRenderCommand(CLI::App& app) {
-  auto* c = app.add_subcommand("render", "picture of a compaction's final state (DIR/state.toml) through pvpython");
+  auto* c = app.add_subcommand("render", "picture of a final state (DIR/state.toml or final_state.toml) through pvpython");
   auto options = std::make_shared<RenderOptions>();
   c->add_option("directory", options->directory, "output directory of rdem compact (holding state.toml)")->required();
   c->add_option("--field", options->field, "grain field to colour by: speed, contacts, shape_id, grain_id, velocity, "

@@ -47,6 +47,7 @@ int runCase(const RunOptions& options) {
   CaseDescription c;
   Simulation sim;
   std::string directory;
+  std::optional<VtkFrameWriter> vtk;  // frames at the start, every vtk_every steps, at the end
   try {
     c = readCaseFile(options.caseFile);
     if (options.vtkEvery >= 0) c.output.vtkEvery = options.vtkEvery;
@@ -59,6 +60,8 @@ int runCase(const RunOptions& options) {
                 << "; contacts will be poorly resolved (the default is a 25th)\n";
     sim.initialize();
     prepareOutputDirectory(directory);
+    if (c.output.vtkEvery > 0)
+      vtk.emplace((std::filesystem::path(directory) / "vtk").string(), sim, c.output.vtkEvery, c.output.vtkResolution);
   } catch (const InputError& e) {
     std::cerr << "rdem: error: " << e.what() << std::endl;
     return kExitBadInput;
@@ -73,8 +76,6 @@ int runCase(const RunOptions& options) {
   const auto path = [&](const char* name) { return (std::filesystem::path(directory) / name).string(); };
   TimeSeriesWriter series(path("timeseries.csv"), sim);
   series.write(sim);
-  std::optional<VtkFrameWriter> vtk;  // frames at the start, every vtk_every steps, at the end
-  if (c.output.vtkEvery > 0) vtk.emplace(path("vtk"), sim, c.output.vtkEvery, c.output.vtkResolution);
   if (vtk) vtk->write(sim);
   const long steps = static_cast<long>(std::ceil(c.duration / sim.timeStep() - 1e-9));
   if (!options.quiet)
