@@ -33,9 +33,9 @@ void VtkFrameWriter::writeIfDue(const Simulation& sim) {
 void VtkFrameWriter::write(const Simulation& sim) {
   if (sim.stepCount() == lastStep_) return;
   const auto path = [&](const std::string& name) { return (std::filesystem::path(directory_) / name).string(); };
-  const auto frame = [&](const std::string& kind, const VtkPolyData& data, std::vector<PvdEntry>& series) {
+  const auto frame = [&](const std::string& kind, VtkPolyData data, std::vector<PvdEntry>& series) {
     const std::string file = frameFileName(kind, sim.stepCount());
-    writeVtkPolyData(path(file), data, compression_);
+    writeVtkPolyData(path(file), std::move(data), compression_);
     series.push_back({sim.time(), file});
     writeFileAtomically(path(kind + ".pvd"), formatPvdCollection(series));
   };

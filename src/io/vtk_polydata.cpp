@@ -2,18 +2,33 @@
 
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 
 #include "io/atomic_file.hpp"
 
 namespace rdem {
 namespace {
 
-std::string arrays(const std::vector<VtkArray>& list, VtkAppendedData& data) {
+/// Encodes the arrays and frees each once encoded (a frame of 8 385 grains holds 300 MB).
+std::string arrays(std::vector<VtkArray>& list, VtkAppendedData& data) {
   std::string xml;
-  for (const VtkArray& a : list)
-    xml += "        " + std::visit([&](const auto& values) { return data.dataArray(a.name, values, a.components); },
-                                   a.values);
+  for (VtkArray& a : list)
+    xml += "        " + std::visit(
+                            [&](auto& values) {
+                              std::string element = data.dataArray(a.name, values, a.components);
+                              std::remove_reference_t<decltype(values)>().swap(values);
+                              return element;
+                            },
+                            a.values);
   return xml;
+}
+
+template <class T>
+std::string encodeAndFree(VtkAppendedData& data, const char* name, std::vector<T>& values, int components) {
+  std::string element = data.dataArray(name, values, components);
+  std::vector<T>().swap(values);
+  return element;
 }
 
 void checkSizes(const std::vector<VtkArray>& list, long tuples, const char* where) {
@@ -34,7 +49,7 @@ std::int32_t VtkPolyData::addPoint(const Vec3& p) {
   return static_cast<std::int32_t>(id);
 }
 
-void writeVtkPolyData(std::ostream& xml, const VtkPolyData& d, VtkCompression compression) {
+void writeVtkPolyData(std::ostream& xml, VtkPolyData&& d, VtkCompression compression) {
   checkSizes(d.pointData, d.pointCount(), "point");
   checkSizes(d.cellData, d.cellCount(), "cell");
   const bool lines = d.cellKind == VtkPolyData::CellKind::Lines;
@@ -45,18 +60,18 @@ void writeVtkPolyData(std::ostream& xml, const VtkPolyData& d, VtkCompression co
       << "\">\n";
   xml << "      <PointData>\n" << arrays(d.pointData, data) << "      </PointData>\n";
   xml << "      <CellData>\n" << arrays(d.cellData, data) << "      </CellData>\n";
-  xml << "      <Points>\n        " << data.dataArray("Points", d.points, 3) << "      </Points>\n";
+  xml << "      <Points>\n        " << encodeAndFree(data, "Points", d.points, 3) << "      </Points>\n";
   const char* cells = lines ? "Lines" : "Polys";
-  xml << "      <" << cells << ">\n        " << data.dataArray("connectivity", d.connectivity, 1) << "        "
-      << data.dataArray("offsets", d.offsets, 1) << "      </" << cells << ">\n";
+  xml << "      <" << cells << ">\n        " << encodeAndFree(data, "connectivity", d.connectivity, 1);
+  xml << "        " << encodeAndFree(data, "offsets", d.offsets, 1) << "      </" << cells << ">\n";
   xml << "    </Piece>\n  </PolyData>\n";
   data.writeAppendedSection(xml);
   xml << "</VTKFile>\n";
 }
 
-void writeVtkPolyData(const std::string& path, const VtkPolyData& data, VtkCompression compression) {
+void writeVtkPolyData(const std::string& path, VtkPolyData&& data, VtkCompression compression) {
   AtomicFile file(path);
-  writeVtkPolyData(file.stream(), data, compression);
+  writeVtkPolyData(file.stream(), std::move(data), compression);
   file.commit();
 }
 

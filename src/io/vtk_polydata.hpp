@@ -37,8 +37,9 @@ struct VtkPolyData {
   void endCell() { offsets.push_back(static_cast<std::int32_t>(connectivity.size())); }
 };
 
-/// The whole .vtp file, to a stream or atomically to a path.
-void writeVtkPolyData(std::ostream& out, const VtkPolyData& data, VtkCompression compression);
-void writeVtkPolyData(const std::string& path, const VtkPolyData& data, VtkCompression compression);
+/// The whole .vtp file, to a stream or atomically to a path. Consumes the data: each array
+/// is freed once encoded, which keeps the peak memory of a large frame down.
+void writeVtkPolyData(std::ostream& out, VtkPolyData&& data, VtkCompression compression);
+void writeVtkPolyData(const std::string& path, VtkPolyData&& data, VtkCompression compression);
 
 }  // namespace rdem

@@ -70,6 +70,7 @@ void VtkAppendedData::encodeZLib(const void* data, std::size_t bytes) {
     failed[b] = compress2(reinterpret_cast<Bytef*>(out.data()), &capacity, source + b * kBlockSize, length,
                           Z_BEST_SPEED) != Z_OK;
     out.resize(capacity);
+    out.shrink_to_fit();  // else every block keeps compressBound(32 KiB) bytes until the end
   });
   for (char f : failed)
     if (f) throw std::runtime_error("zlib could not compress a VTK data block");
