@@ -26,9 +26,11 @@ struct GrainFields {
   }
 };
 
-void addTriangles(const TriangleMesh& mesh, VtkPolyData& out) {
+/// Appends the mesh's triangles, its points moved to rotation * p + translation.
+void addTriangles(const TriangleMesh& mesh, VtkPolyData& out, const Mat3& rotation = Mat3::Identity(),
+                  const Vec3& translation = Vec3::Zero()) {
   const std::int32_t first = static_cast<std::int32_t>(out.pointCount());
-  for (const Vec3& p : mesh.points) out.addPoint(p);
+  for (const Vec3& p : mesh.points) out.addPoint(translation + rotation * p);
   for (const auto& t : mesh.triangles) {
     out.connectivity.insert(out.connectivity.end(), {first + t[0], first + t[1], first + t[2]});
     out.endCell();
@@ -67,13 +69,7 @@ VtkPolyData grainSurfaces(const Simulation& sim, const std::vector<RShapeMesh>& 
   out.offsets.reserve(triangles);
   for (int id : grains) {
     const TriangleMesh& body = meshes[g.shape[id]].surface;
-    const Mat3 rotation = g.orientation[id].toRotationMatrix();
-    const std::int32_t first = static_cast<std::int32_t>(out.pointCount());
-    for (const Vec3& p : body.points) out.addPoint(g.position[id] + rotation * p);
-    for (const auto& t : body.triangles) {
-      out.connectivity.insert(out.connectivity.end(), {first + t[0], first + t[1], first + t[2]});
-      out.endCell();
-    }
+    addTriangles(body, out, g.orientation[id].toRotationMatrix(), g.position[id]);
     fields.repeat(static_cast<int>(body.points.size()), id, g.shape[id], contacts[id], g.velocity[id],
                   g.angularVelocity[id]);
   }
