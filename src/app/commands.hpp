@@ -23,5 +23,6 @@ Command addShapeInfoCommand(CLI::App& app);
 Command addCompactCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);
 Command addExportRockableCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
 
 }  // namespace rdem

@@ -42,6 +42,8 @@ CompactionOptions resumedOptions(const CLI::App& command, const CompactionOption
   o.quiet = given.quiet;  // how it reports is not saved: a resumed run talks unless told not to
   if (given_("--checkpoint-every")) o.checkpointEvery = given.checkpointEvery;
   if (given_("--progress-interval")) o.progressInterval = given.progressInterval;
+  if (given_("--vtk-every")) o.vtkEvery = given.vtkEvery;
+  if (given_("--vtk-resolution")) o.vtkResolution = given.vtkResolution;
   o.outDirectory = directory;
   return o;
 }

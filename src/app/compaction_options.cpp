@@ -51,6 +51,10 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
       ->capture_default_str();
   c.add_option("--progress-interval", progressInterval, "seconds between two progress lines in a log or a pipe")
       ->capture_default_str();
+  c.add_option("--vtk-every", vtkEvery, "steps between VTK frames in DIR/vtk, also at step 0 and the end (0: none)")
+      ->capture_default_str();
+  c.add_option("--vtk-resolution", vtkResolution, "segments around a grain's spheres and cylinders in VTK frames")
+      ->capture_default_str();
   c.add_option("--core-margin", coreMargin,
                "phi_core, Z, Zc are measured in the ball of radius R - margin x (grain bounding diameter)")
       ->capture_default_str();
@@ -84,6 +88,10 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (!(coreMargin >= 0.0)) bad("--core-margin", "must be >= 0");
   if (checkpointEvery < 0) bad("--checkpoint-every", "must be >= 0 (0: no checkpoints)");
   if (!(progressInterval > 0.0)) bad("--progress-interval", "must be > 0");
+  if (vtkEvery < 0) bad("--vtk-every", "must be >= 0 (0: no VTK frames)");
+  if (vtkResolution < kMinimumMeshResolution || vtkResolution > kMaximumMeshResolution)
+    bad("--vtk-resolution", "must be in [" + std::to_string(kMinimumMeshResolution) + ", " +
+                                std::to_string(kMaximumMeshResolution) + "]");
 
   ShapeOptions s = shape;
   if (s.kind.empty() && s.shapeFile.empty()) s.kind = "sphere";
@@ -123,6 +131,8 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   point.seed = seedValue;
   point.outDirectory = directory;
   run.optionsJson = point.toJson();
+  run.vtkEvery = vtkEvery;
+  run.vtkResolution = vtkResolution;
   run.outDirectory = directory;
   try {
     prepareOutputDirectory(directory);
@@ -175,6 +185,8 @@ void visitOptions(Options& o, Visit visit) {
   visit("sample_every", o.sampleEvery);
   visit("checkpoint_every", o.checkpointEvery);
   visit("progress_interval", o.progressInterval);
+  visit("vtk_every", o.vtkEvery);
+  visit("vtk_resolution", o.vtkResolution);
 }
 
 }  // namespace
@@ -209,7 +221,9 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
 
 std::string CompactionOptions::physicsJson() const {
   nlohmann::json j = nlohmann::json::parse(toJson());
-  for (const char* key : {"max_steps", "threads", "quiet", "checkpoint_every", "progress_interval"}) j.erase(key);
+  for (const char* key : {"max_steps", "threads", "quiet", "checkpoint_every", "progress_interval", "vtk_every",
+                          "vtk_resolution"})
+    j.erase(key);
   return j.dump();
 }
 

@@ -30,6 +30,8 @@ struct CompactionOptions {
   long window = 2000, sampleEvery = 100;
   long checkpointEvery = 0;
   double progressInterval = 5.0;
+  long vtkEvery = 0;
+  int vtkResolution = kDefaultMeshResolution;
 
   /// withAlphaList: --alpha takes a comma-separated list and --seeds appears (sweep).
   void addTo(CLI::App& command, bool withAlphaList);

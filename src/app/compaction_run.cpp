@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "analysis/coordination.hpp"
@@ -13,6 +14,7 @@
 #include "io/atomic_file.hpp"
 #include "io/state_writer.hpp"
 #include "io/timeseries_writer.hpp"
+#include "io/vtk_frame_writer.hpp"
 #include "physics/net_motion.hpp"
 #include "simulation/setup.hpp"
 #include "simulation/stop_estimate.hpp"
@@ -67,6 +69,12 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
   TimeSeriesWriter series(path("timeseries.csv"), sim, run.resume ? sim.stepCount() : -1);
   if (!run.resume) series.write(sim);
+  std::optional<VtkFrameWriter> vtk;
+  if (run.vtkEvery > 0) {
+    vtk.emplace(path("vtk"), sim, run.vtkEvery, run.vtkResolution);
+    if (run.resume) vtk->resumeAfter(sim.stepCount());
+    vtk->write(sim);
+  }
   StopEstimate estimate(run.stop);
   ProgressLine progress(run.quiet, run.progressInterval);
   const auto loopStart = Clock::now();
@@ -75,6 +83,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   try {
     while (!done) {
       sim.step();
+      if (vtk) vtk->writeIfDue(sim);
       if (sim.stepCount() % run.sampleEvery == 0) {
         series.write(sim);
         const double kinetic = sim.kineticEnergy(), elastic = sim.elasticEnergy();
@@ -105,6 +114,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   }
   progress.end();
   series.finish();
+  if (vtk) vtk->write(sim);
   const double wall = seconds(start, Clock::now());
 
   const PressureSphere& sphere = sim.pressureSphere();

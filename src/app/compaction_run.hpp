@@ -6,6 +6,7 @@
 #include <string>
 
 #include "io/checkpoint.hpp"
+#include "geometry/rshape_mesh.hpp"
 #include "io/compaction_summary.hpp"
 #include "simulation/compaction_case.hpp"
 #include "simulation/stop_criterion.hpp"
@@ -26,6 +27,8 @@ struct CompactionRun {
   long checkpointEvery = 0;       ///< steps between two checkpoints (0: none); the end writes one too
   std::string optionsJson;        ///< the command's options, saved in each checkpoint for --resume
   const Checkpoint* resume = nullptr;  ///< continue this checkpoint's run instead of starting one
+  long vtkEvery = 0;  ///< steps between VTK frames in DIR/vtk (0: none); also step 0 and the end
+  int vtkResolution = kDefaultMeshResolution;
 };
 
 /// Runs it (or, with `resume`, continues it: the results are then bitwise those of the run

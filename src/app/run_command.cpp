@@ -13,6 +13,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -28,6 +29,7 @@
 #include "io/rockable_export.hpp"
 #include "io/state_writer.hpp"
 #include "io/timeseries_writer.hpp"
+#include "io/vtk_frame_writer.hpp"
 #include "simulation/setup.hpp"
 
 namespace rdem {
@@ -40,6 +42,8 @@ struct RunOptions {
   long maxSteps = 0;
   long checkpointEvery = 0;
   double progressInterval = 5.0;
+  long vtkEvery = -1;      ///< -1: [output] vtk_every of the case
+  int vtkResolution = -1;  ///< -1: [output] vtk_resolution of the case
 };
 
 /// What a checkpoint of `rdem run` keeps besides the simulation: the case as it was at the
@@ -133,11 +137,24 @@ int runCase(const CLI::App& command, RunOptions options) {
   if (options.maxSteps < 0) return bad("--max-steps", "must be >= 0 (0: the case's duration decides)");
   if (options.checkpointEvery < 0) return bad("--checkpoint-every", "must be >= 0 (0: no checkpoints)");
   if (!(options.progressInterval > 0.0)) return bad("--progress-interval", "must be > 0");
+  if (options.vtkEvery < -1) return bad("--vtk-every", "must be >= 0");
+  if (options.vtkResolution != -1 &&
+      (options.vtkResolution < kMinimumMeshResolution || options.vtkResolution > kMaximumMeshResolution))
+    return bad("--vtk-resolution", "must be in [" + std::to_string(kMinimumMeshResolution) + ", " +
+                                       std::to_string(kMaximumMeshResolution) + "]");
   Simulation sim;
   Prepared p;
+  std::optional<VtkFrameWriter> vtk;  // frames at the start, every vtk_every steps, at the end
   try {
     p = prepare(command, options, sim);
+    if (options.vtkEvery >= 0) p.c.output.vtkEvery = options.vtkEvery;
+    if (options.vtkResolution != -1) p.c.output.vtkResolution = options.vtkResolution;
     prepareOutputDirectory(p.directory);
+    if (p.c.output.vtkEvery > 0) {
+      vtk.emplace((std::filesystem::path(p.directory) / "vtk").string(), sim, p.c.output.vtkEvery,
+                  p.c.output.vtkResolution);
+      if (!options.resumeDirectory.empty()) vtk->resumeAfter(sim.stepCount());
+    }
   } catch (const InputError& e) {
     std::cerr << "rdem: error: " << e.what() << std::endl;
     return kExitBadInput;
@@ -156,6 +173,7 @@ int runCase(const CLI::App& command, RunOptions options) {
   const auto path = [&](const char* name) { return (std::filesystem::path(p.directory) / name).string(); };
   TimeSeriesWriter series(path("timeseries.csv"), sim, resumed ? sim.stepCount() : -1);
   if (!resumed) series.write(sim);
+  if (vtk) vtk->write(sim);
   // The case's duration counts from its start (start_step), also when resumed.
   const long endStep = c.startStep + static_cast<long>(std::ceil(c.duration / sim.timeStep() - 1e-9));
   const long lastStep = options.maxSteps > 0 ? std::min(endStep, c.startStep + options.maxSteps) : endStep;
@@ -175,6 +193,7 @@ int runCase(const CLI::App& command, RunOptions options) {
       sim.step();
       const long step = sim.stepCount();
       if ((step - c.startStep) % c.output.every == 0 || step == endStep) series.write(sim);
+      if (vtk) vtk->writeIfDue(sim);
       if (options.checkpointEvery > 0 && (step % options.checkpointEvery == 0 || step == lastStep)) {
         series.flush();
         writeCheckpoint(checkpointPath(p.directory), Checkpoint{"run", optionsJson, sim.restartState(), {}});
@@ -201,6 +220,7 @@ int runCase(const CLI::App& command, RunOptions options) {
   }
   progress.end();
   series.finish();
+  if (vtk) vtk->write(sim);
   CaseDescription forState = c;
   forState.output.directory = p.directory;
   writeState(path("final_state.toml"), sim, forState);
@@ -242,6 +262,9 @@ Command addRunCommand(CLI::App& app) {
                 "steps between two checkpoints in DIR/checkpoint.bin (0: none); one is also written at the end");
   c->add_option("--progress-interval", options->progressInterval, "seconds between two progress lines in a log or a pipe")
       ->capture_default_str();
+  c->add_option("--vtk-every", options->vtkEvery, "steps between VTK frames in DIR/vtk (default: [output] vtk_every; 0: none)");
+  c->add_option("--vtk-resolution", options->vtkResolution,
+                "segments around a grain's spheres and cylinders in VTK frames (default: [output] vtk_resolution)");
   c->add_option("--resume", options->resumeDirectory,
                 "continue the run saved in DIR/checkpoint.bin and write its results in DIR");
   return {c, [c, options]() { return runCase(*c, *options); }};

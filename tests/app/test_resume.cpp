@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "io/checkpoint.hpp"
+#include "io/vtk_frame_writer.hpp"
 #include "support/run_rdem.hpp"
 #include "support/scratch_directory.hpp"
 
@@ -169,4 +170,21 @@ TEST_F(Resume, SweepResumesAnInterruptedPointFromItsCheckpoint) {
   EXPECT_NE(o.stderrText.find("resuming " + (sweep / "hexapod_a3_s1").string()), std::string::npos) << o.stderrText;
   ASSERT_EQ(runRdem("compact " + shape + "--seed 1 --quiet --alpha 3 --max-steps 1200 --out " + straight.string()).exitCode, 0);
   expectSameResults(straight, sweep / "hexapod_a3_s1", {"state.toml", "timeseries.csv", "summary.json"});
+}
+
+// VTK frames of a resumed run: the series goes on with the frames written before the
+// checkpoint, each step once, in order.
+TEST_F(Resume, VtkSeriesGoesOnAfterAResume) {
+  const fs::path out = dir_ / "run";
+  ASSERT_EQ(runRdem(kCompaction + "--max-steps 1000 --checkpoint-every 500 --vtk-every 400 --out " + out.string()).exitCode, 0);
+  ASSERT_EQ(runRdem("compact --resume " + out.string() + " --max-steps 2000 --quiet").exitCode, 0);
+  std::istringstream pvd(slurp(out / "vtk" / "grains.pvd"));
+  std::vector<long> steps;
+  for (std::string line; std::getline(pvd, line);) {
+    const size_t at = line.find("grains_");
+    if (at != std::string::npos) steps.push_back(std::stol(line.substr(at + 7, 8)));
+  }
+  // 0, 400, 800, the end of the first part (1000), then 1200, 1600, 2000 (also the end).
+  EXPECT_EQ(steps, (std::vector<long>{0, 400, 800, 1000, 1200, 1600, 2000}));
+  for (long s : steps) EXPECT_TRUE(fs::exists(out / "vtk" / rdem::VtkFrameWriter::frameFileName("grains", s))) << s;
 }
