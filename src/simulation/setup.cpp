@@ -1,8 +1,10 @@
 #include "simulation/setup.hpp"
 
+#include <algorithm>
 #include <random>
 #include <sstream>
 
+#include "geometry/morton_order.hpp"
 #include "simulation/random_insertion.hpp"
 
 namespace rdem {
@@ -37,6 +39,15 @@ void setUpSimulation(const CaseDescription& c, Simulation& sim) {
           << " attempts for the next one failed); enlarge the box or insert fewer grains";
       throw SimulationError(msg.str());
     }
+    // The inserted grains are numbered in space (Morton) order, not in the random order
+    // they were placed in, so that grains near each other are near each other in memory
+    // (the pair loop then finds a grain's partners in cache; BENCHMARKS.md, "space order").
+    std::vector<Vec3> positions;
+    for (size_t g = before; g < placed.size(); ++g) positions.push_back(placed[g].position);
+    const std::vector<int> order = mortonOrder(positions);
+    std::vector<PlacedGrain> inSpaceOrder;
+    for (int k : order) inSpaceOrder.push_back(placed[before + k]);
+    std::copy(inSpaceOrder.begin(), inSpaceOrder.end(), placed.begin() + static_cast<long>(before));
     // Velocities are drawn after the positions, from the same generator, in grain order.
     for (size_t g = before; g < placed.size(); ++g) {
       const Vec3 v = randomVector(rng, in.maxSpeed);

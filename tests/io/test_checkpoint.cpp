@@ -65,8 +65,11 @@ void expectResumeIsExact(const CaseDescription& c, int stepsBefore, int stepsAft
   straight.initialize();
   setUpSimulation(c, first);
   first.initialize();
-  for (int n = 0; n < stepsBefore; ++n) first.step();
+  // Checkpoint at a step where grains touch each other, so that springs cross it.
+  while (first.stepCount() < stepsBefore || (first.grainContacts().size() == 0 && first.stepCount() < 4 * stepsBefore))
+    first.step();
   ASSERT_GT(first.grainContacts().size(), 0u) << "no contact carries a history across the checkpoint";
+  stepsBefore = static_cast<int>(first.stepCount());
   Checkpoint saved{"test", "{}", first.restartState(), {}};
   const Checkpoint read = decodeCheckpoint(encodeCheckpoint(saved), "memory");
 
