@@ -209,7 +209,12 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
   }
   CompactionOptions o;
   visitOptions(o, [&](const char* key, auto& value) {
-    if (!j.contains(key)) throw InputError(file, 0, key, "missing from the saved options");
+    if (!j.contains(key)) {
+      // Output cadences added after a checkpoint was written keep their defaults.
+      const std::string k = key;
+      if (k == "vtk_every" || k == "vtk_resolution" || k == "progress_interval" || k == "checkpoint_every") return;
+      throw InputError(file, 0, key, "missing from the saved options");
+    }
     try {
       j.at(key).get_to(value);
     } catch (const nlohmann::json::exception& e) {

@@ -2,6 +2,10 @@
 // naming the option, before any work is done (no output directory is created).
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "app/compaction_options.hpp"
+#include "io/input_error.hpp"
 #include "support/run_rdem.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
@@ -58,3 +62,18 @@ TEST(CompactBadOutput, UnwritableDirectoryIsRefused) {
 }
 
 }  // namespace
+
+// Saved options (checkpoints) written before an output cadence existed still resume with
+// its default; a missing physical option is refused.
+TEST(CompactOptionsJson, MissingCadencesTakeTheirDefaultsMissingPhysicsIsRefused) {
+  rdem::CompactionOptions o;
+  o.np = 123;
+  o.vtkEvery = 50;
+  nlohmann::json j = nlohmann::json::parse(o.toJson());
+  j.erase("vtk_every");
+  const rdem::CompactionOptions back = rdem::CompactionOptions::fromJson(j.dump(), "ck");
+  EXPECT_EQ(back.np, 123);
+  EXPECT_EQ(back.vtkEvery, rdem::CompactionOptions{}.vtkEvery);
+  j.erase("np");
+  EXPECT_THROW(rdem::CompactionOptions::fromJson(j.dump(), "ck"), rdem::InputError);
+}
