@@ -7,11 +7,10 @@
 #include <memory>
 #include <omp.h>
 
-#include <algorithm>
-
 #include "app/commands.hpp"
 #include "app/compaction_options.hpp"
 #include "app/compaction_run.hpp"
+#include "app/resume_options.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
 #include "simulation/simulation.hpp"
@@ -23,15 +22,7 @@ namespace {
 /// taken from it. Throws InputError.
 CompactionOptions resumedOptions(const CLI::App& command, const CompactionOptions& given, const std::string& directory,
                                  const Checkpoint& checkpoint) {
-  const std::vector<std::string>& changeable = CompactionOptions::changeableOnResume();
-  for (const CLI::Option* option : command.get_options()) {
-    if (option->count() == 0 || option->get_lnames().empty()) continue;
-    const std::string name = option->get_lnames().front();
-    if (std::find(changeable.begin(), changeable.end(), name) == changeable.end())
-      throw InputError("<command line>", 0, "--" + name,
-                       "cannot be changed on --resume: the run goes on with the options saved in " +
-                           checkpointPath(directory) + " (only --max-steps, --threads, --quiet and the output cadences may change)");
-  }
+  refuseOptionsFixedByTheCheckpoint(command, checkpointPath(directory));
   if (checkpoint.command != "compact")
     throw InputError(checkpointPath(directory), 0, "command",
                      "this checkpoint belongs to `rdem " + checkpoint.command + "`; resume it with that command");

@@ -232,10 +232,4 @@ std::string CompactionOptions::physicsJson() const {
   return j.dump();
 }
 
-const std::vector<std::string>& CompactionOptions::changeableOnResume() {
-  static const std::vector<std::string> names = {"resume", "max-steps", "threads", "quiet", "checkpoint-every",
-                                                 "progress-interval", "vtk-every", "vtk-resolution"};
-  return names;
-}
-
 }  // namespace rdem

@@ -45,9 +45,6 @@ struct CompactionOptions {
   std::string toJson() const;
   /// Throws InputError(file, 0, key, ...) when a key is missing or of the wrong type.
   static CompactionOptions fromJson(const std::string& json, const std::string& file);
-  /// The options `--resume` lets the command line change (the cadences of what is written
-  /// and how fast it runs, never the physics): their long names, without dashes.
-  static const std::vector<std::string>& changeableOnResume();
   /// toJson() without the options a resume may change: equal for two runs of one physics.
   std::string physicsJson() const;
 };

@@ -21,6 +21,7 @@
 #include "analysis/contact_counts.hpp"
 #include "app/commands.hpp"
 #include "app/progress_line.hpp"
+#include "app/resume_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_format.hpp"
 #include "io/case_reader.hpp"
@@ -62,9 +63,6 @@ std::string savedOptions(const std::string& caseText, const RunOptions& o) {
 
 constexpr const char* kRockableSubdirectory = "rockable";
 
-/// Options a resume may change (long names without dashes).
-const std::vector<std::string> kChangeableOnResume = {"resume", "max-steps", "threads", "quiet", "checkpoint-every",
-                                                      "progress-interval", "vtk-every", "vtk-resolution"};
 
 struct Prepared {
   CaseDescription c;
@@ -94,14 +92,7 @@ Prepared prepare(const CLI::App& command, RunOptions& o, Simulation& sim) {
     p.caseText = formatState(sim, p.c);
     return p;
   }
-  for (const CLI::Option* option : command.get_options()) {
-    if (option->count() == 0) continue;
-    const std::string name = option->get_lnames().empty() ? "case" : option->get_lnames().front();
-    if (std::find(kChangeableOnResume.begin(), kChangeableOnResume.end(), name) == kChangeableOnResume.end())
-      throw InputError("<command line>", 0, name == "case" ? "case" : "--" + name,
-                       "cannot be given with --resume: the run goes on with the case and options saved in " +
-                           checkpointPath(o.resumeDirectory));
-  }
+  refuseOptionsFixedByTheCheckpoint(command, checkpointPath(o.resumeDirectory));
   const std::string file = checkpointPath(o.resumeDirectory);
   const Checkpoint checkpoint = readCheckpoint(file);
   if (checkpoint.command != "run")
