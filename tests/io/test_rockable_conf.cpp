@@ -4,6 +4,7 @@
 // file, the line and the key the error names.
 #include <gtest/gtest.h>
 
+#include "support/mixed_shapes.hpp"
 #include "support/rockable_library.hpp"
 #include "support/scratch_directory.hpp"
 
@@ -371,22 +372,7 @@ class RockableConfWriter : public support::ScratchDirectoryTest {};
 /// few steps so that contacts, rotations and forces are not trivial.
 CaseDescription pouringCase() {
   CaseDescription c;
-  ShapeSpec hex;
-  hex.kind = "hexapod";
-  hex.alpha = 2.0;
-  hex.diameter = 0.5;
-  hex.name = "hex";
-  ShapeSpec cube;
-  cube.kind = "cube";
-  cube.edge = 0.5;
-  cube.radius = 0.05;
-  cube.name = "cube";
-  ShapeSpec plate;
-  plate.kind = "pentagon";
-  plate.alpha = 5.0;
-  plate.diameter = 0.2;
-  plate.name = "plate";
-  for (const ShapeSpec& s : {hex, cube, plate}) c.shapes.push_back(makePreparedShape(s));
+  c.shapes = support::hexapodPlateAndCube();
   c.duration = 0.1;
   c.gravity = Vec3(0, 0, -9.81);
   c.law = LinearSpringDashpot{1e4, 0.3, 3e3, 0.5};

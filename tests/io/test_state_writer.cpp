@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "support/mixed_shapes.hpp"
 #include "io/case_reader.hpp"
 #include "io/shape_input.hpp"
 #include "io/state_writer.hpp"
@@ -12,22 +13,7 @@ using namespace rdem;
 
 TEST(StateWriter, StateReadsBackToTheSameGrainsAndShapes) {
   CaseDescription c;
-  ShapeSpec hex;
-  hex.kind = "hexapod";
-  hex.alpha = 2.0;
-  hex.diameter = 0.5;
-  hex.name = "hex";
-  ShapeSpec plate;
-  plate.kind = "pentagon";
-  plate.alpha = 5.0;
-  plate.diameter = 0.2;
-  plate.name = "plate";
-  ShapeSpec cube;
-  cube.kind = "cube";
-  cube.edge = 0.5;
-  cube.radius = 0.05;
-  cube.name = "cube";
-  for (const ShapeSpec& s : {hex, plate, cube}) c.shapes.push_back(makePreparedShape(s));
+  c.shapes = support::hexapodPlateAndCube();
   c.duration = 0.1;
   c.gravity = Vec3(0, 0, -9.81);
   for (int k = 0; k < 3; ++k) {
