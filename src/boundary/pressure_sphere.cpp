@@ -9,12 +9,6 @@ double PressureSphere::area() const { return 4.0 * std::numbers::pi * radius * r
 
 double PressureSphere::volume() const { return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius; }
 
-double PressureSphere::radialAcceleration() const {
-  const double pushed = pressure * area();
-  const double damping = terminalSpeed > 0.0 ? -pushed / terminalSpeed * radialVelocity : 0.0;
-  return (outwardForce - pushed + damping) / mass;  // eq. 6 (+ the optional damping)
-}
-
 Vec3 PressureSphere::surfaceVelocity(const Vec3& x) const {
   const Vec3 d = x - center;
   const double r = d.norm();
@@ -46,7 +40,17 @@ int findSphereContacts(const PressureSphere& sphere, int boundaryId, const Posed
   return found;
 }
 
-void halfKick(PressureSphere& sphere, double dt) { sphere.radialVelocity += 0.5 * dt * sphere.radialAcceleration(); }
+void halfKick(PressureSphere& sphere, double dt) {
+  // Eq. 6, M R'' = F_out - p 4 pi R^2, plus the optional damping -(p 4 pi R^2 / v*) R'.
+  // F_out = F_rest - C R': what does not depend on the membrane's own speed, and its
+  // dashpots. Both damping terms take the new R' (backward Euler over the half step).
+  const double h = 0.5 * dt;
+  const double pushed = sphere.pressure * sphere.area();
+  const double terminalDamping = sphere.terminalSpeed > 0.0 ? pushed / sphere.terminalSpeed : 0.0;
+  const double rest = sphere.outwardForce + sphere.contactDamping * sphere.velocityAtForces;
+  sphere.radialVelocity = (sphere.radialVelocity + h / sphere.mass * (rest - pushed)) /
+                          (1.0 + h / sphere.mass * (sphere.contactDamping + terminalDamping));
+}
 
 void drift(PressureSphere& sphere, double dt) { sphere.radius += dt * sphere.radialVelocity; }
 

@@ -9,6 +9,12 @@
 // that the membrane closing on the dilute initial gas never moves faster than v* under the
 // pressure alone (else it reaches speeds whose impacts crush the grains). It vanishes at
 // rest, so the final equilibrium is that of eq. 6; v* = 0 gives eq. 6 exactly.
+// Integration: the damping terms that depend on R' itself (the v* term and the dashpots of
+// the membrane's own contacts, C = -dF_out/dR') are taken implicitly in each half kick
+// (backward Euler on R'). Explicitly they are unstable once C dt / M > 2: a light membrane
+// held by a few hundred dashpots chatters with period two and is never in equilibrium
+// (pentagons, Np = 300, dt = t_col/12.5; BENCHMARKS.md, "Time to solution"). M is
+// fictitious (the paper's) and only the equilibrium F_out = p 4 pi R^2 matters: it is kept.
 // Contacts: a grain touches the inner surface only at skeleton vertices (the distance to
 // the centre is convex, so on a segment or a convex polygon it is largest at a corner);
 // the normal points from the membrane into the grain (towards the centre); overlap < 0
@@ -30,10 +36,12 @@ struct PressureSphere {
   double pressure = 0.0;       ///< p >= 0, pushes inward
   double terminalSpeed = 0.0;  ///< v* of the optional damping; 0: none
   double outwardForce = 0.0;   ///< F_out from the grains at the last force evaluation
+  /// C = -dF_out/dR' at the last force evaluation: the dashpots of the membrane contacts
+  /// whose force is not clamped at zero.
+  double contactDamping = 0.0;
+  double velocityAtForces = 0.0;  ///< the R' that F_out was evaluated with
 
   double area() const;
-  /// R'' from eq. 6 with the current F_out.
-  double radialAcceleration() const;
   /// Velocity of the surface at world point x (radial).
   Vec3 surfaceVelocity(const Vec3& x) const;
   /// Volume enclosed, 4/3 pi R^3.
@@ -44,7 +52,8 @@ struct PressureSphere {
 int findSphereContacts(const PressureSphere& sphere, int boundaryId, const PosedShape& grain, double range,
                        std::vector<ContactGeometry>& out);
 
-/// The two halves of the velocity-Verlet step of R, run with the grains' (stages 1, 2, 7).
+/// The two halves of the velocity-Verlet step of R, run with the grains' (stages 1, 2, 7);
+/// the half kick is implicit in R' for the damping (see above).
 void halfKick(PressureSphere& sphere, double dt);
 void drift(PressureSphere& sphere, double dt);
 

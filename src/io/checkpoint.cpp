@@ -17,7 +17,9 @@ namespace rdem {
 namespace {
 
 constexpr char kMagic[8] = {'R', 'D', 'E', 'M', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 1;
+// Version 2 added the membrane's contact damping and the R' of its forces (its implicit
+// half kick); version 1 files still read, with both taken as for no contact damping.
+constexpr std::uint32_t kVersion = 2;
 constexpr std::uint32_t kByteOrder = 0x01020304;
 
 std::uint64_t fnv1a(const char* data, size_t size) {
@@ -190,7 +192,9 @@ std::string encodeCheckpoint(const Checkpoint& c) {
   if (s.sphere) {
     const PressureSphere& p = *s.sphere;
     e.put(p.center);
-    for (double v : {p.radius, p.radialVelocity, p.mass, p.pressure, p.terminalSpeed, p.outwardForce}) e.put(v);
+    for (double v : {p.radius, p.radialVelocity, p.mass, p.pressure, p.terminalSpeed, p.outwardForce,
+                     p.contactDamping, p.velocityAtForces})
+      e.put(v);
   }
   e.put(s.grainContacts);
   e.put<std::uint64_t>(s.grainContactGroups.size());
@@ -221,7 +225,8 @@ Checkpoint decodeCheckpoint(const std::string& bytes, const std::string& file) {
   for (size_t k = 0; k < sizeof kMagic; ++k) d.get<char>();
   const auto version = d.get<std::uint32_t>();
   if (d.get<std::uint32_t>() != kByteOrder) d.fail("written on a machine of another byte order");
-  if (version != kVersion) d.fail("version " + std::to_string(version) + ", this rdem reads version " + std::to_string(kVersion));
+  if (version != kVersion && version != 1)
+    d.fail("version " + std::to_string(version) + ", this rdem reads versions 1 to " + std::to_string(kVersion));
   if (fnv1a(bytes.data(), end) != stored) d.fail("its checksum does not match its contents");
 
   Checkpoint c;
@@ -267,6 +272,12 @@ Checkpoint decodeCheckpoint(const std::string& bytes, const std::string& file) {
     p.center = d.getVec3();
     for (double* v : {&p.radius, &p.radialVelocity, &p.mass, &p.pressure, &p.terminalSpeed, &p.outwardForce})
       *v = d.get<double>();
+    if (version >= 2) {
+      p.contactDamping = d.get<double>();
+      p.velocityAtForces = d.get<double>();
+    } else {
+      p.velocityAtForces = p.radialVelocity;
+    }
     s.sphere = p;
   }
   auto offset = [&] { return static_cast<size_t>(d.get<std::uint64_t>()); };

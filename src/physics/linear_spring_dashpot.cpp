@@ -23,6 +23,10 @@ double LinearSpringDashpot::dampingRatio() const {
   return -l / std::sqrt(l * l + kPi * kPi);
 }
 
+double LinearSpringDashpot::normalDamping(double effectiveMass) const {
+  return 2.0 * dampingRatio() * std::sqrt(normalStiffness * effectiveMass);
+}
+
 double LinearSpringDashpot::collisionTime(double effectiveMass) const {
   const double xi = dampingRatio();
   return kPi / (std::sqrt(normalStiffness / effectiveMass) * std::sqrt(1.0 - xi * xi));
@@ -30,7 +34,7 @@ double LinearSpringDashpot::collisionTime(double effectiveMass) const {
 
 ContactForce LinearSpringDashpot::evaluate(const ContactKinematics& k, Vec3& tangentialSpring) const {
   ContactForce f;
-  const double damping = 2.0 * dampingRatio() * std::sqrt(normalStiffness * k.effectiveMass);
+  const double damping = normalDamping(k.effectiveMass);
   f.normal = std::max(0.0, -normalStiffness * k.overlap - damping * k.normalVelocity);  // eqs. 1-2
 
   if (friction <= 0.0 || tangentialStiffness <= 0.0 || f.normal <= 0.0) {

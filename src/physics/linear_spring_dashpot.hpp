@@ -34,6 +34,9 @@ struct LinearSpringDashpot {
 
   /// xi_n of eq. 2.
   double dampingRatio() const;
+  /// The dashpot's coefficient 2 xi_n sqrt(k_n m_eff) (eq. 1): -df_n / d(normal velocity)
+  /// while the force is not clamped.
+  double normalDamping(double effectiveMass) const;
   /// Duration of a binary collision of effective mass m (unclamped spring-dashpot).
   double collisionTime(double effectiveMass) const;
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "geometry/mass_properties.hpp"
 #include "geometry/shape_generators.hpp"
@@ -61,6 +62,38 @@ TEST(PressureSphere, DampedMembraneApproachesItsTerminalSpeed) {
   }
   EXPECT_LE(fastest, vStar * (1.0 + 1e-9));
   EXPECT_NEAR(-sim.pressureSphere().radialVelocity, vStar, 1e-6 * vStar);
+}
+
+// The membrane against a shell of grains, as one degree of freedom: F_out = K (R0 - R) - C R'
+// (springs and dashpots in parallel), with the dashpots so strong for its mass that an
+// explicit half kick diverges (C dt / M = 8 > 2). The implicit half kick settles at the
+// closed-form equilibrium K (R0 - R) = p 4 pi R^2 without chattering.
+TEST(PressureSphere, StiffDashpotsOnALightMembraneSettleAtEquilibrium) {
+  PressureSphere p;
+  p.radius = 10.0;
+  p.mass = 1.0;
+  p.pressure = 1e-3;
+  const double R0 = 10.0, K = 1e4, C = 800.0, dt = 0.01;
+  ASSERT_GT(C * dt / p.mass, 2.0);
+  auto evaluate = [&] {
+    p.outwardForce = std::max(0.0, K * (R0 - p.radius) - C * p.radialVelocity);
+    p.contactDamping = p.outwardForce > 0.0 ? C : 0.0;
+    p.velocityAtForces = p.radialVelocity;
+  };
+  evaluate();
+  std::vector<double> last;
+  for (int n = 0; n < 20000; ++n) {
+    halfKick(p, dt);
+    drift(p, dt);
+    evaluate();
+    halfKick(p, dt);
+    if (n >= 19990) last.push_back(p.outwardForce / (p.pressure * p.area()));
+  }
+  // Equilibrium radius: K (R0 - R) = 4 pi p R^2, the positive root.
+  const double a = 4.0 * std::numbers::pi * p.pressure;
+  const double R = (-K + std::sqrt(K * K + 4.0 * a * K * R0)) / (2.0 * a);
+  EXPECT_NEAR(p.radius, R, 1e-9 * R);
+  for (double balance : last) EXPECT_NEAR(balance, 1.0, 1e-6);  // every step, not every other one
 }
 
 TEST(PressureSphere, GrainAtRestAtTheCentreIsUntouched) {
