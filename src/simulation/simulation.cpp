@@ -179,7 +179,7 @@ void Simulation::detectContacts() {
     if (p + kAhead < static_cast<int>(pairs.size())) posed_.prefetch(pairs[p + kAhead].second);
     findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found);
     for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
-  });
+  }, &features_.offsets());  // slices of equal candidates, not of equal pairs: the threads finish together
   grainContacts_.carryOverHistory(!rebuilt);
   boundaryContacts_.fill(grains_.size(), [&](int g, std::vector<Contact>& out) {
     thread_local std::vector<ContactGeometry> found;
@@ -216,6 +216,17 @@ void Simulation::computeForces() {
     sphere_->outwardForce = deterministicSum(static_cast<long>(boundary.size()), [&](long k) {
       return boundary[k].j == sphereId ? boundary[k].normalForce : 0.0;
     });
+    // How F_out depends on R' through the dashpots (the contact's effective mass is the
+    // grain's), for the membrane's implicit half kick.
+    sphere_->contactDamping = std::visit(
+        [&](const auto& law) {
+          return deterministicSum(static_cast<long>(boundary.size()), [&](long k) {
+            const Contact& c = boundary[k];
+            return c.j == sphereId && c.normalForce > 0.0 ? law.normalDamping(grains_.mass[c.i]) : 0.0;
+          });
+        },
+        law_);
+    sphere_->velocityAtForces = sphere_->radialVelocity;
   }
   checkState();
 }
@@ -249,9 +260,16 @@ void Simulation::checkState() const {
   if (sphereSane && stateLooksSane()) return;
   auto fail = [&](const std::string& what) {
     std::ostringstream msg;
-    msg << "step " << step_ << " (t = " << time_ << "): " << what << ". Likely cause: the time step " << dt_
-        << " is too large for the contact stiffness (shortest collision time " << shortestCollisionTime()
-        << "; use at most a tenth of it), or grains were placed overlapping.";
+    const double collision = shortestCollisionTime();
+    msg << "step " << step_ << " (t = " << time_ << "): " << what << ". Likely cause: ";
+    if (dt_ > 0.1 * collision)
+      msg << "the time step " << dt_ << " is too large for the contact stiffness (shortest collision time "
+          << collision << "; use at most a tenth of it), or grains were placed overlapping.";
+    else  // the step resolves the collisions: the springs are too soft for what they carry
+      msg << "the contacts are too soft for the forces they carry (the time step " << dt_ << " is already "
+          << dt_ / collision << " of the shortest collision time): raise the normal stiffness (rdem compact: "
+          << "--stiffness-level; long grains carry forces of about p x their length squared), or grains were "
+          << "placed overlapping.";
     throw SimulationError(msg.str());
   };
   auto checkOverlap = [&](const Contact& c, bool wall) {
