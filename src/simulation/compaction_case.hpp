@@ -25,7 +25,9 @@ struct CompactionSettings {
   double initialPackingFraction = 0.0;  ///< 0: automatic, see initialPackingFractionFor()
   double membraneMassRatio = 0.0;       ///< M / (total grain mass); 0: automatic, see membraneMass()
   double initialSpeed = 0.1;            ///< largest initial grain speed, in units of sqrt(p / density)
-  double timeStepFraction = 1.0 / 25.0; ///< dt / shortest collision time
+  /// dt / shortest collision time. 0.08 (12.5 steps per collision) halves the steps of
+  /// t_col / 25 with the same packings; 0.16 never settles (BENCHMARKS.md, "Time to solution").
+  double timeStepFraction = 0.08;
   /// Membrane terminal speed v* (boundary/pressure_sphere.hpp) in units of
   /// d sqrt(k_n / m): a grain hit at v* overlaps by about v* sqrt(m / k_n) = this x d.
   /// 0: no damping, eq. 6 alone.
