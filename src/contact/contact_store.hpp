@@ -27,10 +27,9 @@ class ContactStore {
   /// Replace the contacts by this step's: find(group, out) appends the contacts of one
   /// group to `out`, in (i, j) order; groups are examined in contiguous slices, one per
   /// thread, and assembled in group order. The previous contacts are kept for
-  /// carryOverHistory(). `work` (groups + 1 prefix counts, or null) cuts the slices by
-  /// work instead of by number of groups (weightedSliceBegin); the result is the same.
+  /// carryOverHistory().
   template <class FindGroup>
-  void fill(int groups, FindGroup find, const std::vector<size_t>* work = nullptr);
+  void fill(int groups, FindGroup find);
 
   /// Give every contact that already existed last step its history. `sameGroups`: the
   /// groups are the same as last step's (no Verlet rebuild), so each group is matched
@@ -67,10 +66,7 @@ class ContactStore {
 };
 
 template <class FindGroup>
-void ContactStore::fill(int groups, FindGroup find, const std::vector<size_t>* work) {
-  auto sliceStart = [&](int t, int slices) {
-    return work ? weightedSliceBegin(*work, groups, t, slices) : sliceBegin(groups, t, slices);
-  };
+void ContactStore::fill(int groups, FindGroup find) {
   previous_.swap(current_);
   previousGroupBegin_.swap(groupBegin_);
   groupCount_.resize(groups);
@@ -81,7 +77,7 @@ void ContactStore::fill(int groups, FindGroup find, const std::vector<size_t>* w
   const int threads = parallelSlices(groups, [&](int t, int slices) {
     std::vector<Contact>& mine = threadBuffers_[t];
     mine.clear();
-    for (long g = sliceStart(t, slices); g < sliceStart(t + 1, slices); ++g) {
+    for (long g = sliceBegin(groups, t, slices); g < sliceBegin(groups, t + 1, slices); ++g) {
       const size_t before = mine.size();
       find(static_cast<int>(g), mine);
       groupCount_[g] = mine.size() - before;
@@ -95,7 +91,7 @@ void ContactStore::fill(int groups, FindGroup find, const std::vector<size_t>* w
     const std::vector<Contact>& mine = threadBuffers_[t];
     std::copy(mine.begin(), mine.end(), current_.begin() + static_cast<long>(threadOffset_[t]));
     size_t running = threadOffset_[t];
-    for (long g = sliceStart(t, slices); g < sliceStart(t + 1, slices); ++g) {
+    for (long g = sliceBegin(groups, t, slices); g < sliceBegin(groups, t + 1, slices); ++g) {
       groupBegin_[g] = running;
       running += groupCount_[g];
     }

@@ -30,8 +30,6 @@ class FeaturePairList {
   const FeaturePair* begin(size_t pair) const { return candidates_.data() + begin_[pair]; }
   const FeaturePair* end(size_t pair) const { return candidates_.data() + begin_[pair + 1]; }
   size_t size() const { return candidates_.size(); }
-  /// Candidates of pair p are [offsets()[p], offsets()[p + 1]): the work of each pair.
-  const std::vector<size_t>& offsets() const { return begin_; }
   long rebuildCount() const { return rebuilds_; }
 
  private:

@@ -179,7 +179,7 @@ void Simulation::detectContacts() {
     if (p + kAhead < static_cast<int>(pairs.size())) posed_.prefetch(pairs[p + kAhead].second);
     findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found);
     for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
-  }, &features_.offsets());  // slices of equal candidates, not of equal pairs: the threads finish together
+  });
   grainContacts_.carryOverHistory(!rebuilt);
   boundaryContacts_.fill(grains_.size(), [&](int g, std::vector<Contact>& out) {
     thread_local std::vector<ContactGeometry> found;

@@ -51,23 +51,6 @@ int parallelSlices(long n, Body body) {
 /// First item of slice t of n items cut into `slices` contiguous slices.
 inline long sliceBegin(long n, int t, int slices) { return n * t / slices; }
 
-/// The same with slices of about equal work: item k costs work[k + 1] - work[k] + 1 (a
-/// prefix array of n + 1 non-decreasing counts, e.g. the candidates of each Verlet pair,
-/// plus one for the item itself). Only where a slice ends depends on it, never a result.
-inline long weightedSliceBegin(const std::vector<size_t>& work, long n, int t, int slices) {
-  if (t <= 0) return 0;
-  if (t >= slices) return n;
-  const double total = static_cast<double>(work[n] - work[0]) + static_cast<double>(n);
-  const double target = total * t / slices;
-  long lo = 0, hi = n;  // first k with (work[k] - work[0]) + k >= target
-  while (lo < hi) {
-    const long mid = (lo + hi) / 2;
-    if (static_cast<double>(work[mid] - work[0]) + static_cast<double>(mid) < target) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo;
-}
-
 template <class Term>
 double deterministicSum(long count, Term term) {
   constexpr long kBlock = 4096;
