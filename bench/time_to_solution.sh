@@ -20,10 +20,11 @@ done
 jobs+=("hexapod 3 1 double_dt --dt-fraction 0.16")
 jobs+=("hexapod 3 1 double_M --membrane-mass 0.2")
 jobs+=("hexapod 3 1 tight_stop --ke-ratio 1e-5")
+# Pentagons have faces: their automatic step is t_col/25, so "default" is given explicitly.
 for seed in 1 2 3; do
   jobs+=("hexapod 9 $seed default")
   jobs+=("hexapod 9 $seed stiff4000 --stiffness-level 4000")
-  jobs+=("pentagon 2 $seed default")
+  jobs+=("pentagon 2 $seed default --dt-fraction 0.08")
   jobs+=("pentagon 2 $seed half_dt --dt-fraction 0.04")
 done
 

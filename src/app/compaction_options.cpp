@@ -40,7 +40,9 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
                "terminal speed of the membrane's optional damping / (d sqrt(k_n/m)); 0: eq. 6 undamped")
       ->capture_default_str();
   c.add_option("--initial-speed", initialSpeed, "largest initial grain speed / sqrt(p / density)")->capture_default_str();
-  c.add_option("--dt-fraction", timeStepFraction, "time step / shortest collision time")->capture_default_str();
+  c.add_option("--dt-fraction", timeStepFraction,
+               "time step / shortest collision time; 0: 0.08 for shapes without faces, 0.04 with faces")
+      ->capture_default_str();
   c.add_option("--ke-ratio", kineticRatio, "stop when E_kin < this x E_el ...")->capture_default_str();
   c.add_option("--elastic-tolerance", elasticTolerance, "... and E_el varied less than this (relative) ...")
       ->capture_default_str();
@@ -80,7 +82,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (!(membraneMassRatio >= 0.0)) bad("--membrane-mass", "must be >= 0 (0: automatic)");
   if (!(membraneSpeedLimit >= 0.0)) bad("--membrane-speed-limit", "must be >= 0 (0: no damping)");
   if (!(initialSpeed >= 0.0)) bad("--initial-speed", "must be >= 0");
-  if (!(timeStepFraction > 0.0 && timeStepFraction <= 0.2)) bad("--dt-fraction", "must be in (0, 0.2]");
+  if (!(timeStepFraction >= 0.0 && timeStepFraction <= 0.2)) bad("--dt-fraction", "must be 0 (automatic) or in (0, 0.2]");
   if (!(kineticRatio > 0.0)) bad("--ke-ratio", "must be > 0");
   if (!(elasticTolerance > 0.0)) bad("--elastic-tolerance", "must be > 0");
   if (window < 1) bad("--window", "must be >= 1");

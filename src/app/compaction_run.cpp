@@ -54,7 +54,8 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   } else {
     setUpSimulation(c, sim);
     removeNetMotion(sim.grains());
-    sim.setTimeStep(s.timeStepFraction * sim.shortestCollisionTime());
+    const double fraction = s.timeStepFraction > 0.0 ? s.timeStepFraction : timeStepFractionFor(s.shape);
+    sim.setTimeStep(fraction * sim.shortestCollisionTime());
     sim.initialize();
   }
   const double placing = seconds(start, Clock::now());

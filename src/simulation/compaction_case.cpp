@@ -15,6 +15,8 @@ double initialPackingFractionFor(const Shape& shape) {
   return std::min(0.3, 0.6 * filled);
 }
 
+double timeStepFractionFor(const Shape& shape) { return shape.faces.empty() ? 0.08 : 0.04; }
+
 double membraneMass(const CompactionSettings& s, double initialRadius) {
   const double grainMass = s.shape.volume;  // density 1
   if (s.membraneMassRatio > 0.0) return s.membraneMassRatio * s.count * grainMass;

@@ -25,9 +25,7 @@ struct CompactionSettings {
   double initialPackingFraction = 0.0;  ///< 0: automatic, see initialPackingFractionFor()
   double membraneMassRatio = 0.0;       ///< M / (total grain mass); 0: automatic, see membraneMass()
   double initialSpeed = 0.1;            ///< largest initial grain speed, in units of sqrt(p / density)
-  /// dt / shortest collision time. 0.08 (12.5 steps per collision) halves the steps of
-  /// t_col / 25 with the same packings; 0.16 never settles (BENCHMARKS.md, "Time to solution").
-  double timeStepFraction = 0.08;
+  double timeStepFraction = 0.0;        ///< dt / shortest collision time; 0: automatic, see timeStepFractionFor()
   /// Membrane terminal speed v* (boundary/pressure_sphere.hpp) in units of
   /// d sqrt(k_n / m): a grain hit at v* overlaps by about v* sqrt(m / k_n) = this x d.
   /// 0: no damping, eq. 6 alone.
@@ -42,6 +40,13 @@ double sweepingDiameter(const Shape& shape);
 /// succeeds quickly for long hexapods and thin plates. 0.6 of the fraction of its bounding
 /// sphere the shape fills, at most 0.3 (spheres: 0.3; hexapods alpha = 9: 0.03).
 double initialPackingFractionFor(const Shape& shape);
+
+/// Default dt / shortest collision time: 0.08 (12.5 steps per collision) for shapes without
+/// faces (spheres, hexapods, rods), 0.04 for shapes with faces. Hexapods pack the same at
+/// 0.08 as at 0.04 in a third of the steps, while thin pentagonal plates (alpha >= 5) keep
+/// E_kin/E_el at 2e-4 to 8e-4 at 0.08 and never meet the 1e-4 criterion; at 0.04 they do.
+/// 0.16 never settles for either (BENCHMARKS.md, "Time to solution").
+double timeStepFractionFor(const Shape& shape);
 
 /// The fictitious mass M of eq. 6: membraneMassRatio x the grains' mass, or by default
 /// 0.1 x the grains' mass with the membrane's damping on, and without it the larger of
