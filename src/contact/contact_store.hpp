@@ -83,6 +83,16 @@ void ContactStore::fill(int groups, FindGroup find) {
       groupCount_[g] = mine.size() - before;
     }
   });
+  if (threads == 1) {  // one buffer holds the whole array: take it instead of copying it
+    current_.swap(threadBuffers_[0]);
+    size_t running = 0;
+    for (long g = 0; g < groups; ++g) {
+      groupBegin_[g] = running;
+      running += groupCount_[g];
+    }
+    groupBegin_[groups] = running;
+    return;
+  }
   threadOffset_[0] = 0;
   for (int k = 0; k < threads; ++k) threadOffset_[k + 1] = threadOffset_[k] + threadBuffers_[k].size();
   current_.resize(threadOffset_[threads]);

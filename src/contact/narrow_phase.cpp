@@ -172,6 +172,30 @@ int findContacts(const PosedShape& a, const PosedShape& b, double range, const F
   return static_cast<int>(out.size() - before);
 }
 
+bool pointContact(const PosedShape& a, const PosedShape& b, double range, ContactGeometry& out) {
+  const double radiusA = a.shape->radius, radiusB = b.shape->radius;
+  const double reach = radiusA + radiusB + range;
+  const Vec3& y = b.vertices[0];
+  const Vec3 d = a.vertices[0] - y;
+  const double d2 = d.squaredNorm();
+  if (d2 >= reach * reach) return false;
+  // As vertexVertex() and PairContext::emit() (no edge, so no Voronoi condition).
+  const double dist = std::sqrt(d2);
+  out.type = ContactType::VertexVertex;
+  out.featureI = 0;
+  out.featureJ = 0;
+  out.overlap = dist - radiusA - radiusB;
+  if (dist > 0.0) {
+    out.normal = d / dist;
+  } else {
+    const Vec3 c = a.center - b.center;
+    const double n = c.norm();
+    out.normal = n > 0.0 ? Vec3(c / n) : Vec3(Vec3::UnitZ());
+  }
+  out.point = y + out.normal * (radiusB + 0.5 * out.overlap);
+  return true;
+}
+
 int findContacts(const PosedShape& a, const PosedShape& b, double range, std::vector<ContactGeometry>& out) {
   thread_local std::vector<FeaturePair> candidates;
   candidates.clear();

@@ -49,4 +49,13 @@ int findContacts(const PosedShape& a, const PosedShape& b, double range, std::ve
 int findContacts(const PosedShape& a, const PosedShape& b, double range, const FeaturePair* first,
                  const FeaturePair* last, std::vector<ContactGeometry>& out);
 
+/// True when a grain is a single point swept by its radius (a sphere: one vertex, no
+/// edge): its contacts with another such grain need no candidate list.
+inline bool isPoint(const Shape& s) { return s.vertices.size() == 1 && s.edges.empty(); }
+
+/// The one possible contact between two point grains (isPoint), vertex-vertex, when its
+/// overlap is below `range`: the contact findContacts gives, bit for bit, without the
+/// candidates. Returns whether there is one.
+bool pointContact(const PosedShape& a, const PosedShape& b, double range, ContactGeometry& out);
+
 }  // namespace rdem

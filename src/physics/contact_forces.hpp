@@ -49,23 +49,35 @@ inline ContactKinematics boundaryContactKinematics(const Contact& c, const Grain
   return k;
 }
 
+/// What a grain contact does to its two grains, in 72 contiguous bytes for the gather:
+/// `force` on i (j receives -force) and the torque about each centre of mass.
+struct PairWrench {
+  Vec3 force, torqueOnI, torqueOnJ;
+};
+
 // Threads: the law is evaluated for the contacts in parallel (each writes only its own
-// contact); gatherContactForces() then sums them grain by grain, each grain over its
-// contacts in a fixed order, so that the sums, and the run, do not depend on the number
-// of threads, and no two threads write the same grain.
+// contact and wrench); gatherContactForces() then sums the wrenches grain by grain, each
+// grain over its contacts in a fixed order, so that the sums, and the run, do not depend
+// on the number of threads, and no two threads write the same grain.
 template <class Law>
-void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt) {
+void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt,
+                                std::vector<PairWrench>& wrenches) {
+  wrenches.resize(contacts.size());
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
     const ContactForce f = law.evaluate(grainContactKinematics(c, grains, dt), c.tangentialSpring);
     c.normalForce = f.normal;
     c.tangentialForce = f.tangential;
+    PairWrench& w = wrenches[k];
+    w.force = f.normal * c.geometry.normal + f.tangential;
+    w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force);
+    w.torqueOnJ = (grains.position[c.j] - c.geometry.point).cross(w.force);
   });
 }
 
 inline void evaluateGrainContactForces(const ForceLaw& law, std::vector<Contact>& contacts, const GrainSet& grains,
-                                       double dt) {
-  std::visit([&](const auto& l) { evaluateGrainContactForces(l, contacts, grains, dt); }, law);
+                                       double dt, std::vector<PairWrench>& wrenches) {
+  std::visit([&](const auto& l) { evaluateGrainContactForces(l, contacts, grains, dt, wrenches); }, law);
 }
 
 /// Boundary contacts: partnerVelocity(c) gives the boundary's velocity at the contact.
@@ -87,10 +99,10 @@ void evaluateBoundaryContactForces(const ForceLaw& law, std::vector<Contact>& co
   std::visit([&](const auto& l) { evaluateBoundaryContactForces(l, contacts, grains, dt, partnerVelocity); }, law);
 }
 
-/// Force and torque on every grain: gravity, then its grain contacts pair by pair (in the
-/// neighbour list's order, `pairsOfGrain` as in NeighborList), then its boundary contacts
-/// (the boundary store is grouped by grain).
-inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std::vector<Contact>& grainContacts,
+/// Force and torque on every grain: gravity, then its grain contacts' wrenches pair by
+/// pair (in the neighbour list's order, `pairsOfGrain` as in NeighborList), then its
+/// boundary contacts (the boundary store is grouped by grain).
+inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std::vector<PairWrench>& grainWrenches,
                                 const std::vector<size_t>& pairContactBegin, const std::vector<int>& pairsOfGrainBegin,
                                 const std::vector<int>& pairsOfGrain, const std::vector<Contact>& boundaryContacts,
                                 const std::vector<size_t>& grainBoundaryBegin) {
@@ -100,12 +112,16 @@ inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std
     const Vec3& x = grains.position[g];
     for (int e = pairsOfGrainBegin[g]; e < pairsOfGrainBegin[g + 1]; ++e) {
       const int pair = pairsOfGrain[e] >> 1;
-      const double sign = (pairsOfGrain[e] & 1) ? -1.0 : 1.0;
-      for (size_t k = pairContactBegin[pair]; k < pairContactBegin[pair + 1]; ++k) {
-        const Contact& c = grainContacts[k];
-        const Vec3 f = sign * (c.normalForce * c.geometry.normal + c.tangentialForce);
-        force += f;
-        torque += (c.geometry.point - x).cross(f);
+      if (pairsOfGrain[e] & 1) {  // g is the pair's j
+        for (size_t k = pairContactBegin[pair]; k < pairContactBegin[pair + 1]; ++k) {
+          force -= grainWrenches[k].force;
+          torque += grainWrenches[k].torqueOnJ;
+        }
+      } else {
+        for (size_t k = pairContactBegin[pair]; k < pairContactBegin[pair + 1]; ++k) {
+          force += grainWrenches[k].force;
+          torque += grainWrenches[k].torqueOnI;
+        }
       }
     }
     for (size_t k = grainBoundaryBegin[g]; k < grainBoundaryBegin[g + 1]; ++k) {

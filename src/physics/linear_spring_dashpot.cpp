@@ -19,8 +19,15 @@ const std::vector<LawParameter<LinearSpringDashpot>>& LinearSpringDashpot::param
 }
 
 double LinearSpringDashpot::dampingRatio() const {
-  const double l = std::log(restitution);
-  return -l / std::sqrt(l * l + kPi * kPi);
+  // Evaluated for every contact of every step: the logarithm is kept per thread for the
+  // last restitution seen (one law per run, so it is computed once per thread).
+  thread_local double lastRestitution = std::numeric_limits<double>::quiet_NaN(), lastRatio = 0.0;
+  if (restitution != lastRestitution) {
+    const double l = std::log(restitution);
+    lastRatio = -l / std::sqrt(l * l + kPi * kPi);
+    lastRestitution = restitution;
+  }
+  return lastRatio;
 }
 
 double LinearSpringDashpot::normalDamping(double effectiveMass) const {

@@ -34,6 +34,9 @@ struct LinearSpringDashpot {
 
   /// xi_n of eq. 2.
   double dampingRatio() const;
+  /// Whether contacts carry a tangential spring from step to step: without friction or
+  /// without k_t, delta_t stays zero and the contact store need not carry it over.
+  bool keepsHistory() const { return friction > 0.0 && tangentialStiffness > 0.0; }
   /// The dashpot's coefficient 2 xi_n sqrt(k_n m_eff) (eq. 1): -df_n / d(normal velocity)
   /// while the force is not clamped.
   double normalDamping(double effectiveMass) const;

@@ -76,6 +76,7 @@ void Simulation::prepareCaches() {
     boundingRadii_.push_back(shapes_[grains_.shape[g]].boundingRadius);
   }
   posed_.reserve(grainShapes);
+  pointsOnly_ = std::all_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return isPoint(s); });
 }
 
 RestartState Simulation::restartState() const {
@@ -170,17 +171,29 @@ void Simulation::detectContacts() {
   }
   StageTimer timer(times_.narrowPhase);
   const auto& pairs = neighbors_.pairs();
-  grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
-    thread_local std::vector<ContactGeometry> found;
-    found.clear();
-    const auto [i, j] = pairs[p];
-    // The partner's vertices are the one random access of the loop: fetch them ahead.
-    constexpr int kAhead = 4;
-    if (p + kAhead < static_cast<int>(pairs.size())) posed_.prefetch(pairs[p + kAhead].second);
-    findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found);
-    for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
-  });
-  grainContacts_.carryOverHistory(!rebuilt);
+  if (pointsOnly_) {
+    // Spheres only: every pair has one possible contact, found without the candidates.
+    grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
+      const auto [i, j] = pairs[p];
+      ContactGeometry g;
+      if (pointContact(posed_.view(i), posed_.view(j), 0.0, g)) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+    });
+  } else {
+    grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
+      thread_local std::vector<ContactGeometry> found;
+      found.clear();
+      const auto [i, j] = pairs[p];
+      // The partner's vertices are the one random access of the loop: fetch them ahead.
+      constexpr int kAhead = 4;
+      if (p + kAhead < static_cast<int>(pairs.size())) posed_.prefetch(pairs[p + kAhead].second);
+      findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found);
+      for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+    });
+  }
+  // A law without tangential history (frictionless) leaves every spring at zero: nothing
+  // to carry over.
+  const bool keepsHistory = std::visit([](const auto& law) { return law.keepsHistory(); }, law_);
+  if (keepsHistory) grainContacts_.carryOverHistory(!rebuilt);
   boundaryContacts_.fill(grains_.size(), [&](int g, std::vector<Contact>& out) {
     thread_local std::vector<ContactGeometry> found;
     const PosedShape grain = posed_.view(g);
@@ -196,17 +209,17 @@ void Simulation::detectContacts() {
         out.push_back(Contact{g, pressureSphereId(), c, Vec3::Zero(), 0.0, Vec3::Zero()});
     }
   });
-  boundaryContacts_.carryOverHistory(true);
+  if (keepsHistory) boundaryContacts_.carryOverHistory(true);
 }
 
 void Simulation::computeForces() {
   StageTimer timer(times_.forces);
-  evaluateGrainContactForces(law_, grainContacts_.contacts(), grains_, dt_);
+  evaluateGrainContactForces(law_, grainContacts_.contacts(), grains_, dt_, grainWrenches_);
   const int sphereId = pressureSphereId();
   evaluateBoundaryContactForces(law_, boundaryContacts_.contacts(), grains_, dt_, [&](const Contact& c) {
     return c.j == sphereId ? sphere_->surfaceVelocity(c.geometry.point) : walls_[c.j].velocity;
   });
-  gatherContactForces(grains_, gravity_, grainContacts_.contacts(), grainContacts_.groupBegin(),
+  gatherContactForces(grains_, gravity_, grainWrenches_, grainContacts_.groupBegin(),
                       neighbors_.pairsOfGrainBegin(), neighbors_.pairsOfGrain(), boundaryContacts_.contacts(),
                       boundaryContacts_.groupBegin());
   if (sphere_) {

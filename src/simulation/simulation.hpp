@@ -26,6 +26,7 @@
 #include "contact/neighbor_list.hpp"
 #include "contact/posed_shape.hpp"
 #include "geometry/shape.hpp"
+#include "physics/contact_forces.hpp"
 #include "physics/force_laws.hpp"
 #include "physics/grain_set.hpp"
 #include "simulation/restart_state.hpp"
@@ -147,11 +148,13 @@ class Simulation {
   std::vector<double> boundingRadii_;
   ContactStore grainContacts_, boundaryContacts_;
   FeaturePairList features_;
+  std::vector<PairWrench> grainWrenches_;  // one per grain contact, this step's
   // Grain poses at the last build of the two Verlet lists (for restartState()).
   std::vector<Vec3> positionsAtListBuild_;
   std::vector<Quat> orientationsAtListBuild_;
   long listBuildOffset_ = 0;  // builds before a restore, so that the count survives it
   StageTimes times_;
+  bool pointsOnly_ = false;  // every shape isPoint(): the narrow phase skips the candidates
   bool initialized_ = false;
 };
 

@@ -316,3 +316,39 @@ TEST(NarrowPhase, ConvexRodsTouchAtExactlyOnePoint) {
   }
   EXPECT_GT(touching, 2000);
 }
+
+// The spheres' shortcut must give what the general narrow phase gives, bit for bit: same
+// contacts (or none), over random poses near contact, unequal radii and coincident centres.
+TEST(NarrowPhase, PointContactIsTheGeneralContactOfTwoSpheres) {
+  const Shape small = makeSphere(0.3), large = makeSphere(0.7);
+  ASSERT_TRUE(isPoint(small) && isPoint(large));
+  ASSERT_FALSE(isPoint(makeSpherocylinder(2.0, 0.5)));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  int touching = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Shape& a = trial % 2 ? small : large;
+    const Shape& b = trial % 3 ? large : small;
+    const Vec3 x = trial == 0 ? Vec3(0.1, 0.2, 0.3) : Vec3(u(rng), u(rng), u(rng));
+    const Posed pa = pose(a, Quat(Eigen::AngleAxisd(u(rng), Vec3(u(rng), u(rng), 1.0).normalized())), x);
+    const Posed pb = pose(b, Quat::Identity(), Vec3(0.1, 0.2, 0.3));
+    for (double range : {0.0, 0.2}) {
+      std::vector<ContactGeometry> general;
+      findContacts(pa.view(), pb.view(), range, general);
+      ContactGeometry shortcut;
+      const bool found = pointContact(pa.view(), pb.view(), range, shortcut);
+      ASSERT_EQ(found, general.size() == 1) << "trial " << trial;
+      ASSERT_LE(general.size(), 1u);
+      if (!found) continue;
+      touching += range == 0.0;
+      const ContactGeometry& g = general[0];
+      EXPECT_EQ(shortcut.type, g.type);
+      EXPECT_EQ(shortcut.featureI, g.featureI);
+      EXPECT_EQ(shortcut.featureJ, g.featureJ);
+      EXPECT_EQ(shortcut.overlap, g.overlap);
+      EXPECT_EQ(shortcut.normal, g.normal);
+      EXPECT_EQ(shortcut.point, g.point);
+    }
+  }
+  EXPECT_GT(touching, 400);  // the poses do reach contact, often
+}
