@@ -110,19 +110,24 @@ inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std
     Vec3 force = grains.mass[g] * gravity;
     Vec3 torque = Vec3::Zero();
     const Vec3& x = grains.position[g];
-    for (int e = pairsOfGrainBegin[g]; e < pairsOfGrainBegin[g + 1]; ++e) {
+    // The pairs (i, g) with i < g come first, one by one; then the pairs (g, j), which are
+    // consecutive in the (i, j)-sorted list, so their contacts are one contiguous run.
+    const int last = pairsOfGrainBegin[g + 1];
+    for (int e = pairsOfGrainBegin[g]; e < last; ++e) {
       const int pair = pairsOfGrain[e] >> 1;
       if (pairsOfGrain[e] & 1) {  // g is the pair's j
         for (size_t k = pairContactBegin[pair]; k < pairContactBegin[pair + 1]; ++k) {
           force -= grainWrenches[k].force;
           torque += grainWrenches[k].torqueOnJ;
         }
-      } else {
-        for (size_t k = pairContactBegin[pair]; k < pairContactBegin[pair + 1]; ++k) {
-          force += grainWrenches[k].force;
-          torque += grainWrenches[k].torqueOnI;
-        }
+        continue;
       }
+      const size_t end = pairContactBegin[(pairsOfGrain[last - 1] >> 1) + 1];
+      for (size_t k = pairContactBegin[pair]; k < end; ++k) {
+        force += grainWrenches[k].force;
+        torque += grainWrenches[k].torqueOnI;
+      }
+      break;
     }
     for (size_t k = grainBoundaryBegin[g]; k < grainBoundaryBegin[g + 1]; ++k) {
       const Contact& c = boundaryContacts[k];

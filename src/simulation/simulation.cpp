@@ -175,6 +175,8 @@ void Simulation::detectContacts() {
     // Spheres only: every pair has one possible contact, found without the candidates.
     grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
       const auto [i, j] = pairs[p];
+      constexpr int kAhead = 8;  // the partner's posed vertex is the loop's random access
+      if (p + kAhead < static_cast<int>(pairs.size())) posed_.prefetch(pairs[p + kAhead].second);
       ContactGeometry g;
       if (pointContact(posed_.view(i), posed_.view(j), 0.0, g)) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
     });
