@@ -21,12 +21,15 @@ PAPER = {
 
 
 def main(paths):
-    groups = defaultdict(list)
+    # The sphere (alpha = 1) point is in every shape's sweep, the same run for the same
+    # seed: keep one row per seed.
+    by_seed = defaultdict(dict)
     for path in paths:
         with open(path, newline="") as f:
             for r in csv.DictReader(f):
                 shape = "sphere" if float(r["alpha"]) == 1.0 else r["shape"]
-                groups[(shape, float(r["alpha"]), int(r["np"]))].append(r)
+                by_seed[(shape, float(r["alpha"]), int(r["np"]))].setdefault(r["seed"], r)
+    groups = {key: list(rows.values()) for key, rows in by_seed.items()}
     print("| shape | α | η | Np | seeds | Φ | Φ core | Z | Zc | isostaticity | stopped by | paper Φ | paper Z | paper Zc |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for (shape, alpha, np_), rows in sorted(groups.items()):
