@@ -9,9 +9,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "analysis/contact_counts.hpp"
 #include "io/case_reader.hpp"
-#include "simulation/setup.hpp"
+#include "timed_steps.hpp"
 
 namespace {
 
@@ -26,26 +25,7 @@ void BM_JammedSphereStep(benchmark::State& state) {
     return;
   }
   rdem::Simulation sim;
-  rdem::setUpSimulation(c, sim);
-  sim.initialize();
-  for (int k = 0; k < 20; ++k) sim.step();  // warm caches and the neighbour list
-  const rdem::StageTimes before = sim.stageTimes();
-  long steps = 0;
-  for (auto _ : state) {
-    sim.step();
-    ++steps;
-  }
-  const rdem::StageTimes& after = sim.stageTimes();
-  const double total = after.total() - before.total();
-  const rdem::ContactCounts n = rdem::countContacts(sim);
-  const double grains = sim.grains().size();
-  state.counters["grain_steps_per_s"] = benchmark::Counter(grains * steps, benchmark::Counter::kIsRate);
-  state.counters["contacts_per_grain"] = double(n.grainGrain + n.grainWall) / grains;
-  state.counters["pairs_per_grain"] = double(sim.neighborPairs()) / grains;
-  state.counters["broad_%"] = 100.0 * (after.broadPhase - before.broadPhase) / total;
-  state.counters["narrow_%"] = 100.0 * (after.narrowPhase - before.narrowPhase) / total;
-  state.counters["forces_%"] = 100.0 * (after.forces - before.forces) / total;
-  state.counters["integrate_%"] = 100.0 * (after.integration - before.integration + after.pose - before.pose) / total;
+  rdem::bench::timeSteps(state, c, sim);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "analysis/contact_counts.hpp"
 #include "geometry/morton_order.hpp"
 #include "jammed_hexapods.hpp"
+#include "timed_steps.hpp"
 
 namespace {
 
@@ -26,27 +27,9 @@ void BM_JammedHexapodStep(benchmark::State& state) {
   rdem::CaseDescription c = rdem::readCaseFile(path);
   if (state.range(1) == 1) sortInSpace(c.grains);
   rdem::Simulation sim;
-  rdem::setUpSimulation(c, sim);
-  sim.initialize();
-  for (int k = 0; k < 20; ++k) sim.step();  // warm caches and the neighbour list
-  const rdem::StageTimes before = sim.stageTimes();
-  long steps = 0;
-  for (auto _ : state) {
-    sim.step();
-    ++steps;
-  }
-  const rdem::StageTimes& after = sim.stageTimes();
-  const double total = after.total() - before.total();
-  const rdem::ContactCounts n = rdem::countContacts(sim);
-  state.counters["grain_steps_per_s"] = benchmark::Counter(double(count) * steps, benchmark::Counter::kIsRate);
-  state.counters["contacts_per_grain"] = double(n.grainGrain + n.grainWall) / count;
-  state.counters["pairs_per_grain"] = double(sim.neighborPairs()) / count;
+  rdem::bench::timeSteps(state, c, sim);
   state.counters["feature_pairs_per_grain"] = double(sim.featurePairs()) / count;
   state.counters["rebuilds"] = double(sim.neighborListBuilds());
-  state.counters["broad_%"] = 100.0 * (after.broadPhase - before.broadPhase) / total;
-  state.counters["narrow_%"] = 100.0 * (after.narrowPhase - before.narrowPhase) / total;
-  state.counters["forces_%"] = 100.0 * (after.forces - before.forces) / total;
-  state.counters["integrate_%"] = 100.0 * (after.integration - before.integration + after.pose - before.pose) / total;
 }
 
 }  // namespace
