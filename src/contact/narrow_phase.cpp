@@ -7,6 +7,27 @@
 namespace rdem {
 namespace {
 
+/// The contact of skeleton points at `distance` apart, the one on j at `onJ`.
+ContactGeometry contactFrom(ContactType type, int featureI, int featureJ, const Vec3& onJ, const Vec3& normal,
+                            double distance, double radiusA, double radiusB) {
+  ContactGeometry c;
+  c.type = type;
+  c.featureI = featureI;
+  c.featureJ = featureJ;
+  c.overlap = distance - radiusA - radiusB;
+  c.normal = normal;
+  c.point = onJ + normal * (radiusB + 0.5 * c.overlap);
+  return c;
+}
+
+/// Unit vector from j to i for skeleton points that (almost) coincide: deep
+/// interpenetration, where only the centres still tell which way to push.
+Vec3 centreNormal(const PosedShape& a, const PosedShape& b) {
+  const Vec3 d = a.center - b.center;
+  const double n = d.norm();
+  return n > 0.0 ? Vec3(d / n) : Vec3(Vec3::UnitZ());
+}
+
 /// The pair being examined, with the roles of grain i (first) and j (second) fixed.
 struct PairContext {
   const PosedShape& a;
@@ -16,23 +37,10 @@ struct PairContext {
 
   /// Record a contact from the closest skeleton points on i and on j.
   void emit(ContactType type, int featureI, int featureJ, const Vec3& onJ, const Vec3& normal, double distance) {
-    ContactGeometry c;
-    c.type = type;
-    c.featureI = featureI;
-    c.featureJ = featureJ;
-    c.overlap = distance - radiusA - radiusB;
-    c.normal = normal;
-    c.point = onJ + normal * (radiusB + 0.5 * c.overlap);
-    out.push_back(c);
+    out.push_back(contactFrom(type, featureI, featureJ, onJ, normal, distance, radiusA, radiusB));
   }
 
-  /// Unit vector from j to i for skeleton points that (almost) coincide: deep
-  /// interpenetration, where only the centres still tell which way to push.
-  Vec3 fallbackNormal() const {
-    const Vec3 d = a.center - b.center;
-    const double n = d.norm();
-    return n > 0.0 ? Vec3(d / n) : Vec3(Vec3::UnitZ());
-  }
+  Vec3 fallbackNormal() const { return centreNormal(a, b); }
 };
 
 const Vec3& otherEnd(const PosedShape& s, int edge, int vertex) {
@@ -173,26 +181,16 @@ int findContacts(const PosedShape& a, const PosedShape& b, double range, const F
 }
 
 bool pointContact(const PosedShape& a, const PosedShape& b, double range, ContactGeometry& out) {
+  // vertexVertex() without its Voronoi conditions (a point has no edge).
   const double radiusA = a.shape->radius, radiusB = b.shape->radius;
   const double reach = radiusA + radiusB + range;
   const Vec3& y = b.vertices[0];
   const Vec3 d = a.vertices[0] - y;
   const double d2 = d.squaredNorm();
   if (d2 >= reach * reach) return false;
-  // As vertexVertex() and PairContext::emit() (no edge, so no Voronoi condition).
   const double dist = std::sqrt(d2);
-  out.type = ContactType::VertexVertex;
-  out.featureI = 0;
-  out.featureJ = 0;
-  out.overlap = dist - radiusA - radiusB;
-  if (dist > 0.0) {
-    out.normal = d / dist;
-  } else {
-    const Vec3 c = a.center - b.center;
-    const double n = c.norm();
-    out.normal = n > 0.0 ? Vec3(c / n) : Vec3(Vec3::UnitZ());
-  }
-  out.point = y + out.normal * (radiusB + 0.5 * out.overlap);
+  out = contactFrom(ContactType::VertexVertex, 0, 0, y, dist > 0.0 ? Vec3(d / dist) : centreNormal(a, b), dist,
+                    radiusA, radiusB);
   return true;
 }
 
