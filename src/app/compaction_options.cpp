@@ -39,6 +39,9 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
   c.add_option("--membrane-speed-limit", membraneSpeedLimit,
                "terminal speed of the membrane's optional damping / (d sqrt(k_n/m)); 0: eq. 6 undamped")
       ->capture_default_str();
+  c.add_option("--viscous-damping", viscousDamping,
+               "background drag rate on the grains' motion / (sqrt(p / density) / d); 0: contact dashpots only")
+      ->capture_default_str();
   c.add_option("--initial-speed", initialSpeed, "largest initial grain speed / sqrt(p / density)")->capture_default_str();
   c.add_option("--dt-fraction", timeStepFraction,
                "time step / shortest collision time; 0: 0.08 for shapes without faces, 0.04 with faces")
@@ -81,6 +84,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (!(initialPackingFraction >= 0.0 && initialPackingFraction < 0.5)) bad("--initial-packing-fraction", "must be in [0, 0.5)");
   if (!(membraneMassRatio >= 0.0)) bad("--membrane-mass", "must be >= 0 (0: automatic)");
   if (!(membraneSpeedLimit >= 0.0)) bad("--membrane-speed-limit", "must be >= 0 (0: no damping)");
+  if (!(viscousDamping >= 0.0)) bad("--viscous-damping", "must be >= 0 (0: none)");
   if (!(initialSpeed >= 0.0)) bad("--initial-speed", "must be >= 0");
   if (!(timeStepFraction >= 0.0 && timeStepFraction <= 0.2)) bad("--dt-fraction", "must be 0 (automatic) or in (0, 0.2]");
   if (!(kineticRatio > 0.0)) bad("--ke-ratio", "must be > 0");
@@ -115,6 +119,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   run.settings.membraneMassRatio = membraneMassRatio;
   run.settings.initialSpeed = initialSpeed;
   run.settings.membraneSpeedLimit = membraneSpeedLimit;
+  run.settings.viscousDamping = viscousDamping;
   run.settings.timeStepFraction = timeStepFraction;
   run.settings.seed = seedValue;
   run.stop.kineticRatio = kineticRatio;
@@ -180,6 +185,7 @@ void visitOptions(Options& o, Visit visit) {
   visit("initial_speed", o.initialSpeed);
   visit("dt_fraction", o.timeStepFraction);
   visit("membrane_speed_limit", o.membraneSpeedLimit);
+  visit("viscous_damping", o.viscousDamping);
   visit("ke_ratio", o.kineticRatio);
   visit("elastic_tolerance", o.elasticTolerance);
   visit("core_margin", o.coreMargin);
@@ -212,9 +218,12 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
   CompactionOptions o;
   visitOptions(o, [&](const char* key, auto& value) {
     if (!j.contains(key)) {
-      // Output cadences added after a checkpoint was written keep their defaults.
+      // Output cadences, and the drag, added after a checkpoint was written keep their
+      // defaults (a checkpoint from before the drag existed ran without it).
       const std::string k = key;
-      if (k == "vtk_every" || k == "vtk_resolution" || k == "progress_interval" || k == "checkpoint_every") return;
+      if (k == "vtk_every" || k == "vtk_resolution" || k == "progress_interval" || k == "checkpoint_every" ||
+          k == "viscous_damping")
+        return;
       throw InputError(file, 0, key, "missing from the saved options");
     }
     try {

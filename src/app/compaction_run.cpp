@@ -139,6 +139,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   out.threads = run.threads;
   out.initialPackingFraction = s.initialPackingFraction > 0 ? s.initialPackingFraction : initialPackingFractionFor(s.shape);
   out.membraneMassRatio = sphere.mass / (grainVolume * c.density);
+  out.viscousDamping = s.viscousDamping;
   out.timeStep = sim.timeStep();
   out.phi = phi.global;
   out.phiCore = phi.core;

@@ -28,6 +28,12 @@
 // events occur when grains with faces slide over each other's face boundaries; they
 // break energy conservation by about k delta^2 / 2 each (measured: 1 % over 10 time
 // units for a gas of 30 elastic rounded cubes). Resting contacts are not affected.
+// In a dense packing of frictionless plates the events never stop: nothing damps plates
+// sliding or turning over each other's faces, and the jumps feed that motion. Made elastic
+// (e_n = 1, no membrane damping), the 8 385-pentagon packing (alpha = 2) gains 0.42 in
+// E_kin + E_el + pV over 2 000 steps, 0.35 with half the time step (so it is not the time
+// integration), while the same check on 8 385 hexapods, which have no faces, stays within
+// 6e-4 (`tools/energy_drift.py STATE`; experiments/figure4/README.md).
 #pragma once
 
 #include <vector>

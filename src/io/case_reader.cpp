@@ -14,7 +14,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void readSimulation(const TomlTable& t, CaseDescription& c) {
-  t.allowOnly({"duration", "time_step", "gravity", "seed", "neighbor_skin", "max_overlap", "start_time", "start_step"});
+  t.allowOnly({"duration", "time_step", "gravity", "seed", "neighbor_skin", "max_overlap", "viscous_damping", "start_time",
+              "start_step"});
   if (!t.has("duration")) t.fail("duration", "is required (simulated time to run)");
   c.duration = t.number("duration", 0.0, 0.0, kInf, false);
   c.timeStep = t.number("time_step", 0.0, 0.0, kInf);
@@ -22,6 +23,7 @@ void readSimulation(const TomlTable& t, CaseDescription& c) {
   c.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0));
   c.neighborSkin = t.number("neighbor_skin", 0.0, 0.0, kInf);
   c.maxOverlapFraction = t.number("max_overlap", 0.5, 0.0, 1.0, false, true);
+  c.viscousDamping = t.number("viscous_damping", 0.0, 0.0, kInf);
   c.startTime = t.number("start_time", 0.0);
   c.startStep = t.integer("start_step", 0, 0);
 }

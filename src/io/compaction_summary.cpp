@@ -21,6 +21,7 @@ struct Field {
   const char* name;
   std::function<nlohmann::ordered_json(const CompactionSummary&)> get;
   std::function<void(CompactionSummary&, const nlohmann::json&)> set;
+  bool optional = false;  ///< absent from summaries written before it existed: keeps its default
 };
 
 template <class T>
@@ -39,6 +40,13 @@ Field field(const char* name, T CompactionSummary::*member) {
           }};
 }
 
+template <class T>
+Field optionalField(const char* name, T CompactionSummary::*member) {
+  Field f = field(name, member);
+  f.optional = true;
+  return f;
+}
+
 const std::vector<Field>& fields() {
   static const std::vector<Field> f = {
       field("shape", &CompactionSummary::shape), field("alpha", &CompactionSummary::alpha),
@@ -48,6 +56,7 @@ const std::vector<Field>& fields() {
       field("seed", &CompactionSummary::seed), field("threads", &CompactionSummary::threads),
       field("initial_packing_fraction", &CompactionSummary::initialPackingFraction),
       field("membrane_mass_ratio", &CompactionSummary::membraneMassRatio),
+      optionalField("viscous_damping", &CompactionSummary::viscousDamping),
       field("time_step", &CompactionSummary::timeStep), field("phi", &CompactionSummary::phi),
       field("phi_core", &CompactionSummary::phiCore), field("phi_core_error", &CompactionSummary::phiCoreError),
       field("core_radius", &CompactionSummary::coreRadius), field("sphere_radius", &CompactionSummary::sphereRadius),
@@ -95,7 +104,8 @@ CompactionSummary readSummary(const std::string& path) {
   CompactionSummary s;
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
-    for (const Field& f : fields()) f.set(s, j.at(f.name));
+    for (const Field& f : fields())
+      if (!f.optional || j.contains(f.name)) f.set(s, j.at(f.name));
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not a complete rdem summary: " + e.what());
   }

@@ -19,6 +19,7 @@ struct CompactionSummary {
   std::uint64_t seed = 0;
   int threads = 1;
   double initialPackingFraction = 0.0, membraneMassRatio = 0.0, timeStep = 0.0;
+  double viscousDamping = 0.0;  ///< the --viscous-damping option (gamma d sqrt(density / p))
   // The final packing.
   double phi = 0.0, phiCore = 0.0, phiCoreError = 0.0, coreRadius = 0.0, sphereRadius = 0.0;
   double Z = 0.0, Zc = 0.0, ZAllGrains = 0.0, ZcAllGrains = 0.0;

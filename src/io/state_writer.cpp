@@ -39,6 +39,7 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
   o << "seed = " << original.seed << "\n";
   o << "neighbor_skin = " << sim.neighborSkin() << "\n";
   o << "max_overlap = " << original.maxOverlapFraction << "\n";
+  if (sim.viscousDamping() > 0.0) o << "viscous_damping = " << sim.viscousDamping() << "\n";
   o << "start_time = " << sim.time() << "\n";
   o << "start_step = " << sim.stepCount() << "\n\n";
 

@@ -55,6 +55,7 @@ struct CaseDescription {
   std::uint64_t seed = 1;
   double neighborSkin = 0.0;  ///< 0: automatic
   double maxOverlapFraction = 0.5;
+  double viscousDamping = 0.0;  ///< background drag rate gamma, 1 / time (physics/viscous_damping)
   double startTime = 0.0;
   long startStep = 0;
   // [material]

@@ -46,6 +46,7 @@ CaseDescription compactionCase(const CompactionSettings& s) {
   c.sourceFile = "<compaction>";
   c.seed = s.seed;
   c.density = 1.0;
+  c.viscousDamping = s.viscousDamping * std::sqrt(s.pressure / c.density) / d;
   LinearSpringDashpot law;
   law.normalStiffness = s.stiffnessLevel * s.pressure * d;
   law.restitution = s.restitution;

@@ -30,6 +30,10 @@ struct CompactionSettings {
   /// d sqrt(k_n / m): a grain hit at v* overlaps by about v* sqrt(m / k_n) = this x d.
   /// 0: no damping, eq. 6 alone.
   double membraneSpeedLimit = 0.05;
+  /// Background drag on the grains (physics/viscous_damping), gamma in units of
+  /// sqrt(p / density) / d, the inverse of the time the pressure takes to move a grain by d;
+  /// 0: none, the contact dashpots alone (the paper).
+  double viscousDamping = 0.0;
   std::uint64_t seed = 1;
 };
 

@@ -16,6 +16,7 @@ void setUpSimulation(const CaseDescription& c, Simulation& sim) {
   sim.setTimeStep(c.timeStep);
   if (c.neighborSkin > 0.0) sim.setNeighborSkin(c.neighborSkin);
   sim.setMaxOverlapFraction(c.maxOverlapFraction);
+  sim.setViscousDamping(c.viscousDamping);
   sim.setTime(c.startTime, c.startStep);
   for (const Shape& s : c.shapes) sim.addShape(s);
   for (const Wall& w : c.walls) sim.addWall(w);

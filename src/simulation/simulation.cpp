@@ -12,6 +12,7 @@
 #include "support/parallel.hpp"
 #include "physics/energy.hpp"
 #include "physics/integrator.hpp"
+#include "physics/viscous_damping.hpp"
 
 namespace rdem {
 namespace {
@@ -224,23 +225,24 @@ void Simulation::computeForces() {
   gatherContactForces(grains_, gravity_, grainWrenches_, grainContacts_.groupBegin(),
                       neighbors_.pairsOfGrainBegin(), neighbors_.pairsOfGrain(), boundaryContacts_.contacts(),
                       boundaryContacts_.groupBegin());
+  applyViscousDamping(grains_, viscousDamping_);
   if (sphere_) {
     // F_out of eq. 6: the grains push the membrane outward with their normal forces (the
-    // contact normal points inward, from the membrane to the grain).
+    // contact normal points inward, from the membrane to the grain). With it, in the same
+    // pass, how F_out depends on R' through the dashpots (the contact's effective mass is
+    // the grain's), for the membrane's implicit half kick.
     const std::vector<Contact>& boundary = boundaryContacts_.contacts();
-    sphere_->outwardForce = deterministicSum(static_cast<long>(boundary.size()), [&](long k) {
-      return boundary[k].j == sphereId ? boundary[k].normalForce : 0.0;
-    });
-    // How F_out depends on R' through the dashpots (the contact's effective mass is the
-    // grain's), for the membrane's implicit half kick.
-    sphere_->contactDamping = std::visit(
+    const Eigen::Vector2d sums = std::visit(
         [&](const auto& law) {
-          return deterministicSum(static_cast<long>(boundary.size()), [&](long k) {
+          return deterministicSum(static_cast<long>(boundary.size()), [&](long k) -> Eigen::Vector2d {
             const Contact& c = boundary[k];
-            return c.j == sphereId && c.normalForce > 0.0 ? law.normalDamping(grains_.mass[c.i]) : 0.0;
+            if (c.j != sphereId) return Eigen::Vector2d::Zero();
+            return {c.normalForce, c.normalForce > 0.0 ? law.normalDamping(grains_.mass[c.i]) : 0.0};
           });
         },
         law_);
+    sphere_->outwardForce = sums[0];
+    sphere_->contactDamping = sums[1];
     sphere_->velocityAtForces = sphere_->radialVelocity;
   }
   checkState();

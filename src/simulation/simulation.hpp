@@ -6,6 +6,7 @@
 //   4. broadPhase      Verlet list rebuilt only when needed      contact/neighbor_list
 //   5. narrowPhase     elementary contacts, history carried over contact/narrow_phase, contact_store
 //   6. forces          force law on every contact, gravity;      physics/contact_forces
+//                      the optional background drag             physics/viscous_damping
 //                      the membrane's outward force F_out        boundary/pressure_sphere
 //   7. halfKick        v, L  += F, torque  * dt/2; R' by eq. 6
 // Forces of step n are those at positions n with the half-step velocities (the usual DEM
@@ -62,6 +63,8 @@ class Simulation {
   void setNeighborSkin(double skin) { skin_ = skin; }
   /// Largest admissible overlap as a fraction of the smaller sweeping radius.
   void setMaxOverlapFraction(double f) { maxOverlapFraction_ = f; }
+  /// Background drag rate gamma (1 / time) of physics/viscous_damping; 0 (default): none.
+  void setViscousDamping(double rate) { viscousDamping_ = rate; }
   void setTime(double t, long step) {
     time_ = t;
     step_ = step;
@@ -110,6 +113,7 @@ class Simulation {
   const Vec3& gravity() const { return gravity_; }
   double timeStep() const { return dt_; }
   double neighborSkin() const { return skin_; }
+  double viscousDamping() const { return viscousDamping_; }
   double time() const { return time_; }
   long stepCount() const { return step_; }
   const StageTimes& stageTimes() const { return times_; }
@@ -140,6 +144,7 @@ class Simulation {
   double dt_ = 0.0;
   double skin_ = -1.0;  // < 0: default, half the smallest sweeping radius
   double maxOverlapFraction_ = 0.5;
+  double viscousDamping_ = 0.0;
   double time_ = 0.0;
   long step_ = 0;
 

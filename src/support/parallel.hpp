@@ -10,6 +10,7 @@
 #pragma once
 
 #include <algorithm>
+#include <type_traits>
 #include <vector>
 
 #include <omp.h>
@@ -51,20 +52,30 @@ int parallelSlices(long n, Body body) {
 /// First item of slice t of n items cut into `slices` contiguous slices.
 inline long sliceBegin(long n, int t, int slices) { return n * t / slices; }
 
+/// The additive zero of a sum's type: 0 for numbers, Zero() for Eigen vectors.
+template <class T>
+T zeroOf() {
+  if constexpr (std::is_arithmetic_v<T>) return T(0);
+  else return T::Zero();
+}
+
+/// term(k) returns a double, or a small fixed-size Eigen vector to sum several quantities
+/// in one pass (each component gets the bits its own deterministicSum would).
 template <class Term>
-double deterministicSum(long count, Term term) {
+auto deterministicSum(long count, Term term) {
+  using T = std::decay_t<decltype(term(0L))>;
   constexpr long kBlock = 4096;
   const long blocks = (count + kBlock - 1) / kBlock;
   if (blocks <= 1) {
-    double s = 0.0;
+    T s = zeroOf<T>();
     for (long k = 0; k < count; ++k) s += term(k);
     return s;
   }
-  thread_local std::vector<double> partial;  // reused: no allocation per step
-  partial.assign(blocks, 0.0);
-  double* sums = partial.data();
+  thread_local std::vector<T> partial;  // reused: no allocation per step
+  partial.assign(blocks, zeroOf<T>());
+  T* sums = partial.data();
   auto block = [&](long b) {
-    double s = 0.0;
+    T s = zeroOf<T>();
     const long end = std::min(count, (b + 1) * kBlock);
     for (long i = b * kBlock; i < end; ++i) s += term(i);
     sums[b] = s;
@@ -75,7 +86,7 @@ double deterministicSum(long count, Term term) {
 #pragma omp parallel for schedule(static)
     for (long b = 0; b < blocks; ++b) block(b);
   }
-  double total = 0.0;
+  T total = zeroOf<T>();
   for (long b = 0; b < blocks; ++b) total += sums[b];
   return total;
 }

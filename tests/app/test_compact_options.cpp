@@ -48,6 +48,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadOption{"compact --shape trapezoid", "trapezoid"},
                       BadOption{"compact --shape sphere --en 1.5", "--en"},
                       BadOption{"compact --shape sphere --mu -0.1", "--mu"},
+                      BadOption{"compact --shape sphere --viscous-damping -1", "--viscous-damping"},
                       BadOption{"sweep --shape hexapod --alpha 1,0.5 --np 10", "alpha"},
                       BadOption{"compact --shape-file /nonexistent.shp --name x", "/nonexistent.shp"}));
 
@@ -74,6 +75,12 @@ TEST(CompactOptionsJson, MissingCadencesTakeTheirDefaultsMissingPhysicsIsRefused
   const rdem::CompactionOptions back = rdem::CompactionOptions::fromJson(j.dump(), "ck");
   EXPECT_EQ(back.np, 123);
   EXPECT_EQ(back.vtkEvery, rdem::CompactionOptions{}.vtkEvery);
+  // The drag came after the first checkpoints; those ran without it.
+  o.viscousDamping = 0.5;
+  nlohmann::json withDrag = nlohmann::json::parse(o.toJson());
+  EXPECT_EQ(rdem::CompactionOptions::fromJson(withDrag.dump(), "ck").viscousDamping, 0.5);
+  withDrag.erase("viscous_damping");
+  EXPECT_EQ(rdem::CompactionOptions::fromJson(withDrag.dump(), "ck").viscousDamping, 0.0);
   j.erase("np");
   EXPECT_THROW(rdem::CompactionOptions::fromJson(j.dump(), "ck"), rdem::InputError);
 }

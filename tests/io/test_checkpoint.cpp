@@ -147,3 +147,60 @@ TEST(Checkpoint, RestoreRefusesAStateOfOtherShapes) {
   setUpSimulation(other, wrong);
   EXPECT_THROW(wrong.restore(state), std::invalid_argument);
 }
+
+namespace {
+
+std::uint64_t fnv1a(const std::string& bytes) {  // the checksum's published definition
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+// Version 1 files (written before the membrane's implicit half kick) have no contact
+// damping and no R' of the forces after the membrane's six doubles. Built here from a
+// version 2 encoding by dropping those 16 bytes: it reads with damping 0 and R' of the
+// forces = R', and every other field as written.
+TEST(Checkpoint, VersionOneFilesReadWithoutTheMembraneDampingFields) {
+  Simulation sim;
+  setUpSimulation(compaction(), sim);
+  sim.initialize();
+  for (int n = 0; n < 200; ++n) sim.step();
+  RestartState state = sim.restartState();
+  ASSERT_TRUE(state.sphere.has_value());
+  // Values that occur nowhere else in the file, to find the two fields by their bytes.
+  state.sphere->contactDamping = 12345.678901;
+  state.sphere->velocityAtForces = -8765.4321012;
+  const std::string v2 = encodeCheckpoint(Checkpoint{"compact", "{}", state, {}});
+  char pattern[16];
+  std::memcpy(pattern, &state.sphere->contactDamping, 8);
+  std::memcpy(pattern + 8, &state.sphere->velocityAtForces, 8);
+  const size_t at = v2.find(std::string(pattern, 16));
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_EQ(v2.find(std::string(pattern, 16), at + 1), std::string::npos);
+  std::string v1 = v2.substr(0, at) + v2.substr(at + 16, v2.size() - 8 - at - 16);
+  const std::uint32_t one = 1;
+  std::memcpy(v1.data() + 8, &one, sizeof one);
+  const std::uint64_t sum = fnv1a(v1);
+  v1.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+
+  const Checkpoint read = decodeCheckpoint(v1, "v1.bin");
+  ASSERT_TRUE(read.simulation.sphere.has_value());
+  EXPECT_EQ(read.simulation.sphere->contactDamping, 0.0);
+  EXPECT_EQ(read.simulation.sphere->velocityAtForces, state.sphere->radialVelocity);
+  EXPECT_EQ(read.simulation.sphere->radius, state.sphere->radius);
+  EXPECT_EQ(read.simulation.sphere->outwardForce, state.sphere->outwardForce);
+  EXPECT_EQ(read.simulation.step, state.step);
+  EXPECT_EQ(read.simulation.grainContacts.size(), state.grainContacts.size());
+  // The same bytes still marked version 2 are refused (the checksum is right, the layout not).
+  std::string mislabelled = v1.substr(0, v1.size() - 8);
+  const std::uint32_t two = 2;
+  std::memcpy(mislabelled.data() + 8, &two, sizeof two);
+  const std::uint64_t sum2 = fnv1a(mislabelled);
+  mislabelled.append(reinterpret_cast<const char*>(&sum2), sizeof sum2);
+  EXPECT_THROW(decodeCheckpoint(mislabelled, "v1.bin"), InputError);
+}

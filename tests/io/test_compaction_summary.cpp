@@ -1,0 +1,47 @@
+// DIR/summary.json round trip, and summaries written before a field existed (the sweeps
+// in experiments/ were run before `viscous_damping`): they read with its default, while a
+// summary missing an older field is refused as incomplete.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "io/compaction_summary.hpp"
+#include "support/scratch_directory.hpp"
+
+using namespace rdem;
+
+namespace {
+
+class CompactionSummaryFile : public support::ScratchDirectoryTest {};
+
+CompactionSummary sample() {
+  CompactionSummary s;
+  s.shape = "pentagon";
+  s.alpha = 2.0;
+  s.np = 300;
+  s.viscousDamping = 0.3;
+  s.phi = 0.6873;
+  s.contactsByKind = {1, 2, 3, 4};
+  s.stoppedBy = "energy";
+  s.steps = 63900;
+  return s;
+}
+
+}  // namespace
+
+TEST_F(CompactionSummaryFile, RoundTripKeepsEveryField) {
+  const std::string path = write(toJson(sample()), "summary.json");
+  const CompactionSummary back = readSummary(path);
+  EXPECT_EQ(toJson(back), toJson(sample()));
+  EXPECT_EQ(sweepRow(back), sweepRow(sample()));
+}
+
+TEST_F(CompactionSummaryFile, OlderSummaryWithoutTheDragReadsWithNoDrag) {
+  nlohmann::json j = nlohmann::json::parse(toJson(sample()));
+  j.erase("viscous_damping");
+  const CompactionSummary back = readSummary(write(j.dump(), "summary.json"));
+  EXPECT_EQ(back.viscousDamping, 0.0);
+  EXPECT_EQ(back.steps, 63900);
+  j.erase("phi");
+  EXPECT_THROW(readSummary(write(j.dump(), "incomplete.json")), std::runtime_error);
+}
