@@ -13,6 +13,7 @@
 #include "app/resume_options.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
+#include "app/interrupt.hpp"
 #include "simulation/simulation.hpp"
 
 namespace rdem {
@@ -65,9 +66,13 @@ Command addCompactCommand(CLI::App& app) {
               return kExitBadInput;
             }
             omp_set_num_threads(run.threads);
+            installInterruptHandlers();
             try {
               const CompactionSummary s = runCompaction(run);
               if (!run.quiet) std::cout << toJson(s);
+            } catch (const Interrupted& e) {
+              std::cerr << "\nrdem: " << e.what() << std::endl;
+              return e.exitCode();
             } catch (const SimulationError& e) {
               std::cerr << "\nrdem: compaction stopped: " << e.what() << std::endl;
               return kExitSimulationFailed;

@@ -18,6 +18,7 @@
 #include "physics/net_motion.hpp"
 #include "simulation/setup.hpp"
 #include "simulation/stop_estimate.hpp"
+#include "app/interrupt.hpp"
 
 namespace rdem {
 namespace {
@@ -106,6 +107,18 @@ CompactionSummary runCompaction(const CompactionRun& run) {
       if (run.checkpointEvery > 0 && (done || sim.stepCount() % run.checkpointEvery == 0)) {
         series.flush();
         writeCheckpoint(checkpointPath(run.outDirectory), makeCheckpoint(run, sim, stop));
+      }
+      if (const int signal = done ? 0 : pendingInterrupt()) {
+        // Save the run as a checkpoint would (whatever --checkpoint-every says), leave the
+        // results unwritten (a sweep must not take the point for finished) and stop.
+        series.flush();
+        writeCheckpoint(checkpointPath(run.outDirectory), makeCheckpoint(run, sim, stop));
+        progress.end();
+        std::ostringstream what;
+        what << "interrupted by signal " << signal << " at step " << sim.stepCount() << "; the run is saved in "
+             << checkpointPath(run.outDirectory) << " and `rdem compact --resume " << run.outDirectory
+             << "` continues it";
+        throw Interrupted(signal, what.str());
       }
     }
   } catch (const SimulationError&) {

@@ -15,6 +15,7 @@
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
+#include "app/interrupt.hpp"
 #include "simulation/simulation.hpp"
 
 #ifndef RDEM_SOURCE_DIR
@@ -43,6 +44,7 @@ int runSweep(const CompactionOptions& options) {
     return kExitBadInput;
   }
   omp_set_num_threads(options.threads);
+  installInterruptHandlers();
   std::vector<CompactionSummary> rows;
   for (const CompactionRun& run : runs) {
     const std::string summary = (fs::path(run.outDirectory) / "summary.json").string();
@@ -67,6 +69,11 @@ int runSweep(const CompactionOptions& options) {
       if (!options.quiet)
         std::cerr << "rdem sweep: " << (point.resume ? "resuming " : "running ") << run.outDirectory << "\n";
       rows.push_back(runCompaction(point));
+    } catch (const Interrupted& e) {
+      // The point is saved; the sweep stops here (its later points and sweep.csv wait
+      // for the same sweep command, which resumes the point and skips the finished ones).
+      std::cerr << "\nrdem sweep: " << e.what() << "; rerun the sweep to go on" << std::endl;
+      return e.exitCode();
     } catch (const SimulationError& e) {
       std::cerr << "rdem sweep: " << run.outDirectory << " failed: " << e.what() << std::endl;
       return kExitSimulationFailed;

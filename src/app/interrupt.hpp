@@ -1,0 +1,27 @@
+// Ctrl-C (SIGINT) and SIGTERM as a request to stop cleanly. The commands that run long
+// loops install the handlers; the loops poll pendingInterrupt() once per step, save what
+// lets the run resume, and exit with 128 + the signal. The handler only records the signal
+// (async-signal-safe) and restores the default action, so a second signal ends the process
+// at once, as if no handler had been installed.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace rdem {
+
+/// Install the SIGINT and SIGTERM handlers (again after a signal was taken).
+void installInterruptHandlers();
+
+/// 0, or the number of the first signal received since the handlers were installed.
+int pendingInterrupt();
+
+/// Thrown by a loop that stopped on a signal after saving its checkpoint.
+struct Interrupted : std::runtime_error {
+  Interrupted(int signalNumber, const std::string& what) : std::runtime_error(what), signal(signalNumber) {}
+  int signal;
+  /// The shell's convention for a process ended by a signal.
+  int exitCode() const { return 128 + signal; }
+};
+
+}  // namespace rdem
