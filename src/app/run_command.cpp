@@ -25,6 +25,7 @@
 #include "io/atomic_file.hpp"
 #include "io/case_format.hpp"
 #include "io/case_reader.hpp"
+#include "app/interrupt.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
 #include "io/rockable_export.hpp"
@@ -179,6 +180,7 @@ int runCase(const CLI::App& command, RunOptions options) {
   const auto start = std::chrono::steady_clock::now();
   const long firstStep = sim.stepCount();
   ProgressLine progress(options.quiet, options.progressInterval);
+  installInterruptHandlers();
   try {
     while (sim.stepCount() < lastStep) {
       sim.step();
@@ -188,6 +190,16 @@ int runCase(const CLI::App& command, RunOptions options) {
       if (options.checkpointEvery > 0 && (step % options.checkpointEvery == 0 || step == lastStep)) {
         series.flush();
         writeCheckpoint(checkpointPath(p.directory), Checkpoint{"run", optionsJson, sim.restartState(), {}});
+      }
+      if (const int signal = step < lastStep ? pendingInterrupt() : 0) {
+        // As `rdem compact`: save the run, write no final state, stop (app/interrupt.hpp).
+        series.flush();
+        writeCheckpoint(checkpointPath(p.directory), Checkpoint{"run", optionsJson, sim.restartState(), {}});
+        progress.end();
+        std::cerr << "\nrdem: interrupted by signal " << signal << " at step " << step << "; the run is saved in "
+                  << checkpointPath(p.directory) << " and `rdem run --resume " << p.directory << "` continues it"
+                  << std::endl;
+        return Interrupted(signal, "").exitCode();
       }
       const auto now = std::chrono::steady_clock::now();
       if (progress.due(now)) {

@@ -95,3 +95,36 @@ TEST_F(Interrupt, CtrlCExitsWith130AndLeavesACheckpoint) {
   EXPECT_TRUE(fs::exists(rdem::checkpointPath(stopped.string())));
   EXPECT_FALSE(fs::exists(stopped / "summary.json"));
 }
+
+// `rdem run` does the same: a signal saves the run, and the resumed run ends as the run
+// straight through. The signal is sent once the first periodic checkpoint exists, so that
+// it lands in the middle of the run whatever the machine's speed.
+TEST_F(Interrupt, RunSavesItselfOnSigtermAndResumesToTheSameEnd) {
+  std::ifstream in(fs::path(RDEM_SOURCE_DIR) / "examples/hexapods_in_a_box/case.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string caseFile = write(text.str(), "case.toml");
+  const fs::path straight = dir_ / "straight", stopped = dir_ / "stopped";
+  ASSERT_EQ(runRdem("run " + caseFile + " --quiet --out " + straight.string()).exitCode, 0);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string command = "exec " + std::string(RDEM_BINARY) + " run " + caseFile +
+                                " --quiet --checkpoint-every 200 --out " + stopped.string() + " >/dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const std::string checkpoint = rdem::checkpointPath(stopped.string());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(checkpoint) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "the run was killed instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_FALSE(fs::exists(stopped / "final_state.toml"));
+  const auto o = runRdem("run --resume " + stopped.string() + " --quiet");
+  ASSERT_EQ(o.exitCode, 0) << o.stderrText;
+  for (const char* f : {"final_state.toml", "timeseries.csv"})
+    EXPECT_EQ(withoutTimings(straight / f), withoutTimings(stopped / f)) << f << " differs";
+}
