@@ -114,11 +114,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
         series.flush();
         writeCheckpoint(checkpointPath(run.outDirectory), makeCheckpoint(run, sim, stop));
         progress.end();
-        std::ostringstream what;
-        what << "interrupted by signal " << signal << " at step " << sim.stepCount() << "; the run is saved in "
-             << checkpointPath(run.outDirectory) << " and `rdem compact --resume " << run.outDirectory
-             << "` continues it";
-        throw Interrupted(signal, what.str());
+        throw Interrupted(signal, interruptedMessage(signal, sim.stepCount(), run.outDirectory, "compact"));
       }
     }
   } catch (const SimulationError&) {

@@ -2,6 +2,8 @@
 
 #include <csignal>
 
+#include "io/checkpoint.hpp"
+
 namespace rdem {
 namespace {
 
@@ -23,5 +25,11 @@ void installInterruptHandlers() {
 }
 
 int pendingInterrupt() { return received; }
+
+std::string interruptedMessage(int signalNumber, long step, const std::string& directory, const std::string& command) {
+  return "interrupted by signal " + std::to_string(signalNumber) + " at step " + std::to_string(step) +
+         "; the run is saved in " + checkpointPath(directory) + " and `rdem " + command + " --resume " + directory +
+         "` continues it";
+}
 
 }  // namespace rdem

@@ -16,6 +16,9 @@ void installInterruptHandlers();
 /// 0, or the number of the first signal received since the handlers were installed.
 int pendingInterrupt();
 
+/// What a stopped run says: the signal, the step, and the command that continues it.
+std::string interruptedMessage(int signalNumber, long step, const std::string& directory, const std::string& command);
+
 /// Thrown by a loop that stopped on a signal after saving its checkpoint.
 struct Interrupted : std::runtime_error {
   Interrupted(int signalNumber, const std::string& what) : std::runtime_error(what), signal(signalNumber) {}

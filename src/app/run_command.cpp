@@ -196,10 +196,9 @@ int runCase(const CLI::App& command, RunOptions options) {
         series.flush();
         writeCheckpoint(checkpointPath(p.directory), Checkpoint{"run", optionsJson, sim.restartState(), {}});
         progress.end();
-        std::cerr << "\nrdem: interrupted by signal " << signal << " at step " << step << "; the run is saved in "
-                  << checkpointPath(p.directory) << " and `rdem run --resume " << p.directory << "` continues it"
-                  << std::endl;
-        return Interrupted(signal, "").exitCode();
+        const Interrupted stopped(signal, interruptedMessage(signal, step, p.directory, "run"));
+        std::cerr << "\nrdem: " << stopped.what() << std::endl;
+        return stopped.exitCode();
       }
       const auto now = std::chrono::steady_clock::now();
       if (progress.due(now)) {
