@@ -124,49 +124,45 @@ void edgeEdge(PairContext& ctx, int ea, int eb) {
   ctx.emit(ContactType::EdgeEdge, ea, eb, onB, normal, dist);
 }
 
-/// Examine one candidate feature pair with the rules of the header.
-void examine(PairContext& ctx, const FeaturePair& pair) {
+void vertexOnEdge(PairContext& ctx, int va, int eb) {
   Vec3 onEdge;
-  double d2 = 0.0, height = 0.0;
-  switch (pair.type) {
-    case ContactType::VertexVertex: vertexVertex(ctx, pair.featureI, pair.featureJ); break;
-    case ContactType::VertexEdge:
-      if (vertexEdge(ctx.a, pair.featureI, ctx.b, pair.featureJ, ctx.reach2, onEdge, d2)) {
-        const Vec3& x = ctx.a.vertices[pair.featureI];
-        const double dist = std::sqrt(d2);
-        ctx.emit(ContactType::VertexEdge, pair.featureI, pair.featureJ, onEdge,
-                 dist > 0.0 ? Vec3((x - onEdge) / dist) : ctx.fallbackNormal(), dist);
-      }
-      break;
-    case ContactType::EdgeVertex:
-      if (vertexEdge(ctx.b, pair.featureJ, ctx.a, pair.featureI, ctx.reach2, onEdge, d2)) {
-        const Vec3& y = ctx.b.vertices[pair.featureJ];
-        const double dist = std::sqrt(d2);
-        ctx.emit(ContactType::EdgeVertex, pair.featureI, pair.featureJ, y,
-                 dist > 0.0 ? Vec3((onEdge - y) / dist) : ctx.fallbackNormal(), dist);
-      }
-      break;
-    case ContactType::VertexFace:
-      if (vertexFace(ctx.a, pair.featureI, ctx.b, pair.featureJ, ctx.reach, height)) {
-        const Vec3& n = ctx.b.faceNormals[pair.featureJ];
-        const Vec3 normal = height > 0.0 ? n : height < 0.0 ? Vec3(-n) : ctx.fallbackNormal();
-        ctx.emit(ContactType::VertexFace, pair.featureI, pair.featureJ, ctx.a.vertices[pair.featureI] - height * n, normal,
-                 std::abs(height));
-      }
-      break;
-    case ContactType::FaceVertex:
-      if (vertexFace(ctx.b, pair.featureJ, ctx.a, pair.featureI, ctx.reach, height)) {
-        // height is measured from face fa (on i) to vertex y (on j); the normal points to i.
-        const Vec3& n = ctx.a.faceNormals[pair.featureI];
-        const Vec3 normal = height > 0.0 ? Vec3(-n) : height < 0.0 ? n : ctx.fallbackNormal();
-        ctx.emit(ContactType::FaceVertex, pair.featureI, pair.featureJ, ctx.b.vertices[pair.featureJ], normal,
-                 std::abs(height));
-      }
-      break;
-    case ContactType::EdgeEdge: edgeEdge(ctx, pair.featureI, pair.featureJ); break;
-    case ContactType::VertexWall:
-    case ContactType::VertexSphere: break;
-  }
+  double d2 = 0.0;
+  if (!vertexEdge(ctx.a, va, ctx.b, eb, ctx.reach2, onEdge, d2)) return;
+  const Vec3& x = ctx.a.vertices[va];
+  const double dist = std::sqrt(d2);
+  ctx.emit(ContactType::VertexEdge, va, eb, onEdge, dist > 0.0 ? Vec3((x - onEdge) / dist) : ctx.fallbackNormal(), dist);
+}
+
+void edgeOnVertex(PairContext& ctx, int ea, int vb) {
+  Vec3 onEdge;
+  double d2 = 0.0;
+  if (!vertexEdge(ctx.b, vb, ctx.a, ea, ctx.reach2, onEdge, d2)) return;
+  const Vec3& y = ctx.b.vertices[vb];
+  const double dist = std::sqrt(d2);
+  ctx.emit(ContactType::EdgeVertex, ea, vb, y, dist > 0.0 ? Vec3((onEdge - y) / dist) : ctx.fallbackNormal(), dist);
+}
+
+void vertexOnFace(PairContext& ctx, int va, int fb) {
+  double height = 0.0;
+  if (!vertexFace(ctx.a, va, ctx.b, fb, ctx.reach, height)) return;
+  const Vec3& n = ctx.b.faceNormals[fb];
+  const Vec3 normal = height > 0.0 ? n : height < 0.0 ? Vec3(-n) : ctx.fallbackNormal();
+  ctx.emit(ContactType::VertexFace, va, fb, ctx.a.vertices[va] - height * n, normal, std::abs(height));
+}
+
+void faceOnVertex(PairContext& ctx, int fa, int vb) {
+  double height = 0.0;
+  if (!vertexFace(ctx.b, vb, ctx.a, fa, ctx.reach, height)) return;
+  // height is measured from face fa (on i) to vertex y (on j); the normal points to i.
+  const Vec3& n = ctx.a.faceNormals[fa];
+  const Vec3 normal = height > 0.0 ? Vec3(-n) : height < 0.0 ? n : ctx.fallbackNormal();
+  ctx.emit(ContactType::FaceVertex, fa, vb, ctx.b.vertices[vb], normal, std::abs(height));
+}
+
+/// Apply `rule` to the candidates [first, last), all of one type.
+template <class Rule>
+void examineRun(PairContext& ctx, const FeaturePair* first, const FeaturePair* last, Rule rule) {
+  for (const FeaturePair* p = first; p != last; ++p) rule(ctx, p->featureI, p->featureJ);
 }
 
 }  // namespace
@@ -176,7 +172,24 @@ int findContacts(const PosedShape& a, const PosedShape& b, double range, const F
   const size_t before = out.size();
   PairContext ctx{a, b, a.shape->radius, b.shape->radius, a.shape->radius + b.shape->radius + range, 0.0, out};
   ctx.reach2 = ctx.reach * ctx.reach;
-  for (const FeaturePair* p = first; p != last; ++p) examine(ctx, *p);
+  // The candidates come grouped by type (findFeaturePairs' order): each run of one type
+  // goes through its own loop, with no per-candidate dispatch.
+  for (const FeaturePair* p = first; p != last;) {
+    const ContactType type = p->type;
+    const FeaturePair* runEnd = p + 1;
+    while (runEnd != last && runEnd->type == type) ++runEnd;
+    switch (type) {
+      case ContactType::VertexVertex: examineRun(ctx, p, runEnd, vertexVertex); break;
+      case ContactType::VertexEdge: examineRun(ctx, p, runEnd, vertexOnEdge); break;
+      case ContactType::EdgeVertex: examineRun(ctx, p, runEnd, edgeOnVertex); break;
+      case ContactType::VertexFace: examineRun(ctx, p, runEnd, vertexOnFace); break;
+      case ContactType::FaceVertex: examineRun(ctx, p, runEnd, faceOnVertex); break;
+      case ContactType::EdgeEdge: examineRun(ctx, p, runEnd, edgeEdge); break;
+      case ContactType::VertexWall:
+      case ContactType::VertexSphere: break;
+    }
+    p = runEnd;
+  }
   return static_cast<int>(out.size() - before);
 }
 
