@@ -33,7 +33,11 @@
 // (e_n = 1, no membrane damping), the 8 385-pentagon packing (alpha = 2) gains 0.42 in
 // E_kin + E_el + pV over 2 000 steps, 0.35 with half the time step (so it is not the time
 // integration), while the same check on 8 385 hexapods, which have no faces, stays within
-// 6e-4 (`tools/energy_drift.py STATE`; experiments/figure4/README.md).
+// 6e-4 (`tools/energy_drift.py STATE`; experiments/figure4/README.md). Weighting the
+// corners of a face-face overlap by their exterior angle (continuous for exactly parallel
+// faces) was tried and made it worse: faces tilted by a few degrees pass through
+// vertex-face, vertex-edge, one edge-edge, then two edge-edge contacts over a displacement
+// much larger than the overlap (BENCHMARKS.md, "Tried and not kept").
 #pragma once
 
 #include <vector>
