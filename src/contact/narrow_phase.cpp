@@ -193,18 +193,28 @@ int findContacts(const PosedShape& a, const PosedShape& b, double range, const F
   return static_cast<int>(out.size() - before);
 }
 
-bool pointContact(const PosedShape& a, const PosedShape& b, double range, ContactGeometry& out) {
+bool pointContact(const Vec3& xa, double ra, const Vec3& ca, const Vec3& xb, double rb, const Vec3& cb, double range,
+                  ContactGeometry& out) {
   // vertexVertex() without its Voronoi conditions (a point has no edge).
-  const double radiusA = a.shape->radius, radiusB = b.shape->radius;
-  const double reach = radiusA + radiusB + range;
-  const Vec3& y = b.vertices[0];
-  const Vec3 d = a.vertices[0] - y;
+  const double reach = ra + rb + range;
+  const Vec3 d = xa - xb;
   const double d2 = d.squaredNorm();
   if (d2 >= reach * reach) return false;
   const double dist = std::sqrt(d2);
-  out = contactFrom(ContactType::VertexVertex, 0, 0, y, dist > 0.0 ? Vec3(d / dist) : centreNormal(a, b), dist,
-                    radiusA, radiusB);
+  Vec3 normal;
+  if (dist > 0.0) {
+    normal = d / dist;
+  } else {  // centreNormal()
+    const Vec3 dc = ca - cb;
+    const double n = dc.norm();
+    normal = n > 0.0 ? Vec3(dc / n) : Vec3(Vec3::UnitZ());
+  }
+  out = contactFrom(ContactType::VertexVertex, 0, 0, xb, normal, dist, ra, rb);
   return true;
+}
+
+bool pointContact(const PosedShape& a, const PosedShape& b, double range, ContactGeometry& out) {
+  return pointContact(a.vertices[0], a.shape->radius, a.center, b.vertices[0], b.shape->radius, b.center, range, out);
 }
 
 int findContacts(const PosedShape& a, const PosedShape& b, double range, std::vector<ContactGeometry>& out) {

@@ -68,4 +68,10 @@ inline bool isPoint(const Shape& s) { return s.vertices.size() == 1 && s.edges.e
 /// candidates. Returns whether there is one.
 bool pointContact(const PosedShape& a, const PosedShape& b, double range, ContactGeometry& out);
 
+/// The same from the raw data of two point grains: their one skeleton point (x), sweeping
+/// radius (r) and centre of mass (c, read only when the points coincide), so that a pair
+/// loop over many point grains touches nothing else (no shape, no offsets).
+bool pointContact(const Vec3& xa, double ra, const Vec3& ca, const Vec3& xb, double rb, const Vec3& cb, double range,
+                  ContactGeometry& out);
+
 }  // namespace rdem

@@ -78,6 +78,9 @@ void Simulation::prepareCaches() {
   }
   posed_.reserve(grainShapes);
   pointsOnly_ = std::all_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return isPoint(s); });
+  pointRadii_.clear();
+  if (pointsOnly_)
+    for (int g = 0; g < grains_.size(); ++g) pointRadii_.push_back(shapes_[grains_.shape[g]].radius);
 }
 
 RestartState Simulation::restartState() const {
@@ -174,12 +177,22 @@ void Simulation::detectContacts() {
   const auto& pairs = neighbors_.pairs();
   if (pointsOnly_) {
     // Spheres only: every pair has one possible contact, found without the candidates.
+    // A point grain has one posed vertex, so grain g's is allVertices()[g]; its radius is
+    // pointRadii_[g]. The loop reads those two arrays and the centres, nothing else.
+    const Vec3* x = posed_.allVertices().data();
+    const Vec3* centre = posed_.centers().data();
+    const double* r = pointRadii_.data();
     grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
       const auto [i, j] = pairs[p];
       constexpr int kAhead = 8;  // the partner's posed vertex is the loop's random access
-      if (p + kAhead < static_cast<int>(pairs.size())) posed_.prefetch(pairs[p + kAhead].second);
+      if (p + kAhead < static_cast<int>(pairs.size())) {
+        const int ahead = pairs[p + kAhead].second;
+        __builtin_prefetch(x + ahead);
+        __builtin_prefetch(r + ahead);
+      }
       ContactGeometry g;
-      if (pointContact(posed_.view(i), posed_.view(j), 0.0, g)) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+      if (pointContact(x[i], r[i], centre[i], x[j], r[j], centre[j], 0.0, g))
+        out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
     });
   } else {
     grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {

@@ -151,6 +151,7 @@ class Simulation {
   PosedShapeCache posed_;
   NeighborList neighbors_;
   std::vector<double> boundingRadii_;
+  std::vector<double> pointRadii_;  // per grain when pointsOnly_: the sweeping radius
   ContactStore grainContacts_, boundaryContacts_;
   FeaturePairList features_;
   std::vector<PairWrench> grainWrenches_;  // one per grain contact, this step's
