@@ -80,8 +80,10 @@ bool vertexEdge(const PosedShape& P, int v, const PosedShape& Q, int e, double r
     if (d.dot(ef.inwardSign * Q.faceNormals[ef.face].cross(u)) > 0.0) return false;  // over the face
   for (int pe : P.shape->vertexEdges[v]) {
     const Vec3 w = otherEnd(P, pe, v) - x;
-    if (w.cross(u).squaredNorm() <= kParallelSine * kParallelSine * w.squaredNorm() * uu) continue;
-    if ((onEdge - x).dot(w) > 0.0) return false;  // the edge point lies over P's edge
+    if ((onEdge - x).dot(w) <= 0.0) continue;
+    // The edge point lies over P's edge: that edge (or a vertex farther along) is closer,
+    // unless it is parallel to Q's edge (then the vertex-edge contacts at both ends stand).
+    if (w.cross(u).squaredNorm() > kParallelSine * kParallelSine * w.squaredNorm() * uu) return false;
   }
   return true;
 }
