@@ -22,8 +22,8 @@ ContactGeometry contactFrom(ContactType type, int featureI, int featureJ, const 
 
 /// Unit vector from j to i for skeleton points that (almost) coincide: deep
 /// interpenetration, where only the centres still tell which way to push.
-Vec3 centreNormal(const PosedShape& a, const PosedShape& b) {
-  const Vec3 d = a.center - b.center;
+Vec3 centreNormal(const Vec3& centreI, const Vec3& centreJ) {
+  const Vec3 d = centreI - centreJ;
   const double n = d.norm();
   return n > 0.0 ? Vec3(d / n) : Vec3(Vec3::UnitZ());
 }
@@ -40,7 +40,7 @@ struct PairContext {
     out.push_back(contactFrom(type, featureI, featureJ, onJ, normal, distance, radiusA, radiusB));
   }
 
-  Vec3 fallbackNormal() const { return centreNormal(a, b); }
+  Vec3 fallbackNormal() const { return centreNormal(a.center, b.center); }
 };
 
 const Vec3& otherEnd(const PosedShape& s, int edge, int vertex) {
@@ -203,14 +203,7 @@ bool pointContact(const Vec3& xa, double ra, const Vec3& ca, const Vec3& xb, dou
   const double d2 = d.squaredNorm();
   if (d2 >= reach * reach) return false;
   const double dist = std::sqrt(d2);
-  Vec3 normal;
-  if (dist > 0.0) {
-    normal = d / dist;
-  } else {  // centreNormal()
-    const Vec3 dc = ca - cb;
-    const double n = dc.norm();
-    normal = n > 0.0 ? Vec3(dc / n) : Vec3(Vec3::UnitZ());
-  }
+  const Vec3 normal = dist > 0.0 ? Vec3(d / dist) : centreNormal(ca, cb);
   out = contactFrom(ContactType::VertexVertex, 0, 0, xb, normal, dist, ra, rb);
   return true;
 }
