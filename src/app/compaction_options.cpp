@@ -42,6 +42,10 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
   c.add_option("--viscous-damping", viscousDamping,
                "background drag rate on the grains' motion / (sqrt(p / density) / d); 0: contact dashpots only")
       ->capture_default_str();
+  c.add_option("--skin", skinRatio,
+               "Verlet skin / R: the lists are rebuilt when the two largest displacements exceed it "
+               "(0: automatic, see README); results do not depend on it")
+      ->capture_default_str();
   c.add_option("--initial-speed", initialSpeed, "largest initial grain speed / sqrt(p / density)")->capture_default_str();
   c.add_option("--dt-fraction", timeStepFraction,
                "time step / shortest collision time; 0: 0.08 for shapes without faces, 0.04 with faces")
@@ -84,6 +88,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (!(initialPackingFraction >= 0.0 && initialPackingFraction < 0.5)) bad("--initial-packing-fraction", "must be in [0, 0.5)");
   if (!(membraneMassRatio >= 0.0)) bad("--membrane-mass", "must be >= 0 (0: automatic)");
   if (!(membraneSpeedLimit >= 0.0)) bad("--membrane-speed-limit", "must be >= 0 (0: no damping)");
+  if (!(skinRatio >= 0.0 && skinRatio <= 10.0)) bad("--skin", "must be 0 (automatic) or in (0, 10]");
   if (!(viscousDamping >= 0.0)) bad("--viscous-damping", "must be >= 0 (0: none)");
   if (!(initialSpeed >= 0.0)) bad("--initial-speed", "must be >= 0");
   if (!(timeStepFraction >= 0.0 && timeStepFraction <= 0.2)) bad("--dt-fraction", "must be 0 (automatic) or in (0, 0.2]");
@@ -120,6 +125,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   run.settings.initialSpeed = initialSpeed;
   run.settings.membraneSpeedLimit = membraneSpeedLimit;
   run.settings.viscousDamping = viscousDamping;
+  run.settings.skinRatio = skinRatio;
   run.settings.timeStepFraction = timeStepFraction;
   run.settings.seed = seedValue;
   run.stop.kineticRatio = kineticRatio;
@@ -186,6 +192,7 @@ void visitOptions(Options& o, Visit visit) {
   visit("dt_fraction", o.timeStepFraction);
   visit("membrane_speed_limit", o.membraneSpeedLimit);
   visit("viscous_damping", o.viscousDamping);
+  visit("skin", o.skinRatio);
   visit("ke_ratio", o.kineticRatio);
   visit("elastic_tolerance", o.elasticTolerance);
   visit("core_margin", o.coreMargin);
@@ -218,11 +225,11 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
   CompactionOptions o;
   visitOptions(o, [&](const char* key, auto& value) {
     if (!j.contains(key)) {
-      // Output cadences, and the drag, added after a checkpoint was written keep their
-      // defaults (a checkpoint from before the drag existed ran without it).
+      // Output cadences, the drag and the skin, added after a checkpoint was written, keep
+      // their defaults (a checkpoint from before the drag existed ran without it).
       const std::string k = key;
       if (k == "vtk_every" || k == "vtk_resolution" || k == "progress_interval" || k == "checkpoint_every" ||
-          k == "viscous_damping")
+          k == "viscous_damping" || k == "skin")
         return;
       throw InputError(file, 0, key, "missing from the saved options");
     }
@@ -237,7 +244,7 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
 
 std::string CompactionOptions::physicsJson() const {
   nlohmann::json j = nlohmann::json::parse(toJson());
-  for (const char* key : {"max_steps", "threads", "quiet", "checkpoint_every", "progress_interval", "vtk_every",
+  for (const char* key : {"max_steps", "threads", "quiet", "checkpoint_every", "progress_interval", "vtk_every", "skin",
                           "vtk_resolution"})
     j.erase(key);
   return j.dump();

@@ -27,6 +27,7 @@ struct CompactionOptions {
   std::string outDirectory = "compaction";
   double initialPackingFraction = 0.0, membraneMassRatio = 0.0, initialSpeed = 0.1, timeStepFraction = 0.0;
   double viscousDamping = 0.0;
+  double skinRatio = 0.0;
   double membraneSpeedLimit = 0.05, kineticRatio = 1e-4, elasticTolerance = 1e-3, coreMargin = 2.0;
   long window = 2000, sampleEvery = 100;
   long checkpointEvery = 0;

@@ -241,6 +241,7 @@ int runCase(const CLI::App& command, RunOptions options) {
               << "  contacts: " << n.grainGrain << " between grains (vertex-vertex " << n.of(ContactKind::VertexVertex)
               << ", vertex-edge " << n.of(ContactKind::VertexEdge) << ", vertex-face " << n.of(ContactKind::VertexFace)
               << ", edge-edge " << n.of(ContactKind::EdgeEdge) << "), " << n.grainWall << " with walls\n"
+              << "  Verlet lists rebuilt " << sim.neighborListBuilds() << " times (skin " << sim.neighborSkin() << ")\n"
               << "  wrote " << path("timeseries.csv") << ", " << path("final_state.toml") << rockableFiles << std::endl;
   }
   return kExitSuccess;

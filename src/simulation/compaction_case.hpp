@@ -34,6 +34,9 @@ struct CompactionSettings {
   /// sqrt(p / density) / d, the inverse of the time the pressure takes to move a grain by d;
   /// 0: none, the contact dashpots alone (the paper).
   double viscousDamping = 0.0;
+  /// Verlet skin of both lists (grain pairs and sub-element candidates) in units of the
+  /// sweeping radius R; 0: automatic, the engine's default (Simulation::initialize).
+  double skinRatio = 0.0;
   std::uint64_t seed = 1;
 };
 

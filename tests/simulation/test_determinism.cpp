@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "io/shape_input.hpp"
@@ -32,9 +33,16 @@ std::uint64_t stateHash(const Simulation& sim) {
   return h;
 }
 
-std::uint64_t runAndHash(std::uint64_t seed) {
+/// `skinRatio` > 0: the Verlet skin in units of the smallest sweeping radius.
+std::uint64_t runAndHash(std::uint64_t seed, double skinRatio = 0.0) {
   Simulation sim;
-  setUpSimulation(pour(seed), sim);
+  CaseDescription c = pour(seed);
+  if (skinRatio > 0.0) {
+    double radius = 1e300;
+    for (const Shape& s : c.shapes) radius = std::min(radius, s.radius);
+    c.neighborSkin = skinRatio * radius;
+  }
+  setUpSimulation(c, sim);
   sim.initialize();
   for (int n = 0; n < 3000; ++n) sim.step();
   EXPECT_GT(sim.grainContacts().size() + sim.boundaryContacts().size(), 0u);
@@ -63,4 +71,14 @@ TEST(Determinism, OneAndTwoThreadsGiveTheSameStateBitForBit) {
   omp_set_num_threads(before);
   EXPECT_EQ(one, two);
   EXPECT_EQ(one, three);
+}
+
+// The Verlet skin decides how often the lists are rebuilt, never which contacts exist, and
+// the tangential springs are carried over whether the lists were rebuilt or not: any skin
+// gives the same trajectory bit for bit (frictional plates: contacts come and go with
+// their history).
+TEST(Determinism, TheVerletSkinDoesNotChangeTheTrajectory) {
+  const std::uint64_t reference = runAndHash(7);
+  EXPECT_EQ(runAndHash(7, 0.05), reference);
+  EXPECT_EQ(runAndHash(7, 2.0), reference);
 }
