@@ -43,18 +43,21 @@ void findFeaturePairs(const PosedShape& a, const PosedShape& b, double range, st
     return s.vertices[s.shape->edges[e][1]] - s.vertices[s.shape->edges[e][0]];
   };
 
-  for (int va = 0; va < sa.vertexCount(); ++va) {
+  // Two stick skeletons: the candidates are the pairs of edges within reach; the narrow
+  // phase finds the one contact of each (narrow_phase.hpp), its vertices included.
+  const bool sticks = sa.sticksOnly && sb.sticksOnly;
+  for (int va = 0; va < sa.vertexCount() && !sticks; ++va) {
     if (!near(a.vertices[va], b, skeletonB, 0.0)) continue;
     for (int vb = 0; vb < sb.vertexCount(); ++vb)
       if ((a.vertices[va] - b.vertices[vb]).squaredNorm() < reach2) out.push_back({va, vb, ContactType::VertexVertex});
   }
-  for (int va = 0; va < sa.vertexCount(); ++va) {
+  for (int va = 0; va < sa.vertexCount() && !sticks; ++va) {
     if (!near(a.vertices[va], b, skeletonB, 0.0)) continue;
     for (int eb = 0; eb < sb.edgeCount(); ++eb)
       if (pointSegmentDistanceSquared(a.vertices[va], edgeStart(b, eb), edgeVector(b, eb)) < reach2)
         out.push_back({va, eb, ContactType::VertexEdge});
   }
-  for (int vb = 0; vb < sb.vertexCount(); ++vb) {
+  for (int vb = 0; vb < sb.vertexCount() && !sticks; ++vb) {
     if (!near(b.vertices[vb], a, skeletonA, 0.0)) continue;
     for (int ea = 0; ea < sa.edgeCount(); ++ea)
       if (pointSegmentDistanceSquared(b.vertices[vb], edgeStart(a, ea), edgeVector(a, ea)) < reach2)

@@ -24,6 +24,8 @@ struct FeaturePair {
 
 /// Append the candidates of grains a (i) and b (j), in the order the narrow phase reports
 /// contacts: vertex-vertex, vertex-edge, edge-vertex, vertex-face, face-vertex, edge-edge.
+/// When both are sticks (Shape::sticksOnly) the candidates are edge pairs only, each
+/// standing for the edges and their end vertices.
 void findFeaturePairs(const PosedShape& a, const PosedShape& b, double range, std::vector<FeaturePair>& out);
 
 }  // namespace rdem

@@ -1,5 +1,7 @@
 #include "contact/narrow_phase.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "geometry/closest_points.hpp"
@@ -161,6 +163,57 @@ void faceOnVertex(PairContext& ctx, int fa, int vb) {
   ctx.emit(ContactType::FaceVertex, fa, vb, ctx.b.vertices[vb], normal, std::abs(height));
 }
 
+/// Rank of a contact in the order the candidates come in (findFeaturePairs): by type, then
+/// as its loops run (for edge-vertex, the vertex first).
+std::array<int, 3> reportingOrder(const ContactGeometry& c) {
+  if (c.type == ContactType::EdgeVertex) return {static_cast<int>(c.type), c.featureJ, c.featureI};
+  return {static_cast<int>(c.type), c.featureI, c.featureJ};
+}
+
+/// Every sub-element pair of edge ea of i and edge eb of j, through the general rules.
+void everySubPair(PairContext& ctx, int ea, int eb) {
+  const auto& edgeA = ctx.a.shape->edges[ea];
+  const auto& edgeB = ctx.b.shape->edges[eb];
+  for (int va : edgeA)
+    for (int vb : edgeB) vertexVertex(ctx, va, vb);
+  for (int va : edgeA) vertexOnEdge(ctx, va, eb);
+  for (int vb : edgeB) edgeOnVertex(ctx, ea, vb);
+  edgeEdge(ctx, ea, eb);
+}
+
+/// Two sticks (edges whose vertices end no other edge): the distance between two
+/// non-parallel segments is strictly convex, so the Voronoi rules pass for one sub-element
+/// pair at most, the one holding the segments' closest points (Ericson, section 5.1.9).
+/// Only that pair is examined, by its general rule, which gives the same contact bit for
+/// bit. Nearly parallel edges (two contacts may stand) and a closest pair the rule turns
+/// down (a tie between two sub-element pairs, at rounding level) examine all nine.
+void stickPair(PairContext& ctx, int ea, int eb) {
+  const Shape& sa = *ctx.a.shape;
+  const Shape& sb = *ctx.b.shape;
+  const Vec3& p0 = ctx.a.vertices[sa.edges[ea][0]];
+  const Vec3 u = ctx.a.vertices[sa.edges[ea][1]] - p0;
+  const Vec3& q0 = ctx.b.vertices[sb.edges[eb][0]];
+  const Vec3 v = ctx.b.vertices[sb.edges[eb][1]] - q0;
+  const double uv = u.dot(v), uu = u.squaredNorm(), vv = v.squaredNorm();
+  // Far beyond the rules' parallel threshold (sine 1e-6): sine below 1e-3.
+  if (uu * vv - uv * uv <= 1e-6 * uu * vv) {
+    everySubPair(ctx, ea, eb);
+    return;
+  }
+  double s = 0.0, t = 0.0;
+  const double d2 = segmentSegmentClosestPoints(p0, u, q0, v, s, t);
+  // Out of reach, with a margin for the rules' own rounding: no sub-element pair is closer.
+  if (d2 >= ctx.reach2 * (1.0 + 1e-9)) return;
+  const size_t before = ctx.out.size();
+  const bool endA = s <= 0.0 || s >= 1.0, endB = t <= 0.0 || t >= 1.0;
+  const int va = sa.edges[ea][s >= 1.0 ? 1 : 0], vb = sb.edges[eb][t >= 1.0 ? 1 : 0];
+  if (endA && endB) vertexVertex(ctx, va, vb);
+  else if (endA) vertexOnEdge(ctx, va, eb);
+  else if (endB) edgeOnVertex(ctx, ea, vb);
+  else edgeEdge(ctx, ea, eb);
+  if (ctx.out.size() == before && d2 < ctx.reach2 * (1.0 - 1e-9)) everySubPair(ctx, ea, eb);
+}
+
 /// Apply `rule` to the candidates [first, last), all of one type.
 template <class Rule>
 void examineRun(PairContext& ctx, const FeaturePair* first, const FeaturePair* last, Rule rule) {
@@ -174,6 +227,16 @@ int findContacts(const PosedShape& a, const PosedShape& b, double range, const F
   const size_t before = out.size();
   PairContext ctx{a, b, a.shape->radius, b.shape->radius, a.shape->radius + b.shape->radius + range, 0.0, out};
   ctx.reach2 = ctx.reach * ctx.reach;
+  if (a.shape->sticksOnly && b.shape->sticksOnly) {
+    // The candidates are edge pairs (findFeaturePairs); their contacts come out edge pair
+    // by edge pair, then go in the general order (by type, then features).
+    for (const FeaturePair* p = first; p != last; ++p) stickPair(ctx, p->featureI, p->featureJ);
+    if (out.size() - before > 1)
+      std::sort(out.begin() + static_cast<long>(before), out.end(), [](const ContactGeometry& x, const ContactGeometry& y) {
+        return reportingOrder(x) < reportingOrder(y);
+      });
+    return static_cast<int>(out.size() - before);
+  }
   // The candidates come grouped by type (findFeaturePairs' order): each run of one type
   // goes through its own loop, with no per-candidate dispatch.
   for (const FeaturePair* p = first; p != last;) {

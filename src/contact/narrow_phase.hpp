@@ -21,6 +21,13 @@
 // at both ends of their common stretch — the combinations of elementary contacts the
 // paper describes for face-face and line contacts.
 //
+// Sticks (Shape::sticksOnly: no face, every vertex ends one edge; hexapods, spherocylinders)
+// take a short cut with the same result: the distance of two non-parallel segments is
+// strictly convex, so at most one of an edge pair's nine sub-element pairs passes the rules,
+// the one holding the segments' closest points. Only that one is examined (nearly parallel
+// edges, and rounding-level ties, examine all nine), and the contacts are then put in the
+// general order.
+//
 // Known limitation: the decomposition is not continuous everywhere. When a vertex lies
 // over a face and an edge leaving that vertex comes to cross the face's boundary edge,
 // the edge-edge contact between them appears with the overlap the vertex already has

@@ -34,14 +34,16 @@ inline double pointSegmentDistanceSquared(const Vec3& x, const Vec3& q0, const V
 }
 
 /// Squared distance between the segments p0 + s*u and q0 + t*v, s, t in [0, 1], neither
-/// degenerate (Ericson, section 5.1.9: clamp s, solve t, re-clamp s when t was clamped).
-inline double segmentSegmentDistanceSquared(const Vec3& p0, const Vec3& u, const Vec3& q0, const Vec3& v) {
+/// degenerate (Ericson, section 5.1.9: clamp s, solve t, re-clamp s when t was clamped),
+/// and the parameters s, t of the closest points.
+inline double segmentSegmentClosestPoints(const Vec3& p0, const Vec3& u, const Vec3& q0, const Vec3& v, double& s,
+                                          double& t) {
   const Vec3 r = p0 - q0;
   const double a = u.squaredNorm(), e = v.squaredNorm(), f = v.dot(r);
   const double c = u.dot(r), b = u.dot(v);
   const double denom = a * e - b * b;
-  double s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-  double t = (b * s + f) / e;
+  s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+  t = (b * s + f) / e;
   if (t < 0.0) {
     t = 0.0;
     s = std::clamp(-c / a, 0.0, 1.0);
@@ -50,6 +52,11 @@ inline double segmentSegmentDistanceSquared(const Vec3& p0, const Vec3& u, const
     s = std::clamp((b - c) / a, 0.0, 1.0);
   }
   return ((p0 + s * u) - (q0 + t * v)).squaredNorm();
+}
+
+inline double segmentSegmentDistanceSquared(const Vec3& p0, const Vec3& u, const Vec3& q0, const Vec3& v) {
+  double s = 0.0, t = 0.0;
+  return segmentSegmentClosestPoints(p0, u, q0, v, s, t);
 }
 
 /// True when p lies strictly inside the convex polygon `loop` (counter-clockwise around

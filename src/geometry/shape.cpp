@@ -144,6 +144,8 @@ void Shape::buildAdjacency() {
       edgeFaces[e].push_back({f, edges[e][0] == from ? 1.0 : -1.0});
     }
   }
+  sticksOnly = faces.empty() && !edges.empty() &&
+               std::all_of(vertexEdges.begin(), vertexEdges.end(), [](const std::vector<int>& e) { return e.size() == 1; });
 }
 
 void Shape::updateBounds() {

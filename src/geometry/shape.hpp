@@ -56,6 +56,12 @@ class Shape {
   std::vector<std::vector<int>> vertexEdges;
   std::vector<std::vector<EdgeFace>> edgeFaces;
 
+  /// True when the skeleton is made of sticks: no face, and every vertex ends exactly one
+  /// edge (hexapods, spherocylinders). Two such grains touch at most once per pair of
+  /// non-parallel edges (the distance of two segments is convex), which the narrow phase
+  /// uses. Set by build().
+  bool sticksOnly = false;
+
   /// Distance from the shape-frame origin to the farthest surface point (max|v| + R).
   double boundingRadius = 0.0;
 

@@ -352,3 +352,53 @@ TEST(NarrowPhase, PointContactIsTheGeneralContactOfTwoSpheres) {
   }
   EXPECT_GT(touching, 400);  // the poses do reach contact, often
 }
+
+// Sticks (hexapods, spherocylinders) take a short cut: one sub-element pair per pair of
+// edges, the one holding the segments' closest points. The same shapes with the short cut
+// turned off (sticksOnly = false: every sub-element pair through the Voronoi rules) give
+// the same contacts, bit for bit, on random poses and on nearly parallel and end-to-end
+// ones, where ties and line contacts arise.
+TEST(NarrowPhase, SticksGiveTheContactsOfTheGeneralRulesBitForBit) {
+  std::vector<Shape> sticks = {makeHexapod(2.0, 0.5), makeHexapod(0.5, 0.5), makeSpherocylinder(2.0, 0.5),
+                               makeSpherocylinder(0.3, 0.5)};
+  for (const Shape& s : sticks) ASSERT_TRUE(s.sticksOnly) << s.name;
+  std::vector<Shape> general = sticks;
+  for (Shape& s : general) s.sticksOnly = false;
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int compared = 0, contacts = 0, parallel = 0;
+  for (size_t ia = 0; ia < sticks.size(); ++ia)
+    for (size_t ib = ia; ib < sticks.size(); ++ib)
+      for (int k = 0; k < 3000; ++k) {
+        const Quat qa = rdem::support::randomRotation(rng);
+        Quat qb = rdem::support::randomRotation(rng);
+        // A third of the poses: b turned from a by a tiny angle (1e-9 to 1e-2 rad), so that
+        // edges are parallel or nearly so.
+        if (k % 3 == 0)
+          qb = Quat(Eigen::AngleAxisd(std::pow(10.0, -9.0 + 7.0 * unit(rng)), rdem::support::randomUnitVector(rng))) * qa;
+        const double reach = sticks[ia].boundingRadius + sticks[ib].boundingRadius;
+        const Vec3 xb = (0.05 + 1.0 * unit(rng)) * reach * rdem::support::randomUnitVector(rng);
+        Posed a = pose(sticks[ia], qa, Vec3::Zero()), b = pose(sticks[ib], qb, xb);
+        Posed ga = pose(general[ia], qa, Vec3::Zero()), gb = pose(general[ib], qb, xb);
+        if (rdem::support::skeletonsInterpenetrate(a.skeleton, b.skeleton)) continue;
+        const double range = 0.5 * (sticks[ia].radius + sticks[ib].radius);
+        std::vector<ContactGeometry> fast, reference;
+        findContacts(a.view(), b.view(), range, fast);
+        findContacts(ga.view(), gb.view(), range, reference);
+        ASSERT_EQ(fast.size(), reference.size()) << sticks[ia].name << " vs " << sticks[ib].name << ", pose " << k;
+        for (size_t c = 0; c < fast.size(); ++c) {
+          EXPECT_EQ(fast[c].type, reference[c].type);
+          EXPECT_EQ(fast[c].featureI, reference[c].featureI);
+          EXPECT_EQ(fast[c].featureJ, reference[c].featureJ);
+          EXPECT_EQ(fast[c].overlap, reference[c].overlap);
+          EXPECT_EQ(fast[c].normal, reference[c].normal);
+          EXPECT_EQ(fast[c].point, reference[c].point);
+        }
+        ++compared;
+        contacts += static_cast<int>(fast.size());
+        parallel += k % 3 == 0 && fast.size() > 1;
+      }
+  EXPECT_GT(compared, 20000);
+  EXPECT_GT(contacts, 20000);
+  EXPECT_GT(parallel, 500);  // line contacts: two vertex-edge contacts on one pair of edges
+}
