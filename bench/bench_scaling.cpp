@@ -37,6 +37,8 @@ void BM_ScalingStep(benchmark::State& state) {
   state.counters["grain_steps_per_s"] =
       benchmark::Counter(double(sim.grains().size()) * steps, benchmark::Counter::kIsRate);
   state.counters["contacts_per_grain"] = double(sim.grainContacts().size()) / sim.grains().size();
+  state.counters["candidates_per_grain"] = double(sim.featurePairs()) / sim.grains().size();
+  state.counters["pairs_per_grain"] = double(sim.neighborPairs()) / sim.grains().size();
   state.counters["peak_rss_bytes_per_grain"] = 1024.0 * usage.ru_maxrss / sim.grains().size();
 }
 

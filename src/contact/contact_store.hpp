@@ -29,7 +29,15 @@ class ContactStore {
   /// thread, and assembled in group order. The previous contacts are kept for
   /// carryOverHistory().
   template <class FindGroup>
-  void fill(int groups, FindGroup find);
+  void fill(int groups, FindGroup find) {
+    fill(groups, find, [](long g) { return static_cast<size_t>(g); });
+  }
+
+  /// The same, with the slices cut at equal shares of the work: workBefore(g) is the work
+  /// of groups [0, g), non-decreasing, for g in [0, groups] (e.g. candidates examined). The
+  /// array is the same; only which thread builds which part changes.
+  template <class FindGroup, class WorkBefore>
+  void fill(int groups, FindGroup find, WorkBefore workBefore);
 
   /// Give every contact that already existed last step its history. `sameGroups`: the
   /// groups are the same as last step's (no Verlet rebuild), so each group is matched
@@ -63,10 +71,11 @@ class ContactStore {
   std::vector<size_t> groupBegin_{0}, previousGroupBegin_{0}, groupCount_;
   std::vector<std::vector<Contact>> threadBuffers_;
   std::vector<size_t> threadOffset_;
+  std::vector<long> sliceStart_;
 };
 
-template <class FindGroup>
-void ContactStore::fill(int groups, FindGroup find) {
+template <class FindGroup, class WorkBefore>
+void ContactStore::fill(int groups, FindGroup find, WorkBefore workBefore) {
   previous_.swap(current_);
   previousGroupBegin_.swap(groupBegin_);
   groupCount_.resize(groups);
@@ -74,10 +83,28 @@ void ContactStore::fill(int groups, FindGroup find) {
   const int maxThreads = omp_get_max_threads();
   if (static_cast<int>(threadBuffers_.size()) < maxThreads) threadBuffers_.resize(maxThreads);
   threadOffset_.resize(maxThreads + 1);
+  sliceStart_.resize(maxThreads + 1);
+  // Slice t starts at the first group whose preceding work reaches t / slices of the total.
+  auto cutSlices = [&](int slices) {
+    const double total = static_cast<double>(workBefore(groups));
+    for (int t = 0; t < slices; ++t) {
+      const double target = total * t / slices;
+      long lo = 0, hi = groups;
+      while (lo < hi) {
+        const long mid = lo + (hi - lo) / 2;
+        if (static_cast<double>(workBefore(mid)) >= target) hi = mid;
+        else lo = mid + 1;
+      }
+      sliceStart_[t] = lo;
+    }
+    sliceStart_[slices] = groups;
+  };
   const int threads = parallelSlices(groups, [&](int t, int slices) {
+#pragma omp single
+    cutSlices(slices);  // the single's barrier: every thread sees the cuts
     std::vector<Contact>& mine = threadBuffers_[t];
     mine.clear();
-    for (long g = sliceBegin(groups, t, slices); g < sliceBegin(groups, t + 1, slices); ++g) {
+    for (long g = sliceStart_[t]; g < sliceStart_[t + 1]; ++g) {
       const size_t before = mine.size();
       find(static_cast<int>(g), mine);
       groupCount_[g] = mine.size() - before;
@@ -97,13 +124,17 @@ void ContactStore::fill(int groups, FindGroup find) {
   for (int k = 0; k < threads; ++k) threadOffset_[k + 1] = threadOffset_[k] + threadBuffers_[k].size();
   current_.resize(threadOffset_[threads]);
   groupBegin_[groups] = threadOffset_[threads];
+  // Thread t copies the buffers t, t + slices, ... (its own when both regions have the
+  // same number of threads, as they do).
   parallelSlices(groups, [&](int t, int slices) {
-    const std::vector<Contact>& mine = threadBuffers_[t];
-    std::copy(mine.begin(), mine.end(), current_.begin() + static_cast<long>(threadOffset_[t]));
-    size_t running = threadOffset_[t];
-    for (long g = sliceBegin(groups, t, slices); g < sliceBegin(groups, t + 1, slices); ++g) {
-      groupBegin_[g] = running;
-      running += groupCount_[g];
+    for (int k = t; k < threads; k += slices) {
+      const std::vector<Contact>& built = threadBuffers_[k];
+      std::copy(built.begin(), built.end(), current_.begin() + static_cast<long>(threadOffset_[k]));
+      size_t running = threadOffset_[k];
+      for (long g = sliceStart_[k]; g < sliceStart_[k + 1]; ++g) {
+        groupBegin_[g] = running;
+        running += groupCount_[g];
+      }
     }
   });
 }

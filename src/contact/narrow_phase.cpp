@@ -200,6 +200,11 @@ void stickPair(PairContext& ctx, int ea, int eb) {
     everySubPair(ctx, ea, eb);
     return;
   }
+  // The infinite lines are no farther apart than the segments: a pair whose lines are out
+  // of reach is rejected without a division.
+  const Vec3 n = u.cross(v);
+  const double across = (p0 - q0).dot(n);
+  if (across * across >= ctx.reach2 * (1.0 + 1e-9) * n.squaredNorm()) return;
   double s = 0.0, t = 0.0;
   const double d2 = segmentSegmentClosestPoints(p0, u, q0, v, s, t);
   // Out of reach, with a margin for the rules' own rounding: no sub-element pair is closer.

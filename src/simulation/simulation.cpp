@@ -204,6 +204,10 @@ void Simulation::detectContacts() {
       if (p + kAhead < static_cast<int>(pairs.size())) posed_.prefetch(pairs[p + kAhead].second);
       findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found);
       for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+    }, [&](long p) {
+      // Work of the pairs before p: their candidates, and a fixed cost per pair. Slices of
+      // equal work keep both threads busy to the end (dense and dilute regions differ).
+      return static_cast<size_t>(features_.begin(static_cast<size_t>(p)) - features_.begin(0)) + 2 * static_cast<size_t>(p);
     });
   }
   // A law without tangential history (frictionless) leaves every spring at zero: nothing
