@@ -69,7 +69,7 @@ class ContactStore {
   void mergeHistory();
   std::vector<Contact> current_, previous_;
   std::vector<size_t> groupBegin_{0}, previousGroupBegin_{0}, groupCount_;
-  std::vector<std::vector<Contact>> threadBuffers_;
+  std::vector<PerThread<std::vector<Contact>>> threadBuffers_;
   std::vector<size_t> threadOffset_;
   std::vector<long> sliceStart_;
 };
@@ -102,7 +102,7 @@ void ContactStore::fill(int groups, FindGroup find, WorkBefore workBefore) {
   const int threads = parallelSlices(groups, [&](int t, int slices) {
 #pragma omp single
     cutSlices(slices);  // the single's barrier: every thread sees the cuts
-    std::vector<Contact>& mine = threadBuffers_[t];
+    std::vector<Contact>& mine = threadBuffers_[t].value;
     mine.clear();
     for (long g = sliceStart_[t]; g < sliceStart_[t + 1]; ++g) {
       const size_t before = mine.size();
@@ -111,7 +111,7 @@ void ContactStore::fill(int groups, FindGroup find, WorkBefore workBefore) {
     }
   });
   if (threads == 1) {  // one buffer holds the whole array: take it instead of copying it
-    current_.swap(threadBuffers_[0]);
+    current_.swap(threadBuffers_[0].value);
     size_t running = 0;
     for (long g = 0; g < groups; ++g) {
       groupBegin_[g] = running;
@@ -121,14 +121,14 @@ void ContactStore::fill(int groups, FindGroup find, WorkBefore workBefore) {
     return;
   }
   threadOffset_[0] = 0;
-  for (int k = 0; k < threads; ++k) threadOffset_[k + 1] = threadOffset_[k] + threadBuffers_[k].size();
+  for (int k = 0; k < threads; ++k) threadOffset_[k + 1] = threadOffset_[k] + threadBuffers_[k].value.size();
   current_.resize(threadOffset_[threads]);
   groupBegin_[groups] = threadOffset_[threads];
   // Thread t copies the buffers t, t + slices, ... (its own when both regions have the
   // same number of threads, as they do).
   parallelSlices(groups, [&](int t, int slices) {
     for (int k = t; k < threads; k += slices) {
-      const std::vector<Contact>& built = threadBuffers_[k];
+      const std::vector<Contact>& built = threadBuffers_[k].value;
       std::copy(built.begin(), built.end(), current_.begin() + static_cast<long>(threadOffset_[k]));
       size_t running = threadOffset_[k];
       for (long g = sliceStart_[k]; g < sliceStart_[k + 1]; ++g) {

@@ -35,8 +35,8 @@ void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const
   }
   // Contiguous slices of the pairs, one per thread, concatenated in order.
   const int threadsUsed = parallelSlices(count, [&](int t, int threads) {
-    std::vector<FeaturePair>& mine = threadCandidates_[t];
-    std::vector<size_t>& counts = threadCounts_[t];
+    std::vector<FeaturePair>& mine = threadCandidates_[t].value;
+    std::vector<size_t>& counts = threadCounts_[t].value;
     mine.clear();
     counts.clear();
     for (long p = sliceBegin(count, t, threads); p < sliceBegin(count, t + 1, threads); ++p) {
@@ -48,8 +48,8 @@ void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const
   candidates_.clear();
   begin_.assign(1, 0);
   for (int t = 0; t < threadsUsed; ++t) {
-    candidates_.insert(candidates_.end(), threadCandidates_[t].begin(), threadCandidates_[t].end());
-    for (size_t c : threadCounts_[t]) begin_.push_back(begin_.back() + c);
+    candidates_.insert(candidates_.end(), threadCandidates_[t].value.begin(), threadCandidates_[t].value.end());
+    for (size_t c : threadCounts_[t].value) begin_.push_back(begin_.back() + c);
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include "contact/feature_pairs.hpp"
 #include "contact/posed_shape.hpp"
+#include "support/parallel.hpp"
 
 namespace rdem {
 
@@ -39,8 +40,8 @@ class FeaturePairList {
   std::vector<size_t> begin_{0};
   std::vector<Vec3> verticesAtBuild_, centersAtBuild_;
   std::vector<double> displacement_;
-  std::vector<std::vector<FeaturePair>> threadCandidates_;
-  std::vector<std::vector<size_t>> threadCounts_;
+  std::vector<PerThread<std::vector<FeaturePair>>> threadCandidates_;
+  std::vector<PerThread<std::vector<size_t>>> threadCounts_;
 };
 
 }  // namespace rdem

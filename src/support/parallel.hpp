@@ -49,6 +49,14 @@ int parallelSlices(long n, Body body) {
   return used;
 }
 
+/// One thread's own object (a buffer it appends to), alone on its cache lines: the
+/// threads' vectors side by side in one array would share a line, and every append
+/// (which writes the vector's end pointer) would then bounce it between the cores.
+template <class T>
+struct alignas(64) PerThread {
+  T value;
+};
+
 /// First item of slice t of n items cut into `slices` contiguous slices.
 inline long sliceBegin(long n, int t, int slices) { return n * t / slices; }
 
