@@ -43,6 +43,17 @@ struct PairContext {
   }
 
   Vec3 fallbackNormal() const { return centreNormal(a.center, b.center); }
+
+  /// Edge ea of i as p0 + s u and edge eb of j as q0 + t v, s, t in [0, 1].
+  struct Segments {
+    Vec3 p0, u, q0, v;
+  };
+  Segments segments(int ea, int eb) const {
+    const auto& edgeA = a.shape->edges[ea];
+    const auto& edgeB = b.shape->edges[eb];
+    return {a.vertices[edgeA[0]], a.vertices[edgeA[1]] - a.vertices[edgeA[0]], b.vertices[edgeB[0]],
+            b.vertices[edgeB[1]] - b.vertices[edgeB[0]]};
+  }
 };
 
 const Vec3& otherEnd(const PosedShape& s, int edge, int vertex) {
@@ -104,12 +115,7 @@ bool vertexFace(const PosedShape& P, int v, const PosedShape& Q, int f, double r
 /// Edge ea of i against edge eb of j: the closest points of the two lines, when strictly
 /// inside both edges.
 void edgeEdge(PairContext& ctx, int ea, int eb) {
-  const Shape& sa = *ctx.a.shape;
-  const Shape& sb = *ctx.b.shape;
-  const Vec3& p0 = ctx.a.vertices[sa.edges[ea][0]];
-  const Vec3 u = ctx.a.vertices[sa.edges[ea][1]] - p0;
-  const Vec3& q0 = ctx.b.vertices[sb.edges[eb][0]];
-  const Vec3 v = ctx.b.vertices[sb.edges[eb][1]] - q0;
+  const auto [p0, u, q0, v] = ctx.segments(ea, eb);
   double s = 0.0, t = 0.0;
   if (!closestLineParameters(p0, u, q0, v, s, t)) return;
   if (s <= 0.0 || s >= 1.0 || t <= 0.0 || t >= 1.0) return;
@@ -188,30 +194,25 @@ void everySubPair(PairContext& ctx, int ea, int eb) {
 /// bit. Nearly parallel edges (two contacts may stand) and a closest pair the rule turns
 /// down (a tie between two sub-element pairs, at rounding level) examine all nine.
 void stickPair(PairContext& ctx, int ea, int eb) {
-  const Shape& sa = *ctx.a.shape;
-  const Shape& sb = *ctx.b.shape;
-  const Vec3& p0 = ctx.a.vertices[sa.edges[ea][0]];
-  const Vec3 u = ctx.a.vertices[sa.edges[ea][1]] - p0;
-  const Vec3& q0 = ctx.b.vertices[sb.edges[eb][0]];
-  const Vec3 v = ctx.b.vertices[sb.edges[eb][1]] - q0;
-  const double uv = u.dot(v), uu = u.squaredNorm(), vv = v.squaredNorm();
+  const auto [p0, u, q0, v] = ctx.segments(ea, eb);
+  const Vec3 n = u.cross(v);
+  const double nn = n.squaredNorm();
   // Far beyond the rules' parallel threshold (sine 1e-6): sine below 1e-3.
-  if (uu * vv - uv * uv <= 1e-6 * uu * vv) {
+  if (nn <= 1e-6 * u.squaredNorm() * v.squaredNorm()) {
     everySubPair(ctx, ea, eb);
     return;
   }
   // The infinite lines are no farther apart than the segments: a pair whose lines are out
   // of reach is rejected without a division.
-  const Vec3 n = u.cross(v);
   const double across = (p0 - q0).dot(n);
-  if (across * across >= ctx.reach2 * (1.0 + 1e-9) * n.squaredNorm()) return;
+  if (across * across >= ctx.reach2 * (1.0 + 1e-9) * nn) return;
   double s = 0.0, t = 0.0;
   const double d2 = segmentSegmentClosestPoints(p0, u, q0, v, s, t);
   // Out of reach, with a margin for the rules' own rounding: no sub-element pair is closer.
   if (d2 >= ctx.reach2 * (1.0 + 1e-9)) return;
   const size_t before = ctx.out.size();
   const bool endA = s <= 0.0 || s >= 1.0, endB = t <= 0.0 || t >= 1.0;
-  const int va = sa.edges[ea][s >= 1.0 ? 1 : 0], vb = sb.edges[eb][t >= 1.0 ? 1 : 0];
+  const int va = ctx.a.shape->edges[ea][s >= 1.0 ? 1 : 0], vb = ctx.b.shape->edges[eb][t >= 1.0 ? 1 : 0];
   if (endA && endB) vertexVertex(ctx, va, vb);
   else if (endA) vertexOnEdge(ctx, va, eb);
   else if (endB) edgeOnVertex(ctx, ea, vb);
