@@ -30,9 +30,18 @@ Coordination measureCoordination(const Simulation& sim, const Vec3& center, doub
   for (size_t k = 0; k < contacts.size();) {
     size_t end = k;
     while (end < contacts.size() && contacts[end].i == contacts[k].i && contacts[end].j == contacts[k].j) ++end;
+    // A blended handover (contact/handover_blend.hpp) holds two contacts where one stands:
+    // the one with weight >= 1/2 counts. A pair whose loaded contacts all weigh less (a
+    // corner in the middle of a three-way blend) counts its heaviest.
     std::vector<Contact> pairLoaded;
-    for (size_t m = k; m < end; ++m)
-      if (contacts[m].normalForce > 0.0) pairLoaded.push_back(contacts[m]);
+    const Contact* heaviest = nullptr;
+    for (size_t m = k; m < end; ++m) {
+      const Contact& c = contacts[m];
+      if (!(c.normalForce > 0.0)) continue;
+      if (c.geometry.weight >= 0.5f) pairLoaded.push_back(c);
+      if (!heaviest || c.geometry.weight > heaviest->geometry.weight) heaviest = &c;
+    }
+    if (pairLoaded.empty() && heaviest) pairLoaded.push_back(*heaviest);
     if (!pairLoaded.empty()) {
       for (const Contact& c : pairLoaded) {
         ++result.contactsByKind[static_cast<int>(kindOf(c.geometry.type))];

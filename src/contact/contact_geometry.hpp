@@ -3,6 +3,8 @@
 // Signs: `normal` is a unit vector pointing from j to i; overlap (delta_n) = distance
 // between the two skeleton features minus (R_i + R_j), so overlap < 0 means the grains
 // interpenetrate. `point` lies midway between the two surfaces along the normal.
+// `weight` (in [0, 1]) scales the contact's force and energy where the narrow phase blends
+// one contact into the next (contact/handover_blend.hpp); 1 everywhere else.
 #pragma once
 
 #include <cstdint>
@@ -51,6 +53,7 @@ struct ContactGeometry {
   ContactType type = ContactType::VertexVertex;
   int featureI = -1;  ///< vertex, edge or face id in grain i's shape (per `type`)
   int featureJ = -1;  ///< vertex, edge or face id in grain j's shape (or the wall id)
+  float weight = 1.0f;  ///< handover blend weight (fills the padding before `normal`)
   Vec3 normal = Vec3::UnitZ();
   Vec3 point = Vec3::Zero();
   double overlap = 0.0;

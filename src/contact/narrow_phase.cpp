@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "contact/contact_weight.hpp"
 #include "geometry/closest_points.hpp"
 
 namespace rdem {
@@ -11,9 +12,10 @@ namespace {
 
 /// The contact of skeleton points at `distance` apart, the one on j at `onJ`.
 ContactGeometry contactFrom(ContactType type, int featureI, int featureJ, const Vec3& onJ, const Vec3& normal,
-                            double distance, double radiusA, double radiusB) {
+                            double distance, double radiusA, double radiusB, double weight = 1.0) {
   ContactGeometry c;
   c.type = type;
+  c.weight = static_cast<float>(weight);
   c.featureI = featureI;
   c.featureJ = featureJ;
   c.overlap = distance - radiusA - radiusB;
@@ -35,11 +37,13 @@ struct PairContext {
   const PosedShape& a;
   const PosedShape& b;
   double radiusA, radiusB, reach, reach2;
+  double blendWidth;  // contact/handover_blend.hpp
   std::vector<ContactGeometry>& out;
 
   /// Record a contact from the closest skeleton points on i and on j.
-  void emit(ContactType type, int featureI, int featureJ, const Vec3& onJ, const Vec3& normal, double distance) {
-    out.push_back(contactFrom(type, featureI, featureJ, onJ, normal, distance, radiusA, radiusB));
+  void emit(ContactType type, int featureI, int featureJ, const Vec3& onJ, const Vec3& normal, double distance,
+            double weight = 1.0) {
+    out.push_back(contactFrom(type, featureI, featureJ, onJ, normal, distance, radiusA, radiusB, weight));
   }
 
   Vec3 fallbackNormal() const { return centreNormal(a.center, b.center); }
@@ -68,17 +72,31 @@ void vertexVertex(PairContext& ctx, int va, int vb) {
   const Vec3 d = x - y;
   const double d2 = d.squaredNorm();
   if (d2 >= ctx.reach2) return;
+  bool blended = false;  // a condition fails on a blended handover: weigh instead of rejecting
   for (int e : ctx.b.shape->vertexEdges[vb])
-    if (d.dot(otherEnd(ctx.b, e, vb) - y) > 0.0) return;  // x lies over an edge of j
+    if (d.dot(otherEnd(ctx.b, e, vb) - y) > 0.0) {  // x lies over an edge of j
+      if (!blendedVertexEdge(*ctx.a.shape, va, *ctx.b.shape, e)) return;
+      blended = true;
+    }
   for (int e : ctx.a.shape->vertexEdges[va])
-    if (d.dot(otherEnd(ctx.a, e, va) - x) < 0.0) return;  // y lies over an edge of i
+    if (d.dot(otherEnd(ctx.a, e, va) - x) < 0.0) {  // y lies over an edge of i
+      if (!blendedVertexEdge(*ctx.b.shape, vb, *ctx.a.shape, e)) return;
+      blended = true;
+    }
+  double weight = 1.0;
+  if (blended) {
+    weight = vertexVertexWeight(ctx.a, va, ctx.b, vb, ctx.blendWidth, nullptr);
+    if (!(weight > 0.0)) return;
+  }
   const double dist = std::sqrt(d2);
-  ctx.emit(ContactType::VertexVertex, va, vb, y, dist > 0.0 ? Vec3(d / dist) : ctx.fallbackNormal(), dist);
+  ctx.emit(ContactType::VertexVertex, va, vb, y, dist > 0.0 ? Vec3(d / dist) : ctx.fallbackNormal(), dist, weight);
 }
 
 /// Vertex `v` of shape P against edge `e` of shape Q. On success gives the closest point
-/// on the edge and the squared distance.
-bool vertexEdge(const PosedShape& P, int v, const PosedShape& Q, int e, double reach2, Vec3& onEdge, double& d2) {
+/// on the edge, the squared distance and the blend weight (handover_blend.hpp: on blended
+/// pairs the face and edge conditions are soft, over a band of `width`).
+bool vertexEdge(const PosedShape& P, int v, const PosedShape& Q, int e, double reach2, double width, bool pIsI,
+                Vec3& onEdge, double& d2, double& weight) {
   const Vec3& x = P.vertices[v];
   const Vec3& q0 = Q.vertices[Q.shape->edges[e][0]];
   const Vec3 u = Q.vertices[Q.shape->edges[e][1]] - q0;
@@ -89,6 +107,11 @@ bool vertexEdge(const PosedShape& P, int v, const PosedShape& Q, int e, double r
   const Vec3 d = x - onEdge;
   d2 = d.squaredNorm();
   if (d2 >= reach2) return false;
+  if (blendedVertexEdge(*P.shape, v, *Q.shape, e)) {
+    weight = vertexEdgeWeight(P, v, Q, e, width, pIsI, nullptr);
+    return weight > 0.0;
+  }
+  weight = 1.0;
   for (const EdgeFace& ef : Q.shape->edgeFaces[e])
     if (d.dot(ef.inwardSign * Q.faceNormals[ef.face].cross(u)) > 0.0) return false;  // over the face
   for (int pe : P.shape->vertexEdges[v]) {
@@ -101,15 +124,19 @@ bool vertexEdge(const PosedShape& P, int v, const PosedShape& Q, int e, double r
   return true;
 }
 
-/// Vertex `v` of P against face `f` of Q: signed height over the face's plane.
-bool vertexFace(const PosedShape& P, int v, const PosedShape& Q, int f, double reach, double& height) {
+/// Vertex `v` of P against face `f` of Q: signed height over the face's plane, and the
+/// blend weight by the depth inside the face's edges (handover_blend.hpp).
+bool vertexFace(const PosedShape& P, int v, const PosedShape& Q, int f, double reach, double width, bool pIsI,
+                double& height, double& weight) {
   const Vec3& x = P.vertices[v];
   const Face& face = Q.shape->faces[f];
   const Vec3& n = Q.faceNormals[f];
   height = (x - Q.vertices[face.loop[0]]).dot(n);
   if (std::abs(height) >= reach) return false;
   const int count = static_cast<int>(face.loop.size());
-  return insideConvexPolygon(x, n, count, [&](int k) -> const Vec3& { return Q.vertices[face.loop[k]]; });
+  if (!insideConvexPolygon(x, n, count, [&](int k) -> const Vec3& { return Q.vertices[face.loop[k]]; })) return false;
+  weight = vertexFaceWeight(P, v, Q, f, width, pIsI, nullptr);
+  return weight > 0.0;
 }
 
 /// Edge ea of i against edge eb of j: the closest points of the two lines, when strictly
@@ -131,42 +158,50 @@ void edgeEdge(PairContext& ctx, int ea, int eb) {
     normal = u.cross(v).normalized();
     if (normal.dot(ctx.a.center - ctx.b.center) < 0.0) normal = -normal;
   }
-  ctx.emit(ContactType::EdgeEdge, ea, eb, onB, normal, dist);
+  double weight = 1.0;
+  if (!(ctx.a.shape->sticksOnly && ctx.b.shape->sticksOnly)) {
+    const double sine2 = u.cross(v).squaredNorm() / (u.squaredNorm() * v.squaredNorm());
+    weight = edgeEdgeWeight(ctx.a, ea, ctx.b, eb, s, t, sine2, ctx.blendWidth, nullptr);
+    if (!(weight > 0.0)) return;
+  }
+  ctx.emit(ContactType::EdgeEdge, ea, eb, onB, normal, dist, weight);
 }
 
 void vertexOnEdge(PairContext& ctx, int va, int eb) {
   Vec3 onEdge;
-  double d2 = 0.0;
-  if (!vertexEdge(ctx.a, va, ctx.b, eb, ctx.reach2, onEdge, d2)) return;
+  double d2 = 0.0, weight = 1.0;
+  if (!vertexEdge(ctx.a, va, ctx.b, eb, ctx.reach2, ctx.blendWidth, true, onEdge, d2, weight)) return;
   const Vec3& x = ctx.a.vertices[va];
   const double dist = std::sqrt(d2);
-  ctx.emit(ContactType::VertexEdge, va, eb, onEdge, dist > 0.0 ? Vec3((x - onEdge) / dist) : ctx.fallbackNormal(), dist);
+  ctx.emit(ContactType::VertexEdge, va, eb, onEdge, dist > 0.0 ? Vec3((x - onEdge) / dist) : ctx.fallbackNormal(), dist,
+           weight);
 }
 
 void edgeOnVertex(PairContext& ctx, int ea, int vb) {
   Vec3 onEdge;
-  double d2 = 0.0;
-  if (!vertexEdge(ctx.b, vb, ctx.a, ea, ctx.reach2, onEdge, d2)) return;
+  double d2 = 0.0, weight = 1.0;
+  if (!vertexEdge(ctx.b, vb, ctx.a, ea, ctx.reach2, ctx.blendWidth, false, onEdge, d2, weight)) return;
   const Vec3& y = ctx.b.vertices[vb];
   const double dist = std::sqrt(d2);
-  ctx.emit(ContactType::EdgeVertex, ea, vb, y, dist > 0.0 ? Vec3((onEdge - y) / dist) : ctx.fallbackNormal(), dist);
+  ctx.emit(ContactType::EdgeVertex, ea, vb, y, dist > 0.0 ? Vec3((onEdge - y) / dist) : ctx.fallbackNormal(), dist,
+           weight);
 }
 
 void vertexOnFace(PairContext& ctx, int va, int fb) {
-  double height = 0.0;
-  if (!vertexFace(ctx.a, va, ctx.b, fb, ctx.reach, height)) return;
+  double height = 0.0, weight = 1.0;
+  if (!vertexFace(ctx.a, va, ctx.b, fb, ctx.reach, ctx.blendWidth, true, height, weight)) return;
   const Vec3& n = ctx.b.faceNormals[fb];
   const Vec3 normal = height > 0.0 ? n : height < 0.0 ? Vec3(-n) : ctx.fallbackNormal();
-  ctx.emit(ContactType::VertexFace, va, fb, ctx.a.vertices[va] - height * n, normal, std::abs(height));
+  ctx.emit(ContactType::VertexFace, va, fb, ctx.a.vertices[va] - height * n, normal, std::abs(height), weight);
 }
 
 void faceOnVertex(PairContext& ctx, int fa, int vb) {
-  double height = 0.0;
-  if (!vertexFace(ctx.b, vb, ctx.a, fa, ctx.reach, height)) return;
+  double height = 0.0, weight = 1.0;
+  if (!vertexFace(ctx.b, vb, ctx.a, fa, ctx.reach, ctx.blendWidth, false, height, weight)) return;
   // height is measured from face fa (on i) to vertex y (on j); the normal points to i.
   const Vec3& n = ctx.a.faceNormals[fa];
   const Vec3 normal = height > 0.0 ? Vec3(-n) : height < 0.0 ? n : ctx.fallbackNormal();
-  ctx.emit(ContactType::FaceVertex, fa, vb, ctx.b.vertices[vb], normal, std::abs(height));
+  ctx.emit(ContactType::FaceVertex, fa, vb, ctx.b.vertices[vb], normal, std::abs(height), weight);
 }
 
 /// Rank of a contact in the order the candidates come in (findFeaturePairs): by type, then
@@ -231,7 +266,8 @@ void examineRun(PairContext& ctx, const FeaturePair* first, const FeaturePair* l
 int findContacts(const PosedShape& a, const PosedShape& b, double range, const FeaturePair* first,
                  const FeaturePair* last, std::vector<ContactGeometry>& out) {
   const size_t before = out.size();
-  PairContext ctx{a, b, a.shape->radius, b.shape->radius, a.shape->radius + b.shape->radius + range, 0.0, out};
+  PairContext ctx{a, b, a.shape->radius, b.shape->radius, a.shape->radius + b.shape->radius + range, 0.0,
+                  handoverBlendWidth(a.shape->radius, b.shape->radius), out};
   ctx.reach2 = ctx.reach * ctx.reach;
   if (a.shape->sticksOnly && b.shape->sticksOnly) {
     // The candidates are edge pairs (findFeaturePairs); their contacts come out edge pair

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "contact/contact_store.hpp"
+#include "contact/contact_weight.hpp"
 #include "support/parallel.hpp"
 #include "physics/force_laws.hpp"
 #include "physics/grain_set.hpp"
@@ -59,25 +60,42 @@ struct PairWrench {
 // contact and wrench); gatherContactForces() then sums the wrenches grain by grain, each
 // grain over its contacts in a fixed order, so that the sums, and the run, do not depend
 // on the number of threads, and no two threads write the same grain.
-template <class Law>
+//
+// Blended contacts (weight < 1, contact/handover_blend.hpp) store weight * E and exert the
+// force of that potential: the law's force times the weight, plus -E grad(weight), where
+// weigh(c) gives the weight and its gradient (contact/contact_weight.hpp) at the current
+// poses. Other contacts never call it.
+template <class Law, class Weigh>
 void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt,
-                                std::vector<PairWrench>& wrenches) {
+                                std::vector<PairWrench>& wrenches, Weigh weigh) {
   wrenches.resize(contacts.size());
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
-    const ContactForce f = law.evaluate(grainContactKinematics(c, grains, dt), c.tangentialSpring);
+    ContactForce f = law.evaluate(grainContactKinematics(c, grains, dt), c.tangentialSpring);
+    PairWrench& w = wrenches[k];
+    if (c.geometry.weight < 1.0f) [[unlikely]] {
+      const ContactWeight blend = weigh(c);
+      f.normal *= blend.weight;
+      f.tangential *= blend.weight;
+      const double energy = law.elasticEnergy(c.geometry.overlap, c.tangentialSpring);
+      w.force = f.normal * c.geometry.normal + f.tangential;
+      w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force) - energy * blend.torqueOnI;
+      w.torqueOnJ = (grains.position[c.j] - c.geometry.point).cross(w.force) - energy * blend.torqueOnJ;
+      w.force -= energy * blend.forceOnI;
+    } else {
+      w.force = f.normal * c.geometry.normal + f.tangential;
+      w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force);
+      w.torqueOnJ = (grains.position[c.j] - c.geometry.point).cross(w.force);
+    }
     c.normalForce = f.normal;
     c.tangentialForce = f.tangential;
-    PairWrench& w = wrenches[k];
-    w.force = f.normal * c.geometry.normal + f.tangential;
-    w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force);
-    w.torqueOnJ = (grains.position[c.j] - c.geometry.point).cross(w.force);
   });
 }
 
-inline void evaluateGrainContactForces(const ForceLaw& law, std::vector<Contact>& contacts, const GrainSet& grains,
-                                       double dt, std::vector<PairWrench>& wrenches) {
-  std::visit([&](const auto& l) { evaluateGrainContactForces(l, contacts, grains, dt, wrenches); }, law);
+template <class Weigh>
+void evaluateGrainContactForces(const ForceLaw& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt,
+                                std::vector<PairWrench>& wrenches, Weigh weigh) {
+  std::visit([&](const auto& l) { evaluateGrainContactForces(l, contacts, grains, dt, wrenches, weigh); }, law);
 }
 
 /// Boundary contacts: partnerVelocity(c) gives the boundary's velocity at the contact.
@@ -140,12 +158,14 @@ inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std
   });
 }
 
-/// Elastic energy stored in a set of contacts.
+/// Elastic energy stored in a set of contacts (blended ones with their weight).
 inline double contactElasticEnergy(const ForceLaw& law, const std::vector<Contact>& contacts) {
   return std::visit(
       [&](const auto& l) {
         return deterministicSum(static_cast<long>(contacts.size()), [&](long k) {
-          return l.elasticEnergy(contacts[k].geometry.overlap, contacts[k].tangentialSpring);
+          const Contact& c = contacts[k];
+          const double energy = l.elasticEnergy(c.geometry.overlap, c.tangentialSpring);
+          return c.geometry.weight < 1.0f ? c.geometry.weight * energy : energy;
         });
       },
       law);

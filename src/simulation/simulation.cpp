@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "boundary/wall.hpp"
+#include "contact/contact_weight.hpp"
 #include "contact/narrow_phase.hpp"
 #include "physics/contact_forces.hpp"
 #include "support/parallel.hpp"
@@ -150,6 +151,9 @@ void Simulation::restore(const RestartState& s) {
   boundaryContacts_.restore(s.boundaryContacts, s.boundaryContactGroups);
   initialized_ = true;
   poseGrains();
+  // The saved contacts' blend weights, as the narrow phase gave them at these poses.
+  for (Contact& c : grainContacts_.contacts())
+    c.geometry.weight = static_cast<float>(contactWeight(posed_.view(c.i), posed_.view(c.j), c.geometry).weight);
 }
 
 void Simulation::poseGrains() {
@@ -234,7 +238,9 @@ void Simulation::detectContacts() {
 
 void Simulation::computeForces() {
   StageTimer timer(times_.forces);
-  evaluateGrainContactForces(law_, grainContacts_.contacts(), grains_, dt_, grainWrenches_);
+  evaluateGrainContactForces(law_, grainContacts_.contacts(), grains_, dt_, grainWrenches_, [&](const Contact& c) {
+    return contactWeight(posed_.view(c.i), posed_.view(c.j), c.geometry);
+  });
   const int sphereId = pressureSphereId();
   evaluateBoundaryContactForces(law_, boundaryContacts_.contacts(), grains_, dt_, [&](const Contact& c) {
     return c.j == sphereId ? sphere_->surfaceVelocity(c.geometry.point) : walls_[c.j].velocity;

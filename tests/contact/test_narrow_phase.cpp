@@ -9,6 +9,7 @@
 #include <set>
 #include <tuple>
 
+#include "contact/contact_weight.hpp"
 #include "contact/narrow_phase.hpp"
 #include "geometry/shape_generators.hpp"
 #include "support/skeleton_sampling.hpp"
@@ -145,15 +146,20 @@ TEST(NarrowPhase, DistanceMatchesBruteForceOnRandomPoses) {
   EXPECT_GT(touching, 300);
 }
 
-// A sphere around a convex rounded box touches it in exactly one place whatever the
-// nearest feature (face, edge or corner): the exact distance is the box's distance field.
-TEST(NarrowPhase, SphereAroundBoxHasExactlyOneContactAtTheDistanceField) {
+// A sphere around a convex rounded box touches it in one place whatever the nearest
+// feature (face, edge or corner): the exact distance is the box's distance field. Within
+// the blend band of a seam (contact/handover_blend.hpp) the contacts on both sides stand,
+// and for a box their weights are a partition of unity (its faces, edges and corners meet
+// at right angles, so the blend factors of neighbouring regions multiply out to 1); the
+// deepest of them is the distance field, none is deeper, and away from every seam there is
+// one contact of weight 1.
+TEST(NarrowPhase, SphereAroundBoxHasOneContactAtTheDistanceField) {
   const Vec3 half(0.5, 0.3, 0.2);
   Shape box = makeBox(2.0 * half, 0.1);
   Shape ball = makeSphere(0.25);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> coord(-1.0, 1.0);
-  int tested = 0;
+  int tested = 0, blended = 0;
   for (int k = 0; k < 20000; ++k) {
     const Vec3 x(coord(rng), coord(rng), coord(rng));
     const Vec3 outside = (x.cwiseAbs() - half).cwiseMax(0.0);
@@ -166,13 +172,26 @@ TEST(NarrowPhase, SphereAroundBoxHasExactlyOneContactAtTheDistanceField) {
     const double overlap = skeletonDistance - 0.35;
     if (overlap < 0.0) {
       ++tested;
-      ASSERT_EQ(contacts.size(), 1u) << "at " << x.transpose();
-      EXPECT_NEAR(contacts[0].overlap, overlap, 1e-12);
+      ASSERT_FALSE(contacts.empty()) << "at " << x.transpose();
+      double weights = 0.0, deepest = 1e300;
+      for (const ContactGeometry& c : contacts) {
+        weights += c.weight;
+        deepest = std::min(deepest, c.overlap);
+        EXPECT_GE(c.overlap, overlap - 1e-12) << "at " << x.transpose();
+      }
+      EXPECT_NEAR(weights, 1.0, 1e-6) << "at " << x.transpose();
+      EXPECT_NEAR(deepest, overlap, 1e-12) << "at " << x.transpose();
+      blended += contacts.size() > 1;
+      // Farther than the band from every seam (the planes of the box's faces through its
+      // edges and corners): a single contact.
+      const Vec3 fromSeams = (x.cwiseAbs() - half).cwiseAbs();
+      if (fromSeams.minCoeff() > handoverBlendWidth(0.25, 0.1)) EXPECT_EQ(contacts.size(), 1u) << "at " << x.transpose();
     } else {
       EXPECT_TRUE(contacts.empty());
     }
   }
   EXPECT_GT(tested, 1000);
+  EXPECT_GT(blended, 50);
 }
 
 // Stacked parallel pentagonal plates: the contacts are the corners of the overlap of the

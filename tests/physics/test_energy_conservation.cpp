@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <random>
 #include <set>
@@ -136,18 +137,19 @@ TEST_P(EnergyConservation, ElasticFrictionlessCollisionsConserveEnergyAtSecondOr
   spec.kind = GetParam();
   spec.alpha = 3.0;
   spec.diameter = 0.4;
+  spec.edge = 0.4;  // the cube's; the others use alpha
   const double stepsPerCollision = 50.0;
   const double w0dt = kPi / stepsPerCollision;  // per step, for the stiffest contact
   // Many collisions: 30 grains for 5 time units.
   const EnergyRun many = run(gasOf(spec, 30, 1), stepsPerCollision, 5.0);
   EXPECT_GT(many.collisions, 80);
   EXPECT_LT(many.maxRelativeError, w0dt * w0dt);
-  if (spec.kind == "pentagon") return;  // see the header: not second order through face-boundary events
   // Order: the mean over random binary collisions of the largest relative error.
   const double coarse = meanBinaryCollisionError(spec, 25.0), fine = meanBinaryCollisionError(spec, 400.0);
   const double slope = std::log(coarse / fine) / std::log(16.0);
+  std::printf("%s: mean-error slope %.3f (%.3g at pi/25, %.3g at pi/400)\n", GetParam(), slope, coarse, fine);
   EXPECT_GT(slope, 1.8) << "mean error " << coarse << " at w0 dt = pi/25, " << fine << " at pi/400";
 }
 
 INSTANTIATE_TEST_SUITE_P(NonSphericalGrains, EnergyConservation,
-                         ::testing::Values("spherocylinder", "hexapod", "pentagon"));
+                         ::testing::Values("spherocylinder", "hexapod", "pentagon", "cube"));
