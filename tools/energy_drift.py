@@ -9,7 +9,8 @@ of it, with `rdem run`. Without dissipation
 is a constant of the motion; velocity Verlet keeps it within O(dt^2) without drift when
 the forces derive from a potential. A drift of H that does not shrink with dt is energy
 the contact model itself injects (force jumps when the set of elementary contacts
-changes with a non-zero overlap; contact/narrow_phase.hpp, "Known limitation").
+changes with a non-zero overlap; before the blended handovers of
+contact/narrow_phase.hpp, plates sliding over each other's rims did this).
 
 usage: energy_drift.py [--rdem build/rdem] [--steps 2000] [--keep DIR] STATE.toml
 Prints H - H0 at intervals for both time steps, and the drift per unit time."""

@@ -77,8 +77,22 @@ double vertexEdgeWeight(const PosedShape& P, int v, const PosedShape& Q, int e, 
   const Vec3& q0 = Q.vertices[Q.shape->edges[e][0]];
   const Vec3 u = Q.vertices[Q.shape->edges[e][1]] - q0;
   const double uu = u.squaredNorm();
-  const Vec3 unit = u / std::sqrt(uu);
   const Vec3 onEdge = q0 + u * ((x - q0).dot(u) / uu);
+  // Most candidates lie beyond the band of a condition (a vertex well over the face): tell
+  // those first, from margins times a length, without a square root.
+  const double width2 = width * width;
+  for (const EdgeFace& ef : Q.shape->edgeFaces[e]) {
+    const double scaled = (x - q0).dot(ef.inwardSign * Q.faceNormals[ef.face].cross(u));  // margin * |u|
+    if (scaled > 0.0 && scaled * scaled >= width2 * uu) return w.none();
+  }
+  for (int pe : P.shape->vertexEdges[v]) {
+    const Vec3 along = otherEnd(P, pe, v) - x;
+    const double scaled = (onEdge - x).dot(along);  // margin * |along|
+    if (scaled > 0.0 && scaled * scaled >= width2 * along.squaredNorm() &&
+        along.cross(u).squaredNorm() > kParallelSine * kParallelSine * along.squaredNorm() * uu)
+      return w.none();
+  }
+  const Vec3 unit = u / std::sqrt(uu);
   // Rising from the two ends of the edge, where vertex-vertex (kept beyond) takes over.
   const double fromStart = planeMargin(x, q0, unit, P.center, Q.center, w.gradient());
   if (fromStart < width) risingFactor(w, fromStart, width, pIsI);
@@ -137,7 +151,12 @@ double vertexFaceWeight(const PosedShape& P, int v, const PosedShape& Q, int f, 
   for (int k = 0; k < count; ++k) {
     const Vec3& from = Q.vertices[loop[k]];
     const Vec3& to = Q.vertices[loop[k + 1 == count ? 0 : k + 1]];
-    const Vec3 into = n.cross((to - from).normalized());  // the loop runs counter-clockwise around n
+    const Vec3 edge = to - from;
+    // depth * |edge|, positive inside (the loop runs counter-clockwise around n): most
+    // vertices lie deeper than the band, which this tells without a square root.
+    const double scaledDepth = edge.cross(x - from).dot(n);
+    if (scaledDepth > 0.0 && scaledDepth * scaledDepth >= width * width * edge.squaredNorm()) continue;
+    const Vec3 into = n.cross(edge.normalized());
     const double depth = planeMargin(x, from, into, P.center, Q.center, w.gradient());
     if (depth < width) risingFactor(w, depth, width, pIsI);
   }
@@ -151,20 +170,24 @@ double edgeEdgeWeight(const PosedShape& a, int ea, const PosedShape& b, int eb, 
   const auto& edgeB = b.shape->edges[eb];
   const Vec3 &p0 = a.vertices[edgeA[0]], &p1 = a.vertices[edgeA[1]];
   const Vec3 &q0 = b.vertices[edgeB[0]], &q1 = b.vertices[edgeB[1]];
-  const double lengthA = (p1 - p0).norm(), lengthB = (q1 - q0).norm();
-  const Vec3 unitA = (p1 - p0) / lengthA, unitB = (q1 - q0) / lengthB;
+  const double lengthA2 = (p1 - p0).squaredNorm(), lengthB2 = (q1 - q0).squaredNorm();
   // The margin at an end vertex is the distance from it to the closest point, times sine2
-  // (handover_blend.hpp, edgeMargin); the gradient comes from edgeMargin itself.
-  auto end = [&](const PosedShape& P, int vertex, const Vec3& x, const Vec3& along, const PosedShape& Q, int edge,
-                 const Vec3& linePoint, const Vec3& lineUnit, double margin, bool pIsI) {
-    if (margin >= width || !blendedVertexEdge(*P.shape, vertex, *Q.shape, edge)) return;
-    if (w.gradient()) edgeMargin(x, along, linePoint, lineUnit, P.center, Q.center, w.gradient());
-    risingFactor(w, margin, width, pIsI);
+  // (handover_blend.hpp, edgeMargin); the gradient comes from edgeMargin itself. Most
+  // closest points lie farther than the band from every end, which the squared margins
+  // tell without a square root.
+  auto end = [&](const PosedShape& P, int vertex, const Vec3& x, const Vec3& to, double length2, const PosedShape& Q,
+                 int edge, const Vec3& linePoint, const Vec3& lineEnd, double fromX, bool pIsI) {
+    const double scaled = fromX * sine2;  // margin / |edge|
+    if (scaled * scaled * length2 >= width * width || !blendedVertexEdge(*P.shape, vertex, *Q.shape, edge)) return;
+    const double length = std::sqrt(length2);
+    if (w.gradient())
+      edgeMargin(x, (to - x) / length, linePoint, (lineEnd - linePoint).normalized(), P.center, Q.center, w.gradient());
+    risingFactor(w, scaled * length, width, pIsI);
   };
-  end(a, edgeA[0], p0, unitA, b, eb, q0, unitB, s * lengthA * sine2, true);
-  end(a, edgeA[1], p1, -unitA, b, eb, q0, unitB, (1.0 - s) * lengthA * sine2, true);
-  end(b, edgeB[0], q0, unitB, a, ea, p0, unitA, t * lengthB * sine2, false);
-  end(b, edgeB[1], q1, -unitB, a, ea, p0, unitA, (1.0 - t) * lengthB * sine2, false);
+  end(a, edgeA[0], p0, p1, lengthA2, b, eb, q0, q1, s, true);
+  end(a, edgeA[1], p1, p0, lengthA2, b, eb, q0, q1, 1.0 - s, true);
+  end(b, edgeB[0], q0, q1, lengthB2, a, ea, p0, p1, t, false);
+  end(b, edgeB[1], q1, q0, lengthB2, a, ea, p0, p1, 1.0 - t, false);
   return w.finish();
 }
 

@@ -28,23 +28,19 @@
 // edges, and rounding-level ties, examine all nine), and the contacts are then put in the
 // general order.
 //
-// Known limitation: the decomposition is not continuous everywhere. When a vertex lies
-// over a face and an edge leaving that vertex comes to cross the face's boundary edge,
-// the edge-edge contact between them appears with the overlap the vertex already has
-// (its would-be predecessor, the vertex-edge contact, is suppressed by the face). Such
-// events occur when grains with faces slide over each other's face boundaries; they
-// break energy conservation by about k delta^2 / 2 each (measured: 1 % over 10 time
-// units for a gas of 30 elastic rounded cubes). Resting contacts are not affected.
-// In a dense packing of frictionless plates the events never stop: nothing damps plates
-// sliding or turning over each other's faces, and the jumps feed that motion. Made elastic
-// (e_n = 1, no membrane damping), the 8 385-pentagon packing (alpha = 2) gains 0.42 in
-// E_kin + E_el + pV over 2 000 steps, 0.35 with half the time step (so it is not the time
-// integration), while the same check on 8 385 hexapods, which have no faces, stays within
-// 6e-4 (`tools/energy_drift.py STATE`; experiments/figure4/README.md). Weighting the
-// corners of a face-face overlap by their exterior angle (continuous for exactly parallel
-// faces) was tried and made it worse: faces tilted by a few degrees pass through
-// vertex-face, vertex-edge, one edge-edge, then two edge-edge contacts over a displacement
-// much larger than the overlap (BENCHMARKS.md, "Tried and not kept").
+// Blended handovers (contact/handover_blend.hpp). The rules above hand a contact over
+// continuously except where its successor is suppressed because a third contact covers
+// that place: an edge-edge contact reaching the end vertex of its edge while that vertex
+// lies over the other grain's face, or while another edge at the vertex also crosses. There
+// a contact used to appear or vanish with its full energy k delta^2 / 2, and frictionless
+// plates sliding over each other's rims gained energy event after event (an 8 385-pentagon
+// packing made elastic gained 0.42 over 2 000 steps, and as much at half the step). On the
+// vertex-edge pairs where such a cover is possible (the vertex ends two or more edges, or
+// the edge borders a face) every handover is therefore blended over a band of 0.1 R: the
+// contacts on both sides of a seam stand within the band, weighted so that each appears and
+// vanishes with weight 0, and the force loop adds the gradient of the weights
+// (contact/contact_weight.hpp). Stick pairs (no face, one edge per vertex) keep the exact
+// rules bit for bit. Each contact's `weight` says how much of it counts (1 outside bands).
 #pragma once
 
 #include <vector>

@@ -11,13 +11,12 @@
 // of their largest errors, against dt over a factor 16, must have a log-log slope above
 // 1.8 (2 expected; a first-order error would give 1).
 //
-// Shapes with faces meet the known limitation of contact/narrow_phase.hpp: when a vertex
-// lies over a face and an edge leaving it comes to cross the face's boundary edge, the
-// edge-edge contact appears (or vanishes) with a finite overlap, a jump of k delta^2 / 2
-// in energy that does not shrink with dt. Plates (pentagons) are therefore checked for
-// the bound through many collisions only; the order is checked on the face-less shapes
-// (rods, hexapods). Measured for plates: mean-error slope 0.84 (one jump of 1.5e-3 in 40
-// random collisions); a gas of rounded cubes drifts by 1 % over 10 time units.
+// Shapes with faces used to break this (contact/narrow_phase.hpp, "Blended handovers"):
+// an edge-edge contact appeared or vanished at an end vertex lying over the other grain's
+// face, a jump of k delta^2 / 2 that did not shrink with dt (pentagons: slope 0.84). With
+// the blended handovers they are second order like the others; rounded cubes, whose many
+// corners and edges meet faces in every collision, are the sharpest check (slope 0.04 with
+// the blend band shrunk to 1e-9 R, 1.96 with it).
 #include <gtest/gtest.h>
 
 #include <cmath>
