@@ -119,25 +119,22 @@ double vertexEdgeWeight(const PosedShape& P, int v, const PosedShape& Q, int e, 
 double vertexVertexWeight(const PosedShape& a, int va, const PosedShape& b, int vb, double width,
                           ContactWeight* gradient) {
   WeightProduct w(gradient);
-  const Vec3& x = a.vertices[va];
-  const Vec3& y = b.vertices[vb];
-  // x over an edge of j leaving y (vertex-edge takes over there), then y over an edge of i.
-  for (int e : b.shape->vertexEdges[vb]) {
-    const Vec3 along = (otherEnd(b, e, vb) - y).normalized();
-    if ((x - y).dot(along) <= 0.0) continue;
-    if (!blendedVertexEdge(*a.shape, va, *b.shape, e)) return w.none();
-    const double margin = planeMargin(x, y, along, a.center, b.center, w.gradient());
-    if (margin >= width) return w.none();
-    fallingFactor(w, margin, width, true);
-  }
-  for (int e : a.shape->vertexEdges[va]) {
-    const Vec3 along = (otherEnd(a, e, va) - x).normalized();
-    if ((y - x).dot(along) <= 0.0) continue;
-    if (!blendedVertexEdge(*b.shape, vb, *a.shape, e)) return w.none();
-    const double margin = planeMargin(y, x, along, b.center, a.center, w.gradient());
-    if (margin >= width) return w.none();
-    fallingFactor(w, margin, width, false);
-  }
+  // Vertex x of P over the edges of Q leaving y (vertex-edge takes over there): false when
+  // the contact is beyond a band, or beyond an exact (unblended) condition.
+  auto keptOverEdgesOf = [&](const PosedShape& P, int vx, const PosedShape& Q, int vy, bool pIsI) {
+    const Vec3& x = P.vertices[vx];
+    const Vec3& y = Q.vertices[vy];
+    for (int e : Q.shape->vertexEdges[vy]) {
+      const Vec3 along = (otherEnd(Q, e, vy) - y).normalized();
+      if ((x - y).dot(along) <= 0.0) continue;
+      if (!blendedVertexEdge(*P.shape, vx, *Q.shape, e)) return false;
+      const double margin = planeMargin(x, y, along, P.center, Q.center, w.gradient());
+      if (margin >= width) return false;
+      fallingFactor(w, margin, width, pIsI);
+    }
+    return true;
+  };
+  if (!keptOverEdgesOf(a, va, b, vb, true) || !keptOverEdgesOf(b, vb, a, va, false)) return w.none();
   return w.finish();
 }
 
