@@ -72,20 +72,22 @@ void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, 
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
     ContactForce f = law.evaluate(grainContactKinematics(c, grains, dt), c.tangentialSpring);
-    PairWrench& w = wrenches[k];
-    if (c.geometry.weight < 1.0f) [[unlikely]] {
-      const ContactWeight blend = weigh(c);
+    const bool blended = c.geometry.weight < 1.0f;
+    ContactWeight blend;
+    if (blended) [[unlikely]] {
+      blend = weigh(c);
       f.normal *= blend.weight;
       f.tangential *= blend.weight;
+    }
+    PairWrench& w = wrenches[k];
+    w.force = f.normal * c.geometry.normal + f.tangential;
+    w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force);
+    w.torqueOnJ = (grains.position[c.j] - c.geometry.point).cross(w.force);
+    if (blended) [[unlikely]] {  // -E grad(weight)
       const double energy = law.elasticEnergy(c.geometry.overlap, c.tangentialSpring);
-      w.force = f.normal * c.geometry.normal + f.tangential;
-      w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force) - energy * blend.torqueOnI;
-      w.torqueOnJ = (grains.position[c.j] - c.geometry.point).cross(w.force) - energy * blend.torqueOnJ;
       w.force -= energy * blend.forceOnI;
-    } else {
-      w.force = f.normal * c.geometry.normal + f.tangential;
-      w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force);
-      w.torqueOnJ = (grains.position[c.j] - c.geometry.point).cross(w.force);
+      w.torqueOnI -= energy * blend.torqueOnI;
+      w.torqueOnJ -= energy * blend.torqueOnJ;
     }
     c.normalForce = f.normal;
     c.tangentialForce = f.tangential;
