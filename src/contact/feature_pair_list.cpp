@@ -51,6 +51,10 @@ void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const
     candidates_.insert(candidates_.end(), threadCandidates_[t].value.begin(), threadCandidates_[t].value.end());
     for (size_t c : threadCounts_[t].value) begin_.push_back(begin_.back() + c);
   }
+  // Nothing is known yet of the new candidates: every one is examined at the next step.
+  travel_.assign(posed.size(), 0.0);
+  until_.assign(candidates_.size(), 0.0);
+  pairUntil_.assign(pairs.size(), 0.0);
 }
 
 }  // namespace rdem

@@ -4,12 +4,17 @@
 // Valid while the two largest displacements of any skeleton point (bounded per grain by
 // its vertices' and its centre's) since the build sum to less than s: then no feature
 // pair left out can have come within reach. Rotations count, not only translations.
+// Between builds it also keeps how far each grain has travelled (the sum of its vertices'
+// largest displacement at each step) and, per candidate, the travel below which it cannot
+// touch (CandidateSkips in contact/narrow_phase.hpp), so that the narrow phase passes over
+// the candidates that were found out of reach and cannot have closed the gap since.
 #pragma once
 
 #include <utility>
 #include <vector>
 
 #include "contact/feature_pairs.hpp"
+#include "contact/narrow_phase.hpp"
 #include "contact/posed_shape.hpp"
 #include "support/parallel.hpp"
 
@@ -28,6 +33,21 @@ class FeaturePairList {
   /// result does not depend on the thread count.
   void build(const std::vector<std::pair<int, int>>& pairs, const PosedShapeCache& posed);
 
+  /// Whether the list was built for `grains` grains (and keeps their travel).
+  bool builtFor(int grains) const { return static_cast<int>(travel_.size()) == grains; }
+  /// Grain g has moved no skeleton point by more than `distance` since its last step.
+  void addTravel(int g, double distance) { travel_[g] += distance; }
+  /// Examine every candidate every step (skips off: for tests and benchmarks).
+  void setSkipping(bool on) { skipping_ = on; }
+  bool skipping() const { return skipping_; }
+  /// Whether pair p (grains i and j) may touch: false when every one of its candidates is
+  /// still out of reach (it then needs no examination).
+  bool mayTouch(size_t pair, int i, int j) const { return !skipping_ || travel_[i] + travel_[j] >= pairUntil_[pair]; }
+  /// The skips of pair p for findContacts (when skipping()); after the call,
+  /// recordSkips(p, skips) keeps what it learnt.
+  CandidateSkips skipsOf(size_t pair, int i, int j) { return {travel_[i] + travel_[j], until_.data() + begin_[pair], 0.0}; }
+  void recordSkips(size_t pair, const CandidateSkips& skips) { pairUntil_[pair] = skips.pairUntil; }
+
   const FeaturePair* begin(size_t pair) const { return candidates_.data() + begin_[pair]; }
   const FeaturePair* end(size_t pair) const { return candidates_.data() + begin_[pair + 1]; }
   size_t size() const { return candidates_.size(); }
@@ -35,7 +55,11 @@ class FeaturePairList {
 
  private:
   double skin_ = 0.0;
+  bool skipping_ = true;
   long rebuilds_ = 0;
+  std::vector<double> travel_;     // per grain, since the build
+  std::vector<double> until_;      // per candidate (CandidateSkips::until)
+  std::vector<double> pairUntil_;  // per pair, the smallest of its candidates
   std::vector<FeaturePair> candidates_;
   std::vector<size_t> begin_{0};
   std::vector<Vec3> verticesAtBuild_, centersAtBuild_;

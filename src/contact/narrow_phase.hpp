@@ -55,12 +55,29 @@ namespace rdem {
 /// below `range` (range = 0: the touching ones). Returns how many were appended.
 int findContacts(const PosedShape& a, const PosedShape& b, double range, std::vector<ContactGeometry>& out);
 
+/// Skipping candidates that cannot touch yet. When a candidate is examined and its
+/// features are farther apart than reach by a clearance c, no rule can fire for it until
+/// the two grains' skeletons have moved by c between them: the distance between a vertex,
+/// an edge or a face of one grain and one of the other is 1-Lipschitz in the displacements
+/// of their points, and every skeleton point moves no more than the farthest-moving vertex
+/// (contact/feature_pairs.hpp). `travel` is how far grains i and j have moved in all since
+/// the list's build (each step's largest vertex displacement, summed); `until[k]` holds
+/// travel + c as of candidate k's last examination (0: examine it), and the candidate is
+/// skipped while travel stays below it. Skipped candidates would give no contact, so the
+/// contacts are the same, bit for bit, with or without skips.
+struct CandidateSkips {
+  double travel = 0.0;      ///< travel of grain i plus that of grain j since the build
+  double* until = nullptr;  ///< one per candidate of [first, last), updated on examination
+  double pairUntil = 0.0;   ///< out: the smallest `until` of the pair (skip it all below)
+};
+
 /// The same, examining only the candidate feature pairs [first, last) (from
 /// findFeaturePairs with a range >= `range`, still valid for the current poses): the
 /// contacts come out identical, bit for bit and in the same order, as long as the
-/// candidates hold every feature pair within reach.
+/// candidates hold every feature pair within reach. With `skips`, candidates that cannot
+/// touch yet are not examined (CandidateSkips), with the same result.
 int findContacts(const PosedShape& a, const PosedShape& b, double range, const FeaturePair* first,
-                 const FeaturePair* last, std::vector<ContactGeometry>& out);
+                 const FeaturePair* last, std::vector<ContactGeometry>& out, CandidateSkips* skips = nullptr);
 
 /// True when a grain is a single point swept by its radius (a sphere: one vertex, no
 /// edge): its contacts with another such grain need no candidate list.

@@ -1,5 +1,7 @@
 #include "contact/posed_shape.hpp"
 
+#include <algorithm>
+
 namespace rdem {
 
 void PosedShapeCache::reserve(const std::vector<const Shape*>& grainShapes) {
@@ -18,14 +20,20 @@ void PosedShapeCache::reserve(const std::vector<const Shape*>& grainShapes) {
   centers_.assign(shapes_.size(), Vec3::Zero());
 }
 
-void PosedShapeCache::update(int g, const Vec3& position, const Quat& orientation) {
+double PosedShapeCache::update(int g, const Vec3& position, const Quat& orientation) {
   const Shape& s = *shapes_[g];
   const Mat3 rotation = orientation.toRotationMatrix();
   Vec3* v = vertices_.data() + vertexOffset_[g];
-  for (int k = 0; k < s.vertexCount(); ++k) v[k] = position + rotation * s.vertices[k];
+  double moved2 = 0.0;
+  for (int k = 0; k < s.vertexCount(); ++k) {
+    const Vec3 x = position + rotation * s.vertices[k];
+    moved2 = std::max(moved2, (x - v[k]).squaredNorm());
+    v[k] = x;
+  }
   Vec3* n = normals_.data() + faceOffset_[g];
   for (int k = 0; k < s.faceCount(); ++k) n[k] = rotation * s.faces[k].normal;
   centers_[g] = position;
+  return moved2;
 }
 
 }  // namespace rdem

@@ -22,8 +22,10 @@ struct PosedShape {
 class PosedShapeCache {
  public:
   void reserve(const std::vector<const Shape*>& grainShapes);
-  /// Recompute grain g's world data from its centre of mass and orientation.
-  void update(int g, const Vec3& position, const Quat& orientation);
+  /// Recompute grain g's world data from its centre of mass and orientation. Returns the
+  /// largest squared displacement of its vertices since the previous update (which bounds
+  /// every skeleton point's: they are convex combinations of the vertices).
+  double update(int g, const Vec3& position, const Quat& orientation);
   PosedShape view(int g) const {
     return {shapes_[g], vertices_.data() + vertexOffset_[g], normals_.data() + faceOffset_[g], centers_[g]};
   }

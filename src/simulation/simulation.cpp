@@ -158,8 +158,10 @@ void Simulation::restore(const RestartState& s) {
 
 void Simulation::poseGrains() {
   StageTimer timer(times_.pose);
+  const bool tracksTravel = features_.builtFor(grains_.size());
   parallelFor(grains_.size(), [&](long g) {
-    posed_.update(static_cast<int>(g), grains_.position[g], grains_.orientation[g]);
+    const double moved2 = posed_.update(static_cast<int>(g), grains_.position[g], grains_.orientation[g]);
+    if (tracksTravel) features_.addTravel(static_cast<int>(g), std::sqrt(moved2));
   });
 }
 
@@ -205,8 +207,18 @@ void Simulation::detectContacts() {
       const auto [i, j] = pairs[p];
       // The partner's vertices are the one random access of the loop: fetch them ahead.
       constexpr int kAhead = 4;
-      if (p + kAhead < static_cast<int>(pairs.size())) posed_.prefetch(pairs[p + kAhead].second);
-      findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found);
+      if (p + kAhead < static_cast<int>(pairs.size())) {
+        const auto [iAhead, jAhead] = pairs[p + kAhead];
+        if (features_.mayTouch(p + kAhead, iAhead, jAhead)) posed_.prefetch(jAhead);
+      }
+      if (!features_.mayTouch(p, i, j)) return;  // every candidate is still out of reach
+      if (!features_.skipping()) {
+        findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found);
+      } else {
+        CandidateSkips skips = features_.skipsOf(p, i, j);
+        findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found, &skips);
+        features_.recordSkips(p, skips);
+      }
       for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
     }, [&](long p) {
       // Work of the pairs before p: their candidates, and a fixed cost per pair. Slices of

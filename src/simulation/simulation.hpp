@@ -121,6 +121,10 @@ class Simulation {
   size_t neighborPairs() const { return neighbors_.pairs().size(); }
   /// Candidate sub-element pairs over all neighbour pairs (contact/feature_pair_list).
   size_t featurePairs() const { return features_.size(); }
+  /// Pass over the candidates that cannot touch yet (the default; CandidateSkips in
+  /// contact/narrow_phase.hpp), or examine every candidate every step (off: for tests and
+  /// benchmarks; the contacts are the same).
+  void setCandidateSkipping(bool on) { features_.setSkipping(on); }
 
   double kineticEnergy() const;
   double elasticEnergy() const;

@@ -34,7 +34,7 @@ std::uint64_t stateHash(const Simulation& sim) {
 }
 
 /// `skinRatio` > 0: the Verlet skin in units of the smallest sweeping radius.
-std::uint64_t runAndHash(std::uint64_t seed, double skinRatio = 0.0) {
+std::uint64_t runAndHash(std::uint64_t seed, double skinRatio = 0.0, bool skipCandidates = true) {
   Simulation sim;
   CaseDescription c = pour(seed);
   if (skinRatio > 0.0) {
@@ -43,6 +43,7 @@ std::uint64_t runAndHash(std::uint64_t seed, double skinRatio = 0.0) {
     c.neighborSkin = skinRatio * radius;
   }
   setUpSimulation(c, sim);
+  sim.setCandidateSkipping(skipCandidates);
   sim.initialize();
   for (int n = 0; n < 3000; ++n) sim.step();
   EXPECT_GT(sim.grainContacts().size() + sim.boundaryContacts().size(), 0u);
@@ -81,4 +82,13 @@ TEST(Determinism, TheVerletSkinDoesNotChangeTheTrajectory) {
   const std::uint64_t reference = runAndHash(7);
   EXPECT_EQ(runAndHash(7, 0.05), reference);
   EXPECT_EQ(runAndHash(7, 2.0), reference);
+}
+
+// Passing over the candidates that cannot touch yet (CandidateSkips) changes which feature
+// pairs the narrow phase examines, never which contacts it finds: the trajectory is the
+// same bit for bit with skips and without, at a thin skin (many rebuilds) and a thick one
+// (long runs between rebuilds, where skips matter most).
+TEST(Determinism, SkippingCandidatesDoesNotChangeTheTrajectory) {
+  EXPECT_EQ(runAndHash(7, 0.0, true), runAndHash(7, 0.0, false));
+  EXPECT_EQ(runAndHash(7, 2.0, true), runAndHash(7, 2.0, false));
 }
