@@ -26,11 +26,18 @@ void BM_ScalingStep(benchmark::State& state) {
   rdem::setUpSimulation(c, sim);
   sim.initialize();
   for (int k = 0; k < 10; ++k) sim.step();
+  const rdem::StageTimes before = sim.stageTimes();
   long steps = 0;
   for (auto _ : state) {
     sim.step();
     ++steps;
   }
+  const rdem::StageTimes& after = sim.stageTimes();
+  const double total = after.total() - before.total();
+  state.counters["narrow_%"] = 100.0 * (after.narrowPhase - before.narrowPhase) / total;
+  state.counters["forces_%"] = 100.0 * (after.forces - before.forces) / total;
+  state.counters["integrate_%"] = 100.0 * (after.integration - before.integration + after.pose - before.pose) / total;
+  state.counters["broad_%"] = 100.0 * (after.broadPhase - before.broadPhase) / total;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   state.counters["grains"] = sim.grains().size();
