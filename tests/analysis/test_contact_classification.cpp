@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "analysis/contact_classification.hpp"
+#include "support/posed_grain.hpp"
 #include "contact/narrow_phase.hpp"
 #include "geometry/shape_generators.hpp"
 
@@ -25,34 +26,26 @@ const double kInradius = 2.0 * std::cos(kPi / 5.0);  // centre to edge of the pl
 
 Quat rotation(double angle, const Vec3& axis) { return Quat(Eigen::AngleAxisd(angle, axis.normalized())); }
 
-struct Posed {
-  const Shape* shape;
-  std::vector<Vec3> vertices, normals;
-  Vec3 center;
-  PosedShape view() const { return {shape, vertices.data(), normals.data(), center}; }
-  double lowest() const {
-    double z = 1e300;
-    for (const Vec3& v : vertices) z = std::min(z, v.z());
-    return z;
-  }
-  double highest() const {
-    double z = -1e300;
-    for (const Vec3& v : vertices) z = std::max(z, v.z());
-    return z;
-  }
-};
+using Posed = rdem::support::PosedGrain;
 
-Posed pose(const Shape& s, const Quat& q, const Vec3& x) {
-  Posed p{&s, {}, {}, x};
-  for (const Vec3& v : s.vertices) p.vertices.push_back(x + q * v);
-  for (const Face& f : s.faces) p.normals.push_back(q * f.normal);
-  return p;
+Posed pose(const Shape& s, const Quat& q, const Vec3& x) { return rdem::support::poseGrain(s, q, x); }
+
+double lowest(const Posed& p) {
+  double z = 1e300;
+  for (const Vec3& v : p.vertices) z = std::min(z, v.z());
+  return z;
+}
+
+double highest(const Posed& p) {
+  double z = -1e300;
+  for (const Vec3& v : p.vertices) z = std::max(z, v.z());
+  return z;
 }
 
 /// Pose s (rotated by q) with its lowest skeleton point at height z over (x, y).
 Posed poseLowestAt(const Shape& s, const Quat& q, double x, double y, double z) {
   const Posed probe = pose(s, q, Vec3::Zero());
-  return pose(s, q, Vec3(x, y, z - probe.lowest()));
+  return pose(s, q, Vec3(x, y, z - lowest(probe)));
 }
 
 /// Pose plate a (rotated by q, centred over (x, y)) on b so that their deepest elementary
@@ -181,7 +174,7 @@ TEST(ContactClassification, PlateEdgesCrossingAreOneSimple) {
   // then to the top (90 deg about x): plate b in the xz plane.
   const Quat qb = rotation(kPi / 2.0, Vec3::UnitX()) * rotation(-kPi / 2.0, Vec3::UnitZ());
   const Posed probeB = pose(plate, qb, Vec3::Zero());
-  const Posed b = pose(plate, qb, Vec3(0, 0, -probeB.highest()));
+  const Posed b = pose(plate, qb, Vec3(0, 0, -highest(probeB)));
   // The same edge to the bottom, along y (turn by -90 deg about y): plate a in the yz plane.
   const Posed a = poseLowestAt(plate, rotation(-kPi / 2.0, Vec3::UnitY()), 0.0, 0.0, 1.0 - kOverlap);
   const Outcome o = classify(a, b);
