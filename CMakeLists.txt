@@ -72,6 +72,9 @@ if(RDEM_BUILD_BENCH)
       get_filename_component(name ${src} NAME_WE)
       add_executable(${name} ${src})
       target_link_libraries(${name} PRIVATE rdem_core benchmark::benchmark)
+      # Cached jammed states live in the source tree's bench_cache/, wherever the
+      # benchmark is started from.
+      target_compile_definitions(${name} PRIVATE RDEM_BENCH_CACHE="${CMAKE_SOURCE_DIR}/bench_cache")
     endforeach()
   endif()
 endif()

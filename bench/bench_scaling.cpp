@@ -15,12 +15,12 @@ void BM_ScalingStep(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
   rdem::CaseDescription c;
   if (count == 8385) {
-    c = rdem::readCaseFile(rdem::bench::jammedHexapods(8385, "bench_cache"));
+    c = rdem::readCaseFile(rdem::bench::jammedHexapods(8385, RDEM_BENCH_CACHE));
   } else {
     const int tiles = count / 1000;
     const int nx = tiles == 250 ? 5 : static_cast<int>(std::lround(std::cbrt(tiles)));
     const int nz = tiles / (nx * nx);
-    c = rdem::bench::tiledJammedHexapods(1000, nx, nx, nz, "bench_cache");
+    c = rdem::bench::tiledJammedHexapods(1000, nx, nx, nz, RDEM_BENCH_CACHE);
   }
   rdem::Simulation sim;
   rdem::setUpSimulation(c, sim);

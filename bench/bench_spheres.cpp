@@ -16,7 +16,7 @@ namespace {
 
 void BM_JammedSphereStep(benchmark::State& state) {
   const char* override = std::getenv("RDEM_SPHERE_STATE");
-  const std::string path = override ? override : "bench_cache/jammed_spheres_8385.toml";
+  const std::string path = override ? override : RDEM_BENCH_CACHE "/jammed_spheres_8385.toml";
   rdem::CaseDescription c;
   try {
     c = rdem::readCaseFile(path);

@@ -23,7 +23,7 @@ void sortInSpace(std::vector<rdem::GrainPlacement>& grains) {
 
 void BM_JammedHexapodStep(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
-  const std::string path = rdem::bench::jammedHexapods(count, "bench_cache");
+  const std::string path = rdem::bench::jammedHexapods(count, RDEM_BENCH_CACHE);
   rdem::CaseDescription c = rdem::readCaseFile(path);
   if (state.range(1) == 1) sortInSpace(c.grains);
   rdem::Simulation sim;
