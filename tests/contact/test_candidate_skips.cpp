@@ -11,6 +11,7 @@
 #include "contact/feature_pair_list.hpp"
 #include "contact/narrow_phase.hpp"
 #include "geometry/shape_generators.hpp"
+#include "support/contact_comparison.hpp"
 #include "support/skeleton_sampling.hpp"
 
 using namespace rdem;
@@ -26,25 +27,6 @@ std::vector<Shape> shapes() {
   s.push_back(makeBox(Vec3(1.0, 0.6, 0.3), 0.1));
   s.push_back(makePlatonic("dodecahedron", 1.0, 0.1));
   return s;
-}
-
-bool identical(const std::vector<ContactGeometry>& a, const std::vector<ContactGeometry>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t k = 0; k < a.size(); ++k)
-    if (a[k].type != b[k].type || a[k].featureI != b[k].featureI || a[k].featureJ != b[k].featureJ ||
-        a[k].overlap != b[k].overlap || a[k].normal != b[k].normal || a[k].point != b[k].point ||
-        a[k].weight != b[k].weight)
-      return false;
-  return true;
-}
-
-/// Smallest skeleton distance minus R_a + R_b of grains 0 and 1.
-double gap(const PosedShapeCache& posed) {
-  std::vector<ContactGeometry> all;
-  findContacts(posed.view(0), posed.view(1), 1e6, all);
-  double smallest = 1e300;
-  for (const ContactGeometry& c : all) smallest = std::min(smallest, c.overlap);
-  return smallest;
 }
 
 struct Counts {
@@ -77,7 +59,7 @@ Counts compareOverMotion(double skin, double trust, unsigned seed) {
         for (int it = 0; it < 50; ++it) {
           const double mid = 0.5 * (lo + hi);
           posed.update(1, mid * direction, q[1]);
-          (gap(posed) < targetGap ? lo : hi) = mid;
+          (rdem::support::gapOfFirstTwo(posed) < targetGap ? lo : hi) = mid;
         }
         x[1] = hi * direction;
         posed.update(1, x[1], q[1]);
@@ -119,7 +101,7 @@ Counts compareOverMotion(double skin, double trust, unsigned seed) {
           for (const ContactGeometry& c : every) admissible &= -c.overlap < std::min(A.radius, B.radius);
           if (!admissible) break;
           ++n.steps;
-          n.differing += !identical(withSkips, every);
+          n.differing += !rdem::support::identicalContacts(withSkips, every);
         }
       }
   return n;

@@ -9,6 +9,7 @@
 #include "contact/feature_pair_list.hpp"
 #include "contact/narrow_phase.hpp"
 #include "geometry/shape_generators.hpp"
+#include "support/contact_comparison.hpp"
 #include "support/skeleton_sampling.hpp"
 
 using namespace rdem;
@@ -28,15 +29,6 @@ std::vector<Shape> shapes() {
   return s;
 }
 
-bool identical(const std::vector<ContactGeometry>& a, const std::vector<ContactGeometry>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t k = 0; k < a.size(); ++k)
-    if (a[k].type != b[k].type || a[k].featureI != b[k].featureI || a[k].featureJ != b[k].featureJ ||
-        a[k].overlap != b[k].overlap || a[k].normal != b[k].normal || a[k].point != b[k].point)
-      return false;
-  return true;
-}
-
 /// A rigid motion of a grain that moves none of its skeleton points by more than `budget`.
 void moveWithin(double budget, double skeletonRadius, std::mt19937_64& rng, Vec3& x, Quat& q) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -45,16 +37,6 @@ void moveWithin(double budget, double skeletonRadius, std::mt19937_64& rng, Vec3
   // A point skeleton (a sphere) may turn freely.
   const double angle = skeletonRadius > 0.0 ? (1.0 - share) * budget * unit(rng) / skeletonRadius : unit(rng);
   q = Quat(Eigen::AngleAxisd(angle, rdem::support::randomUnitVector(rng))) * q;
-}
-
-/// Smallest skeleton distance minus R_a + R_b of grains 0 and 1 (every local minimum is
-/// reported with a large range).
-double gap(const PosedShapeCache& posed) {
-  std::vector<ContactGeometry> all;
-  findContacts(posed.view(0), posed.view(1), 1e6, all);
-  double smallest = 1e300;
-  for (const ContactGeometry& c : all) smallest = std::min(smallest, c.overlap);
-  return smallest;
 }
 
 struct Counts {
@@ -87,7 +69,7 @@ Counts compareAfterMotion(double buildSkin, double skin, unsigned seed) {
         for (int it = 0; it < 50; ++it) {
           const double mid = 0.5 * (lo + hi);
           posed.update(1, mid * direction, qb);
-          (gap(posed) < targetGap ? lo : hi) = mid;
+          (rdem::support::gapOfFirstTwo(posed) < targetGap ? lo : hi) = mid;
         }
         xb = hi * direction;
         posed.update(1, xb, qb);
@@ -109,7 +91,7 @@ Counts compareAfterMotion(double buildSkin, double skin, unsigned seed) {
         for (const ContactGeometry& c : full) admissible &= -c.overlap < std::min(A.radius, B.radius);
         if (!admissible) continue;
         ++n.configurations;
-        n.differing += !identical(full, fromCandidates);
+        n.differing += !rdem::support::identicalContacts(full, fromCandidates);
         n.changed += full.size() != before.size();
       }
   return n;
