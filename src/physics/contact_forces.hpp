@@ -69,16 +69,7 @@ template <class Law, class Weigh>
 void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt,
                                 std::vector<PairWrench>& wrenches, Weigh weigh) {
   wrenches.resize(contacts.size());
-  const long count = static_cast<long>(contacts.size());
-  parallelFor(count, [&](long k) {
-    // The second grain's motion is the loop's one random access: fetch it ahead.
-    constexpr long kAhead = 8;
-    if (k + kAhead < count) {
-      const int ahead = contacts[k + kAhead].j;
-      __builtin_prefetch(&grains.position[ahead]);
-      __builtin_prefetch(&grains.velocity[ahead]);
-      __builtin_prefetch(&grains.angularVelocity[ahead]);
-    }
+  parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
     ContactForce f = law.evaluate(grainContactKinematics(c, grains, dt), c.tangentialSpring);
     const bool blended = c.geometry.weight < 1.0f;
@@ -144,13 +135,6 @@ inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std
     const int last = pairsOfGrainBegin[g + 1];
     for (int e = pairsOfGrainBegin[g]; e < last; ++e) {
       const int pair = pairsOfGrain[e] >> 1;
-      // The pairs (i, g) are scattered over the list: fetch their bounds, then their
-      // wrenches, a few entries ahead (entries of the next grains included).
-      constexpr int kBoundsAhead = 8, kWrenchAhead = 3;
-      if (e + kBoundsAhead < static_cast<int>(pairsOfGrain.size()))
-        __builtin_prefetch(&pairContactBegin[pairsOfGrain[e + kBoundsAhead] >> 1]);
-      if (e + kWrenchAhead < static_cast<int>(pairsOfGrain.size()))
-        __builtin_prefetch(grainWrenches.data() + pairContactBegin[pairsOfGrain[e + kWrenchAhead] >> 1]);
       if (pairsOfGrain[e] & 1) {  // g is the pair's j
         for (size_t k = pairContactBegin[pair]; k < pairContactBegin[pair + 1]; ++k) {
           force -= grainWrenches[k].force;
