@@ -27,8 +27,10 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-Checkpoint makeCheckpoint(const CompactionRun& run, const Simulation& sim, const StopCriterion& stop) {
+Checkpoint makeCheckpoint(const CompactionRun& run, const Simulation& sim, const StopCriterion& stop,
+                          double wallSeconds) {
   Checkpoint c;
+  c.wallSeconds = wallSeconds;
   c.command = "compact";
   c.options = run.optionsJson;
   c.simulation = sim.restartState();
@@ -45,6 +47,9 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   const auto path = [&](const char* name) { return (std::filesystem::path(run.outDirectory) / name).string(); };
 
   const auto start = Clock::now();
+  // The wall time of the legs before this one (a resumed run reports its whole cost).
+  const double earlierLegs = run.resume ? run.resume->wallSeconds : 0.0;
+  const auto wallSoFar = [&] { return earlierLegs + seconds(start, Clock::now()); };
   Simulation sim;
   StopCriterion stop(run.stop);
   if (run.resume) {
@@ -106,13 +111,13 @@ CompactionSummary runCompaction(const CompactionRun& run) {
       }
       if (run.checkpointEvery > 0 && (done || sim.stepCount() % run.checkpointEvery == 0)) {
         series.flush();
-        writeCheckpoint(checkpointPath(run.outDirectory), makeCheckpoint(run, sim, stop));
+        writeCheckpoint(checkpointPath(run.outDirectory), makeCheckpoint(run, sim, stop, wallSoFar()));
       }
       if (const int signal = done ? 0 : pendingInterrupt()) {
         // Save the run as a checkpoint would (whatever --checkpoint-every says), leave the
         // results unwritten (a sweep must not take the point for finished) and stop.
         series.flush();
-        writeCheckpoint(checkpointPath(run.outDirectory), makeCheckpoint(run, sim, stop));
+        writeCheckpoint(checkpointPath(run.outDirectory), makeCheckpoint(run, sim, stop, wallSoFar()));
         progress.end();
         throw Interrupted(signal, interruptedMessage(signal, sim.stepCount(), run.outDirectory, "compact"));
       }
@@ -125,7 +130,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   progress.end();
   series.finish();
   if (vtk) vtk->write(sim);
-  const double wall = seconds(start, Clock::now());
+  const double wall = wallSoFar();
 
   const PressureSphere& sphere = sim.pressureSphere();
   const double boundingDiameter = 2.0 * s.shape.boundingRadius;

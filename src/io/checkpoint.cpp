@@ -19,7 +19,8 @@ namespace {
 constexpr char kMagic[8] = {'R', 'D', 'E', 'M', 'C', 'K', 'P', 'T'};
 // Version 2 added the membrane's contact damping and the R' of its forces (its implicit
 // half kick); version 1 files still read, with both taken as for no contact damping.
-constexpr std::uint32_t kVersion = 2;
+// Version 3 added the wall time of the run so far (the last field); older files read with 0.
+constexpr std::uint32_t kVersion = 3;
 constexpr std::uint32_t kByteOrder = 0x01020304;
 
 std::uint64_t fnv1a(const char* data, size_t size) {
@@ -209,6 +210,7 @@ std::string encodeCheckpoint(const Checkpoint& c) {
   }
   e.put(c.stop.elasticChange);
   e.put(c.stop.reason);
+  e.put(c.wallSeconds);
   const std::uint64_t sum = fnv1a(e.bytes().data(), e.bytes().size());
   e.put(sum);
   return std::move(e.bytes());
@@ -225,7 +227,7 @@ Checkpoint decodeCheckpoint(const std::string& bytes, const std::string& file) {
   for (size_t k = 0; k < sizeof kMagic; ++k) d.get<char>();
   const auto version = d.get<std::uint32_t>();
   if (d.get<std::uint32_t>() != kByteOrder) d.fail("written on a machine of another byte order");
-  if (version != kVersion && version != 1)
+  if (version < 1 || version > kVersion)
     d.fail("version " + std::to_string(version) + ", this rdem reads versions 1 to " + std::to_string(kVersion));
   if (fnv1a(bytes.data(), end) != stored) d.fail("its checksum does not match its contents");
 
@@ -294,6 +296,10 @@ Checkpoint decodeCheckpoint(const std::string& bytes, const std::string& file) {
   });
   c.stop.elasticChange = d.get<double>();
   c.stop.reason = d.getString();
+  if (version >= 3) {
+    d.field("wall time");
+    c.wallSeconds = d.get<double>();
+  }
   if (!d.atEnd()) d.fail("bytes left over after the last field");
   return c;
 }

@@ -20,6 +20,9 @@ struct Checkpoint {
   std::string options;  ///< that command's options, JSON (app/ writes and reads them)
   RestartState simulation;
   StopCriterion::State stop;  ///< empty for `run`
+  /// Wall time of the run from its start to this checkpoint, over all its legs, so that a
+  /// resumed compaction reports the whole cost. Version 3; read as 0 from older files.
+  double wallSeconds = 0.0;
 };
 
 /// The checkpoint file of an output directory.

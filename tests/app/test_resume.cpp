@@ -64,9 +64,31 @@ TEST_F(Resume, CompactionStoppedAtACheckpointEndsAsTheRunStraightThrough) {
   ASSERT_EQ(runRdem(kCompaction + "--max-steps 3000 --out " + straight.string()).exitCode, 0);
   ASSERT_EQ(runRdem(kCompaction + "--max-steps 1400 --checkpoint-every 700 --out " + split.string()).exitCode, 0);
   EXPECT_NE(slurp(straight / "state.toml"), slurp(split / "state.toml"));
+  const double firstLeg = rdem::readCheckpoint((split / "checkpoint.bin").string()).wallSeconds;
+  EXPECT_GT(firstLeg, 0.0);
   const auto o = runRdem("compact --resume " + split.string() + " --max-steps 3000 --threads 2");
   ASSERT_EQ(o.exitCode, 0) << o.stderrText;
   expectSameResults(straight, split, {"state.toml", "timeseries.csv", "summary.json"});
+  EXPECT_GT(rdem::readCheckpoint((split / "checkpoint.bin").string()).wallSeconds, firstLeg);
+}
+
+// A resumed compaction's wall_seconds adds the earlier legs' wall time, as the checkpoint
+// keeps it: here set to a day, far more than the legs can take.
+TEST_F(Resume, ResumedCompactionReportsTheWallTimeOfAllItsLegs) {
+  const fs::path split = dir_ / "split";
+  ASSERT_EQ(runRdem(kCompaction + "--max-steps 400 --checkpoint-every 200 --out " + split.string()).exitCode, 0);
+  const std::string file = (split / "checkpoint.bin").string();
+  rdem::Checkpoint saved = rdem::readCheckpoint(file);
+  saved.wallSeconds = 86400.0;
+  rdem::writeCheckpoint(file, saved);
+  const auto o = runRdem("compact --resume " + split.string() + " --max-steps 500");
+  ASSERT_EQ(o.exitCode, 0) << o.stderrText;
+  const std::string summary = slurp(split / "summary.json");
+  const size_t at = summary.find("\"wall_seconds\": ");
+  ASSERT_NE(at, std::string::npos);
+  const double wall = std::stod(summary.substr(at + 16));
+  EXPECT_GT(wall, 86400.0);
+  EXPECT_LT(wall, 86400.0 + 600.0);
 }
 
 TEST_F(Resume, RunStoppedAtACheckpointEndsAsTheRunStraightThrough) {

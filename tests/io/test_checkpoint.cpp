@@ -163,7 +163,7 @@ std::uint64_t fnv1a(const std::string& bytes) {  // the checksum's published def
 
 // Version 1 files (written before the membrane's implicit half kick) have no contact
 // damping and no R' of the forces after the membrane's six doubles. Built here from a
-// version 2 encoding by dropping those 16 bytes: it reads with damping 0 and R' of the
+// version 3 encoding by dropping those 16 bytes and the wall time: it reads with damping 0 and R' of the
 // forces = R', and every other field as written.
 TEST(Checkpoint, VersionOneFilesReadWithoutTheMembraneDampingFields) {
   Simulation sim;
@@ -175,14 +175,15 @@ TEST(Checkpoint, VersionOneFilesReadWithoutTheMembraneDampingFields) {
   // Values that occur nowhere else in the file, to find the two fields by their bytes.
   state.sphere->contactDamping = 12345.678901;
   state.sphere->velocityAtForces = -8765.4321012;
-  const std::string v2 = encodeCheckpoint(Checkpoint{"compact", "{}", state, {}});
+  const std::string v2 = encodeCheckpoint(Checkpoint{"compact", "{}", state, {}, 0.0});
   char pattern[16];
   std::memcpy(pattern, &state.sphere->contactDamping, 8);
   std::memcpy(pattern + 8, &state.sphere->velocityAtForces, 8);
   const size_t at = v2.find(std::string(pattern, 16));
   ASSERT_NE(at, std::string::npos);
   ASSERT_EQ(v2.find(std::string(pattern, 16), at + 1), std::string::npos);
-  std::string v1 = v2.substr(0, at) + v2.substr(at + 16, v2.size() - 8 - at - 16);
+  // Drop the membrane's two fields, and version 3's wall time (the 8 bytes before the checksum).
+  std::string v1 = v2.substr(0, at) + v2.substr(at + 16, v2.size() - 16 - at - 16);
   const std::uint32_t one = 1;
   std::memcpy(v1.data() + 8, &one, sizeof one);
   const std::uint64_t sum = fnv1a(v1);
@@ -203,4 +204,42 @@ TEST(Checkpoint, VersionOneFilesReadWithoutTheMembraneDampingFields) {
   const std::uint64_t sum2 = fnv1a(mislabelled);
   mislabelled.append(reinterpret_cast<const char*>(&sum2), sizeof sum2);
   EXPECT_THROW(decodeCheckpoint(mislabelled, "v1.bin"), InputError);
+}
+
+TEST(Checkpoint, WallTimeOfTheEarlierLegsSurvives) {
+  Simulation sim;
+  setUpSimulation(pour(), sim);
+  sim.initialize();
+  const Checkpoint r = decodeCheckpoint(encodeCheckpoint(Checkpoint{"compact", "{}", sim.restartState(), {}, 1234.5}), "memory");
+  EXPECT_EQ(r.wallSeconds, 1234.5);
+}
+
+// Version 2 files end with the stop criterion's reason: they read with a wall time of 0 and
+// every other field as written.
+TEST(Checkpoint, VersionTwoFilesReadWithoutTheWallTime) {
+  Simulation sim;
+  setUpSimulation(compaction(), sim);
+  sim.initialize();
+  for (int n = 0; n < 200; ++n) sim.step();
+  const Checkpoint saved{"compact", "{\"np\": 60}", sim.restartState(), {{{100, 1.5}}, 0.25, "energy"}, 99.0};
+  const std::string v3 = encodeCheckpoint(saved);
+  std::string v2 = v3.substr(0, v3.size() - 16);  // without the wall time and the checksum
+  const std::uint32_t two = 2;
+  std::memcpy(v2.data() + 8, &two, sizeof two);
+  const std::uint64_t sum = fnv1a(v2);
+  v2.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  const Checkpoint read = decodeCheckpoint(v2, "v2.bin");
+  EXPECT_EQ(read.wallSeconds, 0.0);
+  EXPECT_EQ(read.stop.reason, "energy");
+  EXPECT_EQ(read.stop.elasticChange, 0.25);
+  EXPECT_EQ(read.options, saved.options);
+  EXPECT_EQ(read.simulation.step, saved.simulation.step);
+  EXPECT_EQ(read.simulation.sphere->velocityAtForces, saved.simulation.sphere->velocityAtForces);
+  // The same bytes marked version 3 are refused: the wall time is missing.
+  std::string mislabelled = v2.substr(0, v2.size() - 8);
+  const std::uint32_t three = 3;
+  std::memcpy(mislabelled.data() + 8, &three, sizeof three);
+  const std::uint64_t sum3 = fnv1a(mislabelled);
+  mislabelled.append(reinterpret_cast<const char*>(&sum3), sizeof sum3);
+  EXPECT_THROW(decodeCheckpoint(mislabelled, "v2.bin"), InputError);
 }
