@@ -24,8 +24,9 @@ Coordination measureCoordination(const Simulation& sim, const Vec3& center, doub
     int i, j, weighted;
   };
   std::vector<Pair> pairs;
-  double overlapSum = 0.0;
-  long loadedContacts = 0;
+  double overlapSum = 0.0, coreOverlapSum = 0.0;
+  long loadedContacts = 0, coreContacts = 0;
+  const auto inCore = [&](int g) { return coreRadius <= 0.0 || (grains.position[g] - center).norm() <= coreRadius; };
   std::vector<const Contact*> loaded;
   for (size_t k = 0; k < contacts.size();) {
     size_t end = k;
@@ -43,13 +44,19 @@ Coordination measureCoordination(const Simulation& sim, const Vec3& center, doub
     }
     if (pairLoaded.empty() && heaviest) pairLoaded.push_back(*heaviest);
     if (!pairLoaded.empty()) {
+      const int i = contacts[k].i, j = contacts[k].j;
+      const bool core = inCore(i) && inCore(j);
       for (const Contact& c : pairLoaded) {
         ++result.contactsByKind[static_cast<int>(kindOf(c.geometry.type))];
         overlapSum += -c.geometry.overlap;
         result.maxOverlap = std::max(result.maxOverlap, -c.geometry.overlap);
         ++loadedContacts;
+        if (core) {
+          coreOverlapSum += -c.geometry.overlap;
+          result.maxOverlapCore = std::max(result.maxOverlapCore, -c.geometry.overlap);
+          ++coreContacts;
+        }
       }
-      const int i = contacts[k].i, j = contacts[k].j;
       const PairClassification cls = classifyPair(sim.posedGrain(i), sim.posedGrain(j), pairLoaded.data(),
                                                   static_cast<int>(pairLoaded.size()), tolerances);
       result.simple += cls.simple;
@@ -60,6 +67,7 @@ Coordination measureCoordination(const Simulation& sim, const Vec3& center, doub
     k = end;
   }
   result.meanOverlap = loadedContacts ? overlapSum / loadedContacts : 0.0;
+  result.meanOverlapCore = coreContacts ? coreOverlapSum / coreContacts : 0.0;
 
   std::vector<int> boundaryLoaded(n, 0);
   for (const Contact& c : sim.boundaryContacts().contacts())
@@ -98,7 +106,7 @@ Coordination measureCoordination(const Simulation& sim, const Vec3& center, doub
   long core = 0, zSum = 0, zcSum = 0;
   for (int g = 0; g < n; ++g) {
     if (rattler[g]) continue;
-    if (coreRadius > 0.0 && (grains.position[g] - center).norm() > coreRadius) continue;
+    if (!inCore(g)) continue;
     ++core;
     zSum += neighbours[g];
     zcSum += weighted[g];

@@ -36,6 +36,10 @@ struct Coordination {
   std::array<long, 4> contactsByKind{};
   long boundaryContacts = 0;
   double meanOverlap = 0.0, maxOverlap = 0.0;  ///< |delta_n| over force-carrying grain contacts
+  /// The same over the contacts whose two grains have their centres in the core ball. The
+  /// layer on the membrane carries the curved wall's hoop force, so its rim contacts are
+  /// the deepest of the packing; these say whether the bulk is effectively rigid.
+  double meanOverlapCore = 0.0, maxOverlapCore = 0.0;
 };
 
 /// coreRadius <= 0: the core means are those of all grains.

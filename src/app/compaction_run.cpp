@@ -178,6 +178,8 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   out.pressureBalance = sphere.outwardForce / (sphere.pressure * sphere.area());
   out.meanOverlapOverD = z.meanOverlap / d;
   out.maxOverlapOverD = z.maxOverlap / d;
+  out.meanOverlapCoreOverD = z.meanOverlapCore / d;
+  out.maxOverlapCoreOverD = z.maxOverlapCore / d;
   out.stoppedBy = stop.reason();
   out.steps = sim.stepCount();
   out.simulatedTime = sim.time();

@@ -80,6 +80,8 @@ const std::vector<Field>& fields() {
       field("pressure_balance", &CompactionSummary::pressureBalance),
       field("mean_overlap_over_d", &CompactionSummary::meanOverlapOverD),
       field("max_overlap_over_d", &CompactionSummary::maxOverlapOverD),
+      optionalField("mean_overlap_core_over_d", &CompactionSummary::meanOverlapCoreOverD),
+      optionalField("max_overlap_core_over_d", &CompactionSummary::maxOverlapCoreOverD),
       field("stopped_by", &CompactionSummary::stoppedBy), field("steps", &CompactionSummary::steps),
       field("simulated_time", &CompactionSummary::simulatedTime),
       field("wall_seconds", &CompactionSummary::wallSeconds),

@@ -31,6 +31,7 @@ struct CompactionSummary {
   double rattlers = 0.0;
   double kineticOverElastic = 0.0, elasticChange = 0.0, pressureBalance = 0.0;
   double meanOverlapOverD = 0.0, maxOverlapOverD = 0.0;
+  double meanOverlapCoreOverD = 0.0, maxOverlapCoreOverD = 0.0;  ///< contacts of two core grains
   // The run.
   std::string stoppedBy;
   long steps = 0;

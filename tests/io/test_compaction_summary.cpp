@@ -1,6 +1,6 @@
 // DIR/summary.json round trip, and summaries written before a field existed (the sweeps
-// in experiments/ were run before `viscous_damping`): they read with its default, while a
-// summary missing an older field is refused as incomplete.
+// in experiments/ were run before `viscous_damping` and the core's overlaps): they read
+// with its default, while a summary missing an older field is refused as incomplete.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +21,9 @@ CompactionSummary sample() {
   s.np = 300;
   s.viscousDamping = 0.3;
   s.phi = 0.6873;
+  s.maxOverlapOverD = 0.143;
+  s.meanOverlapCoreOverD = 0.0015;
+  s.maxOverlapCoreOverD = 0.018;
   s.contactsByKind = {1, 2, 3, 4};
   s.stoppedBy = "energy";
   s.steps = 63900;
@@ -39,8 +42,12 @@ TEST_F(CompactionSummaryFile, RoundTripKeepsEveryField) {
 TEST_F(CompactionSummaryFile, OlderSummaryWithoutTheDragReadsWithNoDrag) {
   nlohmann::json j = nlohmann::json::parse(toJson(sample()));
   j.erase("viscous_damping");
+  j.erase("mean_overlap_core_over_d");
+  j.erase("max_overlap_core_over_d");
   const CompactionSummary back = readSummary(write(j.dump(), "summary.json"));
   EXPECT_EQ(back.viscousDamping, 0.0);
+  EXPECT_EQ(back.maxOverlapCoreOverD, 0.0);
+  EXPECT_EQ(back.maxOverlapOverD, 0.143);
   EXPECT_EQ(back.steps, 63900);
   j.erase("phi");
   EXPECT_THROW(readSummary(write(j.dump(), "incomplete.json")), std::runtime_error);
