@@ -74,16 +74,31 @@ TEST(Compaction, HexapodsOfAlpha5PackLooserThanSpheres) {
 }
 
 // Paper, Figure 4(b): Phi(alpha = 2) ~ 0.72 for pentagons. Their Zc in the core of this
-// small sample comes out below 12 (about 10.4 at Np = 300, see issue 3's note): near-
-// spherical thick plates are hypostatic, as near-spherical ellipsoids are (Donev et al.,
-// Science 303, 990 (2004)); the constraint count over all non-rattlers, boundary
-// contacts included, is what is checked to be isostatic here.
+// small sample comes out below 12 (10.64 +- 0.17 at Np = 300; the next test checks it away
+// from the wall): the core is near the wall, and near-spherical thick plates are about
+// isostatic or below, as near-spherical ellipsoids are (Donev et al., Science 303, 990
+// (2004)); the constraint count over all non-rattlers, boundary contacts included, is what
+// is checked to be isostatic here.
 TEST(Compaction, PentagonsOfAlpha2PackDenserThanSpheres) {
   const CompactionSummary spheres = compact("sphere", 1.0, 300, 1.0);
   const CompactionSummary plates = compact("pentagon", 2.0, 300, 1.0);
   EXPECT_GT(plates.phiCore, spheres.phiCore + 0.02);
   EXPECT_NEAR(plates.isostaticity, 1.0, 0.1);
   EXPECT_GT(plates.nTriple + plates.nDouble, 0);  // the plates do stack and lean on faces
+}
+
+// Issue 3: pentagons alpha = 2 with Zc within 10 % of the paper's 12. Zc must be measured
+// in a core that is bulk, and at Np = 300 the core ball (R minus one bounding diameter) is
+// within two plate sizes of the wall, whose layer lacks neighbours: Zc = 10.64 +- 0.17 over
+// three seeds there. It rises with Np towards the bulk value (seed 1, measured 2026-12-17:
+// 10.97 at Np = 600 and 11.09 at 1 000 with this core margin of 1, 11.37 at 2 000 and at
+// 8 385 with the default margin of 2; experiments/figure4/np_dependence, np8385), so
+// the check is made at Np = 1 000, the smallest size that runs in CI with a margin over the
+// seeds' scatter. Its core still holds a few hundred grains.
+TEST(Compaction, PentagonsOfAlpha2AwayFromTheWallHaveZcNear12) {
+  const CompactionSummary plates = compact("pentagon", 2.0, 1000, 1.0);
+  ASSERT_GT(plates.coreGrains, 200);
+  EXPECT_NEAR(plates.Zc, 12.0, 0.1 * 12.0);
 }
 
 }  // namespace
