@@ -159,12 +159,21 @@ std::uint64_t fnv1a(const std::string& bytes) {  // the checksum's published def
   return h;
 }
 
+/// A checkpoint file from its bytes without the checksum: marked `version` and closed with
+/// the checksum (to build older layouts, or mislabelled ones, from a current encoding).
+std::string asVersion(std::string body, std::uint32_t version) {
+  std::memcpy(body.data() + 8, &version, sizeof version);
+  const std::uint64_t sum = fnv1a(body);
+  body.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  return body;
+}
+
 }  // namespace
 
 // Version 1 files (written before the membrane's implicit half kick) have no contact
 // damping and no R' of the forces after the membrane's six doubles. Built here from a
-// version 3 encoding by dropping those 16 bytes and the wall time: it reads with damping 0 and R' of the
-// forces = R', and every other field as written.
+// version 3 encoding by dropping those 16 bytes and the wall time: it reads with damping 0
+// and R' of the forces = R', and every other field as written.
 TEST(Checkpoint, VersionOneFilesReadWithoutTheMembraneDampingFields) {
   Simulation sim;
   setUpSimulation(compaction(), sim);
@@ -183,11 +192,7 @@ TEST(Checkpoint, VersionOneFilesReadWithoutTheMembraneDampingFields) {
   ASSERT_NE(at, std::string::npos);
   ASSERT_EQ(v2.find(std::string(pattern, 16), at + 1), std::string::npos);
   // Drop the membrane's two fields, and version 3's wall time (the 8 bytes before the checksum).
-  std::string v1 = v2.substr(0, at) + v2.substr(at + 16, v2.size() - 16 - at - 16);
-  const std::uint32_t one = 1;
-  std::memcpy(v1.data() + 8, &one, sizeof one);
-  const std::uint64_t sum = fnv1a(v1);
-  v1.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  const std::string v1 = asVersion(v2.substr(0, at) + v2.substr(at + 16, v2.size() - 16 - at - 16), 1);
 
   const Checkpoint read = decodeCheckpoint(v1, "v1.bin");
   ASSERT_TRUE(read.simulation.sphere.has_value());
@@ -198,12 +203,7 @@ TEST(Checkpoint, VersionOneFilesReadWithoutTheMembraneDampingFields) {
   EXPECT_EQ(read.simulation.step, state.step);
   EXPECT_EQ(read.simulation.grainContacts.size(), state.grainContacts.size());
   // The same bytes still marked version 2 are refused (the checksum is right, the layout not).
-  std::string mislabelled = v1.substr(0, v1.size() - 8);
-  const std::uint32_t two = 2;
-  std::memcpy(mislabelled.data() + 8, &two, sizeof two);
-  const std::uint64_t sum2 = fnv1a(mislabelled);
-  mislabelled.append(reinterpret_cast<const char*>(&sum2), sizeof sum2);
-  EXPECT_THROW(decodeCheckpoint(mislabelled, "v1.bin"), InputError);
+  EXPECT_THROW(decodeCheckpoint(asVersion(v1.substr(0, v1.size() - 8), 2), "v1.bin"), InputError);
 }
 
 TEST(Checkpoint, WallTimeOfTheEarlierLegsSurvives) {
@@ -223,11 +223,7 @@ TEST(Checkpoint, VersionTwoFilesReadWithoutTheWallTime) {
   for (int n = 0; n < 200; ++n) sim.step();
   const Checkpoint saved{"compact", "{\"np\": 60}", sim.restartState(), {{{100, 1.5}}, 0.25, "energy"}, 99.0};
   const std::string v3 = encodeCheckpoint(saved);
-  std::string v2 = v3.substr(0, v3.size() - 16);  // without the wall time and the checksum
-  const std::uint32_t two = 2;
-  std::memcpy(v2.data() + 8, &two, sizeof two);
-  const std::uint64_t sum = fnv1a(v2);
-  v2.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  const std::string v2 = asVersion(v3.substr(0, v3.size() - 16), 2);  // without the wall time
   const Checkpoint read = decodeCheckpoint(v2, "v2.bin");
   EXPECT_EQ(read.wallSeconds, 0.0);
   EXPECT_EQ(read.stop.reason, "energy");
@@ -236,10 +232,5 @@ TEST(Checkpoint, VersionTwoFilesReadWithoutTheWallTime) {
   EXPECT_EQ(read.simulation.step, saved.simulation.step);
   EXPECT_EQ(read.simulation.sphere->velocityAtForces, saved.simulation.sphere->velocityAtForces);
   // The same bytes marked version 3 are refused: the wall time is missing.
-  std::string mislabelled = v2.substr(0, v2.size() - 8);
-  const std::uint32_t three = 3;
-  std::memcpy(mislabelled.data() + 8, &three, sizeof three);
-  const std::uint64_t sum3 = fnv1a(mislabelled);
-  mislabelled.append(reinterpret_cast<const char*>(&sum3), sizeof sum3);
-  EXPECT_THROW(decodeCheckpoint(mislabelled, "v2.bin"), InputError);
+  EXPECT_THROW(decodeCheckpoint(asVersion(v2.substr(0, v2.size() - 8), 3), "v2.bin"), InputError);
 }
