@@ -13,7 +13,7 @@
 // the membrane's own contacts, C = -dF_out/dR') are taken implicitly in each half kick
 // (backward Euler on R'). Explicitly they are unstable once C dt / M > 2: a light membrane
 // held by a few hundred dashpots chatters with period two and is never in equilibrium
-// (pentagons, Np = 300, dt = t_col/12.5; BENCHMARKS.md, "Time to solution"). M is
+// (pentagons, Np = 300, dt = t_col/12.5; docs/history.md, "Choosing the defaults"). M is
 // fictitious (the paper's) and only the equilibrium F_out = p 4 pi R^2 matters: it is kept.
 // Contacts: a grain touches the inner surface only at skeleton vertices (the distance to
 // the centre is convex, so on a segment or a convex polygon it is largest at a corner);

@@ -7,13 +7,13 @@
 // is suppressed because a third contact already covers that place: an edge-edge contact
 // reaching the end vertex of its edge while that vertex lies over the other grain's face
 // (vertex-face holds it), or while another edge at that vertex also crosses (its
-// edge-edge holds it). The contact then vanished (or appeared) with its full energy, and
-// frictionless plates sliding over each other's rims gained energy event after event
-// (BENCHMARKS.md, "Plates heat themselves").
+// edge-edge holds it). Unblended, the contact vanishes (or appears) there with its full
+// energy, the forces do not derive from a potential, and frictionless plates sliding over
+// each other's rims gain energy (docs/history.md, "Plates heat themselves").
 //
 // The cure. At a vertex-edge pair (v on grain P, edge f on grain Q) where such a cover is
 // possible (v ends two or more edges, or f borders a face), every handover is blended over
-// a band of width `fade` of its margin M (a length, M = 0 on the old seam):
+// a band of width `fade` of its margin M (a length, M = 0 where the exact rules hand over):
 //  - vertex-edge is kept inside the band beyond each of its Voronoi conditions (the faces at
 //    f, the edges at v), with the factor 1 - h(M / fade) per condition;
 //  - the contact it hands over to rises with h(M / fade): vertex-face by its depth inside

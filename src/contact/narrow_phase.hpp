@@ -28,19 +28,13 @@
 // edges, and rounding-level ties, examine all nine), and the contacts are then put in the
 // general order.
 //
-// Blended handovers (contact/handover_blend.hpp). The rules above hand a contact over
-// continuously except where its successor is suppressed because a third contact covers
-// that place: an edge-edge contact reaching the end vertex of its edge while that vertex
-// lies over the other grain's face, or while another edge at the vertex also crosses. There
-// a contact used to appear or vanish with its full energy k delta^2 / 2, and frictionless
-// plates sliding over each other's rims gained energy event after event (an 8 385-pentagon
-// packing made elastic gained 0.42 over 2 000 steps, and as much at half the step). On the
-// vertex-edge pairs where such a cover is possible (the vertex ends two or more edges, or
-// the edge borders a face) every handover is therefore blended over a band of 0.1 R: the
-// contacts on both sides of a seam stand within the band, weighted so that each appears and
-// vanishes with weight 0, and the force loop adds the gradient of the weights
-// (contact/contact_weight.hpp). Stick pairs (no face, one edge per vertex) keep the exact
-// rules bit for bit. Each contact's `weight` says how much of it counts (1 outside bands).
+// Blended handovers (contact/handover_blend.hpp, which explains them). On the vertex-edge
+// pairs where a third contact can cover the place of a handover (the vertex ends two or more
+// edges, or the edge borders a face), the contacts on both sides of each seam stand within a
+// band of 0.1 R, weighted so that each appears and vanishes with weight 0; the force loop
+// adds the gradient of the weights (contact/contact_weight.hpp). Stick pairs (no face, one
+// edge per vertex) keep the exact rules bit for bit. Each contact's `weight` says how much
+// of it counts (1 outside bands).
 #pragma once
 
 #include <vector>

@@ -52,7 +52,8 @@ double initialPackingFractionFor(const Shape& shape);
 /// faces (spheres, hexapods, rods), 0.04 for shapes with faces. Hexapods pack the same at
 /// 0.08 as at 0.04 in a third of the steps, while thin pentagonal plates (alpha >= 5) keep
 /// E_kin/E_el at 2e-4 to 8e-4 at 0.08 and never meet the 1e-4 criterion; at 0.04 they do.
-/// 0.16 never settles for either (BENCHMARKS.md, "Time to solution").
+/// 0.16 never settles for either (BENCHMARKS.md, "Compaction defaults"; for plates
+/// docs/history.md, "Choosing the defaults").
 double timeStepFractionFor(const Shape& shape);
 
 /// The fictitious mass M of eq. 6: membraneMassRatio x the grains' mass, or by default

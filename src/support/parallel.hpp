@@ -1,6 +1,6 @@
 // Threading helpers shared by every stage, so that no stage opens an OpenMP region for a
-// handful of items (a region costs about 1.4 us on this machine even with one thread; two
-// colliding grains must not pay it a dozen times per step) and every sum is reproducible.
+// handful of items (a region has a fixed cost, even with one thread; two colliding grains
+// must not pay it a dozen times per step) and every sum is reproducible.
 //  - parallelFor(n, body): body(k) for k in [0, n), on threads when n >= kParallelWork.
 //  - parallelSlices(n, body): body(t, threads) on each thread t; the caller splits n
 //    items into `threads` contiguous slices and must not depend on `threads` otherwise.
