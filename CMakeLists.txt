@@ -1,5 +1,5 @@
-cmake_minimum_required(VERSION 3.20)
-project(rdem VERSION 0.1.0 LANGUAGES CXX)
+cmake_minimum_required(VERSION 3.22)
+project(rdem VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -9,59 +9,79 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(RDEM_NATIVE "Optimise for the build machine (-march=native)" ON)
+option(RDEM_NATIVE "Optimise for the build machine (-march=native): faster, runs only on such CPUs" OFF)
+option(RDEM_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
+option(RDEM_VALIDATE "Run the costly invariant checks of support/assert.hpp every step" OFF)
+set(RDEM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
 option(RDEM_BUILD_TESTS "Build the test suite" ON)
 option(RDEM_BUILD_BENCH "Build the benchmarks" ON)
+option(RDEM_BUILD_FUZZ "Build the fuzz targets (fuzz/)" ON)
+set(RDEM_FUZZ_ENGINE "auto" CACHE STRING
+    "libfuzzer (clang's -fsanitize=fuzzer), builtin (fuzz/mutation_driver.cpp), or auto (libfuzzer with clang)")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(toml11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
-find_package(ZLIB REQUIRED)  # compressed VTK output (io/vtk_xml_appended)
+find_package(ZLIB REQUIRED)  # compressed VTK output (io/vtk/vtk_xml_appended)
 
-# No -ffast-math: results must be reproducible and NaN checks must work.
+# No -ffast-math: results must be reproducible and NaN checks must work. A native build
+# (RDEM_NATIVE) gives other bits than a portable one: it contracts a * b + c into FMAs and
+# Eigen sums its vectors in wider packets (README, "What is bitwise").
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(RDEM_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(RDEM_NATIVE)
   add_compile_options(-march=native)
 endif()
+if(RDEM_BUILD_FUZZ AND RDEM_FUZZ_ENGINE STREQUAL "libfuzzer")
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in the whole engine
+endif()
+if(RDEM_SANITIZE)
+  add_compile_options(-fsanitize=${RDEM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${RDEM_SANITIZE})
+endif()
 
-# One library per pipeline stage would be purer; one library with folders that
-# only include "downstream" (see ARCHITECTURE.md) keeps the build simple.
-file(GLOB_RECURSE RDEM_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/src/geometry/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/contact/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/physics/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/boundary/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/simulation/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/analysis/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/io/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
-list(FILTER RDEM_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
+include(cmake/sources.cmake)  # RDEM_CORE_SOURCES, RDEM_CLI_SOURCES, RDEM_TEST_SOURCES
 
-add_library(rdem_core STATIC ${RDEM_SOURCES})
-target_include_directories(rdem_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_definitions(rdem_core PRIVATE RDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(rdem_core PUBLIC Eigen3::Eigen CLI11::CLI11 toml11::toml11
-                      nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX ZLIB::ZLIB)
+# The engine: geometry → contact → physics → boundary → simulation → analysis → io → run.
+add_library(rdem_core STATIC ${RDEM_CORE_SOURCES})
+add_library(rdem::core ALIAS rdem_core)
+target_include_directories(rdem_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
+                                            $<INSTALL_INTERFACE:include/rdem>)
+# toml11 is public: io/shape_input.hpp and io/toml_input.hpp read TOML tables.
+target_link_libraries(rdem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX toml11::toml11
+                      PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+# Debug builds check the invariants of support/assert.hpp; RDEM_VALIDATE adds the costly ones.
+target_compile_definitions(rdem_core PUBLIC $<$<CONFIG:Debug>:RDEM_ENABLE_ASSERT>
+                           $<$<BOOL:${RDEM_VALIDATE}>:RDEM_ENABLE_ASSERT RDEM_ENABLE_VALIDATE>)
+target_compile_features(rdem_core PUBLIC cxx_std_20)
+set_target_properties(rdem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The command line (app/), with CLI11 private to it.
+add_library(rdem_cli STATIC ${RDEM_CLI_SOURCES})
+target_link_libraries(rdem_cli PUBLIC rdem_core PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(rdem src/app/main.cpp)
-target_link_libraries(rdem PRIVATE rdem_core)
+target_link_libraries(rdem PRIVATE rdem_cli)
 set_target_properties(rdem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The Python and shell tools the commands start (render, sweep figures), found at run time
+# beside the binary: <build>/share/rdem/tools in the build tree, <prefix>/share/rdem/tools
+# when installed (app/tool_path.hpp).
+file(GLOB RDEM_TOOLS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.py ${CMAKE_SOURCE_DIR}/tools/*.sh)
+add_custom_target(rdem_tools ALL
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/share/rdem/tools
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${RDEM_TOOLS} ${CMAKE_BINARY_DIR}/share/rdem/tools
+  DEPENDS ${RDEM_TOOLS} COMMENT "Copying tools/ into the build tree")
+add_dependencies(rdem rdem_tools)
+
+include(cmake/install.cmake)
 
 if(RDEM_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
-  file(GLOB_RECURSE RDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
-  add_executable(rdem_tests ${RDEM_TEST_SOURCES})
-  target_include_directories(rdem_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-  target_link_libraries(rdem_tests PRIVATE rdem_core GTest::gtest GTest::gtest_main)
-  target_compile_definitions(rdem_tests PRIVATE
-    RDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RDEM_BINARY="$<TARGET_FILE:rdem>")
-  add_dependencies(rdem_tests rdem)
-  include(GoogleTest)
-  # One thread per test: ctest runs tests side by side (the thread tests set their own count).
-  gtest_discover_tests(rdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
+  add_subdirectory(tests)
 endif()
 
 if(RDEM_BUILD_BENCH)
@@ -77,4 +97,8 @@ if(RDEM_BUILD_BENCH)
       target_compile_definitions(${name} PRIVATE RDEM_BENCH_CACHE="${CMAKE_SOURCE_DIR}/bench_cache")
     endforeach()
   endif()
+endif()
+
+if(RDEM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -3,6 +3,11 @@
 #               (a radial compaction of 300 hexapods, alpha = 1.5; `make box-example` runs
 #               the older example of hexapods poured into a box)
 #   make test   install missing Debian packages, build (Release), run the whole test suite
+# and for developers:
+#   make unit   the fast tests only (ctest -L unit, about a minute)
+#   make asan   the asan-ubsan preset: AddressSanitizer + UBSan + RDEM_VALIDATE, its unit tests
+#               and every fuzz target for a bounded time (CMakePresets.json)
+#   make ci     what CI runs (.ci/run): make test with warnings as errors, then make asan
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 DEBIAN_PACKAGES = g++ cmake make libeigen3-dev libcli11-dev libtoml11-dev nlohmann-json3-dev \
@@ -10,7 +15,9 @@ DEBIAN_PACKAGES = g++ cmake make libeigen3-dev libcli11-dev libtoml11-dev nlohma
                   zlib1g-dev paraview xvfb
 BOX_EXAMPLE ?= examples/hexapods_in_a_box/case.toml
 
-.PHONY: deps build run box-example test bench clean
+CMAKE_FLAGS ?=
+
+.PHONY: deps build run box-example test unit asan ci bench clean
 
 deps:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do \
@@ -22,7 +29,7 @@ deps:
 	fi
 
 build: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j $(JOBS)
 
 run: build
@@ -32,10 +39,22 @@ box-example: build
 	./$(BUILD)/rdem run $(BOX_EXAMPLE) --out out/box_example
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE fuzz
+
+unit: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L unit
+
+asan: deps
+	cmake --preset asan-ubsan
+	cmake --build --preset asan-ubsan -j $(JOBS)
+	ctest --preset asan-ubsan -j $(JOBS)
+
+ci:
+	$(MAKE) test CMAKE_FLAGS=-DRDEM_WERROR=ON
+	$(MAKE) asan
 
 bench: build
 	./$(BUILD)/bench_step --benchmark_counters_tabular=true
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) build-asan build-debug build-validate build-native

@@ -47,8 +47,8 @@ inline CaseDescription hexapodGas(int count) {
   in.maxSpeed = 0.1;
   c.insertions.push_back(in);
   for (int k = 0; k < 3; ++k) {
-    c.walls.push_back(Wall{-half * Vec3::Unit(k), Vec3::Unit(k), Vec3::Zero()});
-    c.walls.push_back(Wall{half * Vec3::Unit(k), -Vec3::Unit(k), Vec3::Zero()});
+    c.boundaries.push_back(Wall{-half * Vec3::Unit(k), Vec3::Unit(k), Vec3::Zero()});
+    c.boundaries.push_back(Wall{half * Vec3::Unit(k), -Vec3::Unit(k), Vec3::Zero()});
   }
   return c;
 }
@@ -65,14 +65,15 @@ inline std::string jammedHexapods(int count, const std::string& cacheDirectory) 
   const double pressure = 1.0, speed = 0.3;
   for (long n = 0; n < 400000; ++n) {
     double fastest = 0.0;
-    for (int w = 0; w < static_cast<int>(sim.walls().size()); ++w) {
-      Wall& wall = sim.walls()[w];
+    const auto wallOf = [&](int w) -> Wall& { return std::get<Wall>(sim.boundaries()[w]); };
+    for (int w = 0; w < static_cast<int>(sim.boundaries().size()); ++w) {
+      Wall& wall = wallOf(w);
       // The area a wall presses on: the box's cross-section across its normal.
       const int axis = std::abs(wall.normal.x()) > 0.5 ? 0 : std::abs(wall.normal.y()) > 0.5 ? 1 : 2;
       double area = 1.0;
       for (int k = 0; k < 3; ++k)
-        if (k != axis) area *= std::abs(sim.walls()[2 * k].point[k] - sim.walls()[2 * k + 1].point[k]);
-      const double push = -sim.wallForce(w).dot(wall.normal);
+        if (k != axis) area *= std::abs(wallOf(2 * k).point[k] - wallOf(2 * k + 1).point[k]);
+      const double push = sim.boundaryLoad(w).force.dot(-wall.normal);
       const double deficit = 1.0 - push / (pressure * area);
       wall.velocity = speed * std::clamp(deficit, -1.0, 1.0) * wall.normal;
       fastest = std::max(fastest, wall.velocity.norm());
@@ -84,7 +85,7 @@ inline std::string jammedHexapods(int count, const std::string& cacheDirectory) 
     (void)fastest;
     if (n > 1000 && sim.grainContacts().size() >= 4.5 * count && sim.kineticEnergy() < 0.2 * sim.elasticEnergy()) break;
   }
-  for (Wall& w : sim.walls()) w.velocity.setZero();
+  for (Boundary& b : sim.boundaries()) std::get<Wall>(b).velocity.setZero();
   writeState(path, sim, c);
   return path;
 }
@@ -100,14 +101,14 @@ inline CaseDescription tiledJammedHexapods(int baseCount, int nx, int ny, int nz
   const CaseDescription base = readCaseFile(jammedHexapods(baseCount, cacheDirectory));
   // The box is the six walls' planes (the state holds them where the servo left them);
   // boxes touch, so grains across a seam overlap by the sum of their wall overlaps.
-  Vec3 lo, hi;
-  for (const Wall& w : base.walls)
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  for (const Wall& w : boundariesOfType<Wall>(base.boundaries))
     for (int k = 0; k < 3; ++k)
       if (std::abs(w.normal[k]) > 0.5) (w.normal[k] > 0 ? lo[k] : hi[k]) = w.point[k];
   const Vec3 period = hi - lo;
   CaseDescription c = base;
   c.grains.clear();
-  c.walls.clear();
+  c.boundaries.clear();
   for (int ix = 0; ix < nx; ++ix)
     for (int iy = 0; iy < ny; ++iy)
       for (int iz = 0; iz < nz; ++iz)
@@ -117,8 +118,8 @@ inline CaseDescription tiledJammedHexapods(int baseCount, int nx, int ny, int nz
         }
   const Vec3 top = lo + period.cwiseProduct(Vec3(nx, ny, nz));
   for (int k = 0; k < 3; ++k) {
-    c.walls.push_back(Wall{lo, Vec3::Unit(k), Vec3::Zero()});
-    c.walls.push_back(Wall{top, -Vec3::Unit(k), Vec3::Zero()});
+    c.boundaries.push_back(Wall{lo, Vec3::Unit(k), Vec3::Zero()});
+    c.boundaries.push_back(Wall{top, -Vec3::Unit(k), Vec3::Zero()});
   }
   return c;
 }

@@ -1,7 +1,7 @@
 """Open rdem's VTK series with ParaView's own readers and compare them with what the
 simulation says they hold; then render the last frame to a PNG.
 
-Run with ParaView's Python (tests/io/test_vtk_paraview.cpp does):
+Run with ParaView's Python (tests/io/vtk/test_vtk_paraview.cpp does):
     pvpython tools/check_vtk.py EXPECTED.json
 EXPECTED.json, written by the test from the Simulation:
     {"directory": ".../vtk", "png": ".../check.png", "relative_tolerance": 5.96e-08,

@@ -5,6 +5,22 @@
 
 namespace rdem {
 
+int frictionlessDegreesOfFreedom(const Shape& shape) {
+  const std::vector<Vec3>& v = shape.vertices;
+  double extent = 0.0;
+  size_t far = 0;
+  for (size_t k = 1; k < v.size(); ++k)
+    if ((v[k] - v[0]).norm() > extent) {
+      extent = (v[k] - v[0]).norm();
+      far = k;
+    }
+  if (extent <= 1e-12 * shape.radius) return 3;  // one point (or coincident vertices)
+  const Vec3 axis = (v[far] - v[0]) / extent;
+  for (const Vec3& x : v)
+    if ((x - v[0]).cross(axis).norm() > 1e-9 * extent) return 6;
+  return 5;
+}
+
 namespace {
 // Unilateral forces can balance only if their directions positively span space, which in
 // 3-D takes at least d + 1 = 4 of them (Donev, Torquato & Stillinger, J. Comput. Phys. 197,
@@ -111,18 +127,17 @@ Coordination measureCoordination(const Simulation& sim, const Vec3& center, doub
     zSum += neighbours[g];
     zcSum += weighted[g];
   }
-  long constraints = 0, nonRattlers = 0;
+  long constraints = 0, freedoms = 0;
+  std::vector<int> freedomsOfShape;
+  for (const Shape& s : sim.shapes()) freedomsOfShape.push_back(frictionlessDegreesOfFreedom(s));
   for (const Pair& p : pairs)
     if (!rattler[p.i] && !rattler[p.j]) constraints += p.weighted;
   for (int g = 0; g < n; ++g)
     if (!rattler[g]) {
       constraints += boundaryLoaded[g];
-      ++nonRattlers;
+      freedoms += freedomsOfShape[sim.grains().shape[g]];
     }
-  // Spheres (a single vertex) have no rotational constraint; every other shape has six.
-  bool spheres = true;
-  for (const Shape& s : sim.shapes()) spheres = spheres && s.vertexCount() == 1;
-  if (nonRattlers > 0) result.constraintsPerDegreeOfFreedom = static_cast<double>(constraints) / ((spheres ? 3 : 6) * nonRattlers);
+  if (freedoms > 0) result.constraintsPerDegreeOfFreedom = static_cast<double>(constraints) / freedoms;
   result.coreGrains = core;
   result.Z = core ? static_cast<double>(zSum) / core : 0.0;
   result.Zc = core ? static_cast<double>(zcSum) / core : 0.0;

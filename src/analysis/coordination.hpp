@@ -13,6 +13,8 @@
 // all grains (N_p in the denominator, as the paper writes it) is reported beside them.
 #pragma once
 
+#include "geometry/shape.hpp"
+
 #include <array>
 
 #include "analysis/contact_classification.hpp"
@@ -20,13 +22,19 @@
 
 namespace rdem {
 
+/// The rigid motions of a grain that the normal forces of frictionless contacts can resist
+/// (the f of isostaticity): every contact normal of an R-shape passes through the closest
+/// point of its skeleton, so a point skeleton (a sphere) resists no rotation: 3; a skeleton
+/// on one line (a spherocylinder) cannot be turned about that line: 5; any other: 6.
+int frictionlessDegreesOfFreedom(const Shape& shape);
+
 struct Coordination {
   double Z = 0.0, Zc = 0.0;                 ///< core, non-rattlers
   long coreGrains = 0;                      ///< grains the core means are taken over
   double ZAllGrains = 0.0, ZcAllGrains = 0.0;  ///< 2 N_pairs / N_p and eq. 8 over all grains
   long simple = 0, doubles = 0, triples = 0;   ///< N_s, N_d, N_t between grains (all grains)
   /// Isostaticity: (sum of eq. 8 weights of the non-rattlers' grain contacts + their
-  /// boundary contacts) / (f N_nr), f = 3 degrees of freedom for spheres, 6 otherwise.
+  /// boundary contacts) / (sum of f over the non-rattlers), f = frictionlessDegreesOfFreedom.
   /// A frictionless rigid packing is isostatic: 1 (boundary contacts count as constraints,
   /// as grain contacts do, so a small sample is not biased by its wall).
   double constraintsPerDegreeOfFreedom = 0.0;

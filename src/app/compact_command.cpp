@@ -9,11 +9,11 @@
 
 #include "app/commands.hpp"
 #include "app/compaction_options.hpp"
-#include "app/compaction_run.hpp"
+#include "run/compaction_run.hpp"
 #include "app/resume_options.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
-#include "app/interrupt.hpp"
+#include "run/interrupt.hpp"
 #include "simulation/simulation.hpp"
 
 namespace rdem {

@@ -1,5 +1,7 @@
 #include "app/compaction_options.hpp"
 
+#include "app/commands.hpp"
+
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -83,7 +85,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (!(mu >= 0.0)) bad("--mu", "must be >= 0");
   if (!(en > 0.0 && en <= 1.0)) bad("--en", "must be in (0, 1]");
   if (!(stiffnessLevel > 0.0)) bad("--stiffness-level", "must be > 0");
-  if (threads < 1) bad("--threads", "must be >= 1");
+  if (threads < 1 || threads > kMaxThreads) bad("--threads", "must be in [1, " + std::to_string(kMaxThreads) + "]");
   if (maxSteps < 0) bad("--max-steps", "must be >= 0 (0: no limit)");
   if (!(initialPackingFraction >= 0.0 && initialPackingFraction < 0.5)) bad("--initial-packing-fraction", "must be in [0, 0.5)");
   if (!(membraneMassRatio >= 0.0)) bad("--membrane-mass", "must be >= 0 (0: automatic)");

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/compaction_run.hpp"
+#include "run/compaction_run.hpp"
 #include "app/shape_options.hpp"
 
 namespace rdem {

@@ -8,7 +8,7 @@
 #include "app/commands.hpp"
 #include "io/case_format.hpp"
 #include "io/input_error.hpp"
-#include "io/rockable_export.hpp"
+#include "io/rockable/rockable_export.hpp"
 #include "simulation/setup.hpp"
 
 namespace rdem {

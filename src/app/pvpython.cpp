@@ -1,14 +1,13 @@
 #include "app/pvpython.hpp"
 
+#include "app/tool_path.hpp"
+
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
-#ifndef RDEM_SOURCE_DIR
-#define RDEM_SOURCE_DIR "."
-#endif
 
 namespace rdem {
 
@@ -26,7 +25,7 @@ std::optional<std::string> pvpythonCommand() {
   if (!onPath("pvpython")) return std::nullopt;
   const char* display = std::getenv("DISPLAY");
   if ((display == nullptr || *display == '\0') && onPath("Xvfb"))
-    return "sh " + shellQuoted(std::string(RDEM_SOURCE_DIR) + "/tools/offscreen.sh") + " pvpython";
+    return "sh " + shellQuoted(toolPath("offscreen.sh")) + " pvpython";
   return std::string("pvpython");
 }
 

@@ -10,19 +10,19 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <cstring>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/tool_path.hpp"
 #include "app/pvpython.hpp"
 #include "io/case_reader.hpp"
 #include "io/input_error.hpp"
-#include "io/vtk_frame_content.hpp"
+#include "io/vtk/vtk_frame_content.hpp"
 #include "simulation/setup.hpp"
 
-#ifndef RDEM_SOURCE_DIR
-#define RDEM_SOURCE_DIR "."
-#endif
 
 namespace rdem {
 namespace {
@@ -67,6 +67,27 @@ std::vector<int> grainsNearCentralPlane(const Simulation& sim, Vec3& centre) {
   return slab;
 }
 
+/// Why `path` cannot take the picture, or "": its name must fit the file system, its folder
+/// exist, and what is there already must be a regular file holding a PNG (rdem render
+/// replaces its own pictures, nothing else).
+std::string unwritablePicture(const std::string& path) {
+  const fs::path p(path);
+  if (p.filename().empty()) return "names no file";
+  if (p.filename().string().size() > 255) return "the file name is longer than 255 characters";
+  if (path.size() > 4000) return "the path is longer than 4000 characters";
+  std::error_code ec;
+  const fs::path folder = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  if (!fs::is_directory(folder, ec)) return "its folder " + folder.string() + " does not exist";
+  const fs::file_status status = fs::symlink_status(p, ec);
+  if (ec || status.type() == fs::file_type::not_found) return "";
+  if (status.type() != fs::file_type::regular) return "exists and is not a regular file; rdem render writes only pictures";
+  char signature[8] = {};
+  std::ifstream(path, std::ios::binary).read(signature, 8);
+  if (std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0)
+    return "exists and is not a PNG picture; rdem render does not overwrite it (remove it, or choose another --out)";
+  return "";
+}
+
 int render(const RenderOptions& o) {
   const auto bad = [](const std::string& message) {
     std::cerr << "rdem: error: " << message << std::endl;
@@ -83,7 +104,14 @@ int render(const RenderOptions& o) {
     return bad("<command line>: option '--resolution': must be in [" + std::to_string(kMinimumMeshResolution) + ", " +
                std::to_string(kMaximumMeshResolution) + "]");
   if (o.width < 200 || o.width > 8000) return bad("<command line>: option '--width': must be in [200, 8000]");
-  const std::optional<std::string> pvpython = pvpythonCommand();
+  std::optional<std::string> pvpython;
+  std::string renderScript;
+  try {
+    pvpython = pvpythonCommand();
+    renderScript = toolPath("render.py");
+  } catch (const std::exception& e) {
+    return bad(e.what());
+  }
   if (!pvpython) return bad("rdem render needs pvpython (Debian package paraview), which is not installed");
 
   // rdem compact writes state.toml, rdem run final_state.toml.
@@ -91,6 +119,8 @@ int render(const RenderOptions& o) {
   if (!fs::exists(statePath) && fs::exists(fs::path(o.directory) / "final_state.toml"))
     statePath = (fs::path(o.directory) / "final_state.toml").string();
   const std::string png = o.out.empty() ? (fs::path(o.directory) / "render.png").string() : o.out;
+  if (const std::string why = unwritablePicture(png); !why.empty())
+    return bad("<command line>: option '--out': " + png + ": " + why);
   Simulation sim;
   try {
     const CaseDescription c = readCaseFile(statePath);
@@ -113,15 +143,18 @@ int render(const RenderOptions& o) {
   } catch (const std::exception& e) {
     return bad("cannot write the frames to render in " + scratch.path.string() + ": " + e.what());
   }
-  const std::string temporaryPng = png + ".tmp." + std::to_string(::getpid()) + ".png";
+  // Beside the picture (so that the rename is atomic), under a short name of its own.
+  const std::string temporaryPng =
+      (fs::path(png).parent_path() / (".rdem_render." + std::to_string(::getpid()) + ".png")).string();
   const std::string log = (scratch.path / "pvpython.log").string();
   const std::string command =
-      *pvpython + " " + shellQuoted(std::string(RDEM_SOURCE_DIR) + "/tools/render.py") + " --grains " +
+      *pvpython + " " + shellQuoted(renderScript) + " --grains " +
       shellQuoted((scratch.path / "grains.vtp").string()) + " --cut " + shellQuoted((scratch.path / "cut.vtp").string()) +
       " --field " + o.field + " --centre " + std::to_string(centre.x()) + " " + std::to_string(centre.y()) + " " +
       std::to_string(centre.z()) + " --width " + std::to_string(o.width) + " --out " + shellQuoted(temporaryPng) +
       " > " + shellQuoted(log) + " 2>&1";
-  if (std::system(command.c_str()) != 0 || !fs::exists(temporaryPng)) {
+  std::error_code exists;
+  if (std::system(command.c_str()) != 0 || !fs::exists(temporaryPng, exists)) {
     std::cerr << "rdem render: pvpython failed (" << command << "):\n";
     std::system(("tail -n 20 " + shellQuoted(log) + " >&2").c_str());
     fs::remove(temporaryPng);

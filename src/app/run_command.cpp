@@ -20,18 +20,22 @@
 
 #include "analysis/contact_counts.hpp"
 #include "app/commands.hpp"
-#include "app/progress_line.hpp"
 #include "app/resume_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_format.hpp"
 #include "io/case_reader.hpp"
-#include "app/interrupt.hpp"
 #include "io/checkpoint.hpp"
+#include "io/earlier_run.hpp"
 #include "io/input_error.hpp"
-#include "io/rockable_export.hpp"
+#include "io/rockable/rockable_export.hpp"
 #include "io/state_writer.hpp"
-#include "io/timeseries_writer.hpp"
-#include "io/vtk_frame_writer.hpp"
+#include "io/vtk/vtk_frame_writer.hpp"
+#include "run/checkpoint_observer.hpp"
+#include "run/interrupt.hpp"
+#include "run/progress_observer.hpp"
+#include "run/run_loop.hpp"
+#include "run/timeseries_observer.hpp"
+#include "run/vtk_observer.hpp"
 #include "simulation/setup.hpp"
 
 namespace rdem {
@@ -39,7 +43,7 @@ namespace {
 
 struct RunOptions {
   std::string caseFile, outDirectory, resumeDirectory, format = "auto";
-  bool quiet = false, rockable = false;
+  bool quiet = false, rockable = false, allowLargeTimeStep = false;
   int threads = 0;
   long maxSteps = 0;
   long checkpointEvery = 0;
@@ -64,6 +68,34 @@ std::string savedOptions(const std::string& caseText, const RunOptions& o) {
 
 constexpr const char* kRockableSubdirectory = "rockable";
 
+/// A given time step above kLargestTimeStepFraction of the shortest collision time is refused
+/// (unless the case or --allow-large-time-step opts in), one above a tenth is warned about;
+/// the run's length in steps must lie in [1, kMaxSteps]. Throws InputError naming the key.
+void checkTimeStep(CaseDescription& c, const Simulation& sim, const std::string& key, bool allowedByOption) {
+  const double collision = sim.shortestCollisionTime();
+  const double dt = c.timeStep > 0.0 ? c.timeStep : collision / 25.0;
+  if (c.timeStep > kLargestTimeStepFraction * collision && !c.allowLargeTimeStep && !allowedByOption) {
+    std::ostringstream why;
+    why << c.timeStep << " is " << c.timeStep / collision << " of the shortest collision time " << collision
+        << ": a collision would last fewer than " << 1.0 / kLargestTimeStepFraction
+        << " steps, and velocity Verlet then gains or loses tens of per cent of the energy per collision (unstable "
+           "beyond 0.64); use at most "
+        << kLargestTimeStepFraction * collision << " (the default is a 25th), or set allow_large_time_step = true in "
+        << "[simulation] (or --allow-large-time-step) to run it anyway";
+    throw InputError(c.sourceFile, c.timeStepLine, key, why.str());
+  }
+  if (c.timeStep > collision / 10.0)
+    std::cerr << "rdem: warning: " << c.sourceFile << ": key '" << key << "': " << c.timeStep
+              << " is more than a tenth of the shortest collision time " << collision
+              << "; contacts will be poorly resolved (the default is a 25th)\n";
+  const double steps = c.duration / dt;
+  if (!(steps >= 1.0 - 1e-9 && steps <= static_cast<double>(kMaxSteps)))
+    throw InputError(c.sourceFile, 0, "simulation.duration",
+                     "the duration " + std::to_string(c.duration) + " is " + std::to_string(steps) +
+                         " time steps of " + std::to_string(dt) + "; a run takes from 1 to " +
+                         std::to_string(kMaxSteps) + " steps");
+}
+
 
 struct Prepared {
   CaseDescription c;
@@ -83,10 +115,8 @@ Prepared prepare(const CLI::App& command, RunOptions& o, Simulation& sim) {
     for (const std::string& w : loaded.warnings) std::cerr << "rdem: warning: " << w << "\n";
     p.directory = o.outDirectory.empty() ? p.c.output.directory : o.outDirectory;
     setUpSimulation(p.c, sim);
-    if (p.c.timeStep > 0.0 && p.c.timeStep > sim.shortestCollisionTime() / 10.0)
-      std::cerr << "rdem: warning: " << o.caseFile << ": key '" << loaded.timeStepKey << "': " << p.c.timeStep
-                << " is more than a tenth of the shortest collision time " << sim.shortestCollisionTime()
-                << "; contacts will be poorly resolved (the default is a 25th)\n";
+    checkTimeStep(p.c, sim, loaded.timeStepKey, o.allowLargeTimeStep);
+    p.c.allowLargeTimeStep = p.c.allowLargeTimeStep || o.allowLargeTimeStep;
     sim.initialize();
     // The export checks its input (shape names) now, so that a refusal comes before any output.
     if (o.rockable) makeRockableExport(sim, p.c);
@@ -125,7 +155,8 @@ int runCase(const CLI::App& command, RunOptions options) {
     std::cerr << "rdem: error: <command line>: option '" << option << "': " << why << std::endl;
     return kExitBadInput;
   };
-  if (options.threads < 0) return bad("--threads", "must be >= 1");
+  if (options.threads < 0 || options.threads > kMaxThreads)
+    return bad("--threads", "must be in [1, " + std::to_string(kMaxThreads) + "]");
   if (options.maxSteps < 0) return bad("--max-steps", "must be >= 0 (0: the case's duration decides)");
   if (options.checkpointEvery < 0) return bad("--checkpoint-every", "must be >= 0 (0: no checkpoints)");
   if (!(options.progressInterval > 0.0)) return bad("--progress-interval", "must be > 0");
@@ -142,6 +173,8 @@ int runCase(const CLI::App& command, RunOptions options) {
     if (options.vtkEvery >= 0) p.c.output.vtkEvery = options.vtkEvery;
     if (options.vtkResolution != -1) p.c.output.vtkResolution = options.vtkResolution;
     prepareOutputDirectory(p.directory);
+    if (options.resumeDirectory.empty() && clearEarlierRun(p.directory, "run") && !options.quiet)
+      std::cerr << "rdem: " << p.directory << " held an earlier run's results: removed\n";
     if (p.c.output.vtkEvery > 0) {
       vtk.emplace((std::filesystem::path(p.directory) / "vtk").string(), sim, p.c.output.vtkEvery,
                   p.c.output.vtkResolution);
@@ -163,9 +196,6 @@ int runCase(const CLI::App& command, RunOptions options) {
   const bool resumed = !options.resumeDirectory.empty();
 
   const auto path = [&](const char* name) { return (std::filesystem::path(p.directory) / name).string(); };
-  TimeSeriesWriter series(path("timeseries.csv"), sim, resumed ? sim.stepCount() : -1);
-  if (!resumed) series.write(sim);
-  if (vtk) vtk->write(sim);
   // The case's duration counts from its start (start_step), also when resumed.
   const long endStep = c.startStep + static_cast<long>(std::ceil(c.duration / sim.timeStep() - 1e-9));
   const long lastStep = options.maxSteps > 0 ? std::min(endStep, c.startStep + options.maxSteps) : endStep;
@@ -177,52 +207,41 @@ int runCase(const CLI::App& command, RunOptions options) {
   double grainVolume = 0.0;
   for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
   const std::string optionsJson = savedOptions(p.caseText, options);
-  const auto start = std::chrono::steady_clock::now();
-  const long firstStep = sim.stepCount();
-  ProgressLine progress(options.quiet, options.progressInterval);
+  RunLoop loop(sim, lastStep);
+  loop.add<TimeSeriesObserver>(path("timeseries.csv"), sim, resumed,
+                               Trigger::everySteps(c.output.every, c.startStep).orElse(Trigger::atStep(endStep)));
+  if (vtk) loop.add<VtkObserver>(std::move(*vtk), c.output.vtkEvery);
+  loop.add<CheckpointObserver>(checkpointPath(p.directory), options.checkpointEvery, [&](const Simulation& sim) {
+    return Checkpoint{"run", optionsJson, sim.restartState(), {}};
+  });
+  loop.add<ProgressObserver>(options.quiet, options.progressInterval, Trigger::everySteps(1),
+                             [&](const Simulation& sim, const RunControl& loop) {
+                               const long step = sim.stepCount();
+                               const double rate = (step - loop.firstStep()) / loop.elapsedSeconds();
+                               const double kinetic = sim.kineticEnergy(), elastic = sim.elasticEnergy();
+                               std::ostringstream line;
+                               line.precision(4);
+                               line << "step " << step << "  t " << sim.time();
+                               if (sim.hasPressureSphere()) line << "  phi " << grainVolume / sim.pressureSphere().volume();
+                               line << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts "
+                                    << sim.grainContacts().size() << "  " << rate << " steps/s  "
+                                    << formatDuration((loop.lastStep() - step) / rate) << " left";
+                               return line.str();
+                             });
   installInterruptHandlers();
+  RunOutcome outcome;
   try {
-    while (sim.stepCount() < lastStep) {
-      sim.step();
-      const long step = sim.stepCount();
-      if ((step - c.startStep) % c.output.every == 0 || step == endStep) series.write(sim);
-      if (vtk) vtk->writeIfDue(sim);
-      if (options.checkpointEvery > 0 && (step % options.checkpointEvery == 0 || step == lastStep)) {
-        series.flush();
-        writeCheckpoint(checkpointPath(p.directory), Checkpoint{"run", optionsJson, sim.restartState(), {}});
-      }
-      if (const int signal = step < lastStep ? pendingInterrupt() : 0) {
-        // As `rdem compact`: save the run, write no final state, stop (app/interrupt.hpp).
-        series.flush();
-        writeCheckpoint(checkpointPath(p.directory), Checkpoint{"run", optionsJson, sim.restartState(), {}});
-        progress.end();
-        const Interrupted stopped(signal, interruptedMessage(signal, step, p.directory, "run"));
-        std::cerr << "\nrdem: " << stopped.what() << std::endl;
-        return stopped.exitCode();
-      }
-      const auto now = std::chrono::steady_clock::now();
-      if (progress.due(now)) {
-        const double rate = (step - firstStep) / std::chrono::duration<double>(now - start).count();
-        const double kinetic = sim.kineticEnergy(), elastic = sim.elasticEnergy();
-        std::ostringstream line;
-        line.precision(4);
-        line << "step " << step << "  t " << sim.time();
-        if (sim.hasPressureSphere()) line << "  phi " << grainVolume / sim.pressureSphere().volume();
-        line << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts "
-             << sim.grainContacts().size() << "  " << rate << " steps/s  " << formatDuration((lastStep - step) / rate)
-             << " left";
-        progress.show(now, line.str());
-      }
-    }
+    outcome = loop.run();
   } catch (const SimulationError& e) {
-    progress.end();
-    series.finish();
     std::cerr << "rdem: simulation stopped: " << e.what() << std::endl;
     return kExitSimulationFailed;
   }
-  progress.end();
-  series.finish();
-  if (vtk) vtk->write(sim);
+  if (outcome.end == RunEnd::Interrupted) {
+    // As `rdem compact`: the run is saved, no final state is written (run/interrupt.hpp).
+    const Interrupted stopped(outcome.signal, interruptedMessage(outcome.signal, sim.stepCount(), p.directory, "run"));
+    std::cerr << "\nrdem: " << stopped.what() << std::endl;
+    return stopped.exitCode();
+  }
   CaseDescription forState = c;
   forState.output.directory = p.directory;
   writeState(path("final_state.toml"), sim, forState);
@@ -232,11 +251,11 @@ int runCase(const CLI::App& command, RunOptions options) {
     for (const std::string& d : exported.dropped) std::cerr << "rdem: warning: Rockable export: dropped " << d << "\n";
     for (const std::string& f : writeRockableExport(path(kRockableSubdirectory), exported)) rockableFiles += ", " + f;
   }
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double elapsed = loop.elapsedSeconds();
   if (!options.quiet) {
     const ContactCounts n = countContacts(sim);
     std::cout << "rdem: " << (sim.stepCount() < endStep ? "stopped by --max-steps" : "done") << ", t = " << sim.time()
-              << " after " << sim.stepCount() - firstStep << " steps in " << elapsed << " s\n"
+              << " after " << outcome.steps << " steps in " << elapsed << " s\n"
               << "  kinetic energy " << sim.kineticEnergy() << ", elastic energy " << sim.elasticEnergy() << "\n"
               << "  contacts: " << n.grainGrain << " between grains (vertex-vertex " << n.of(ContactKind::VertexVertex)
               << ", vertex-edge " << n.of(ContactKind::VertexEdge) << ", vertex-face " << n.of(ContactKind::VertexFace)
@@ -259,6 +278,8 @@ Command addRunCommand(CLI::App& app) {
               "also write the final state as a Rockable run folder, DIR/rockable/{conf0,shapes.shp,drivingSystem.txt}");
   c->add_option("--out", options->outDirectory, "output directory (default: [output] directory of the case)");
   c->add_flag("--quiet", options->quiet, "print nothing but errors");
+  c->add_flag("--allow-large-time-step", options->allowLargeTimeStep,
+              "run a time step above a fifth of the shortest collision time (refused otherwise)");
   c->add_option("--threads", options->threads, "OpenMP threads (default 1, or OMP_NUM_THREADS); results do not depend on it");
   c->add_option("--max-steps", options->maxSteps, "stop after this many steps from the case's start (0: its duration decides)");
   c->add_option("--checkpoint-every", options->checkpointEvery,

@@ -5,7 +5,7 @@
 #include "geometry/mass_properties.hpp"
 #include "io/input_error.hpp"
 #include "io/obj_reader.hpp"
-#include "io/shp_format.hpp"
+#include "io/rockable/shp_format.hpp"
 
 namespace rdem {
 

@@ -11,16 +11,15 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/pvpython.hpp"
+#include "app/tool_path.hpp"
 #include "app/compaction_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
-#include "app/interrupt.hpp"
+#include "run/interrupt.hpp"
 #include "simulation/simulation.hpp"
 
-#ifndef RDEM_SOURCE_DIR
-#define RDEM_SOURCE_DIR "."
-#endif
 
 namespace rdem {
 namespace {
@@ -89,8 +88,15 @@ int runSweep(const CompactionOptions& options) {
   const std::string csvPath = (fs::path(options.outDirectory) / "sweep.csv").string();
   writeFileAtomically(csvPath, csv.str());
   const std::string png = (fs::path(options.outDirectory) / "figure4.png").string();
-  const std::string command = "/usr/bin/python3 " + std::string(RDEM_SOURCE_DIR) + "/tools/figure4.py --out '" + png +
-                              "' '" + csvPath + "'";
+  std::string script;
+  try {
+    script = toolPath("figure4.py");
+  } catch (const std::exception& e) {
+    std::cerr << "rdem sweep: wrote " << csvPath << " but not the figure: " << e.what() << "\n";
+    return kExitSimulationFailed;
+  }
+  const std::string command = "/usr/bin/python3 " + shellQuoted(script) + " --out " + shellQuoted(png) + " " +
+                              shellQuoted(csvPath);
   if (std::system(command.c_str()) != 0) {
     std::cerr << "rdem sweep: wrote " << csvPath << " but the figure failed (" << command << ")\n";
     return kExitSimulationFailed;

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
+
+#include "boundary/boundary.hpp"
 
 namespace rdem {
 
@@ -15,21 +18,20 @@ Vec3 PressureSphere::surfaceVelocity(const Vec3& x) const {
   return r > 0.0 ? Vec3(radialVelocity * d / r) : Vec3::Zero();
 }
 
-int findSphereContacts(const PressureSphere& sphere, int boundaryId, const PosedShape& grain, double range,
-                       std::vector<ContactGeometry>& out) {
+int PressureSphere::findContacts(const PosedShape& grain, double range, std::vector<ContactGeometry>& out) const {
   const Shape& s = *grain.shape;
   // The whole grain is deeper inside than the range: nothing to do.
-  if ((grain.center - sphere.center).norm() + s.boundingRadius <= sphere.radius - range) return 0;
+  if ((grain.center - center).norm() + s.boundingRadius <= radius - range) return 0;
   int found = 0;
   for (int v = 0; v < s.vertexCount(); ++v) {
-    const Vec3 d = grain.vertices[v] - sphere.center;
+    const Vec3 d = grain.vertices[v] - center;
     const double r = d.norm();
-    const double overlap = sphere.radius - r - s.radius;
+    const double overlap = radius - r - s.radius;
     if (overlap >= range) continue;
     ContactGeometry c;
-    c.type = ContactType::VertexSphere;
+    c.type = ContactType::VertexBoundary;
     c.featureI = v;
-    c.featureJ = boundaryId;
+    c.featureJ = 0;
     // Towards the centre; a vertex exactly at the centre of a tiny membrane gets any axis.
     c.normal = r > 0.0 ? Vec3(-d / r) : Vec3::UnitZ();
     c.overlap = overlap;
@@ -40,18 +42,40 @@ int findSphereContacts(const PressureSphere& sphere, int boundaryId, const Posed
   return found;
 }
 
-void halfKick(PressureSphere& sphere, double dt) {
+void PressureSphere::halfKick(double dt) {
   // Eq. 6, M R'' = F_out - p 4 pi R^2, plus the optional damping -(p 4 pi R^2 / v*) R'.
   // F_out = F_rest - C R': what does not depend on the membrane's own speed, and its
   // dashpots. Both damping terms take the new R' (backward Euler over the half step).
   const double h = 0.5 * dt;
-  const double pushed = sphere.pressure * sphere.area();
-  const double terminalDamping = sphere.terminalSpeed > 0.0 ? pushed / sphere.terminalSpeed : 0.0;
-  const double rest = sphere.outwardForce + sphere.contactDamping * sphere.velocityAtForces;
-  sphere.radialVelocity = (sphere.radialVelocity + h / sphere.mass * (rest - pushed)) /
-                          (1.0 + h / sphere.mass * (sphere.contactDamping + terminalDamping));
+  const double pushed = pressure * area();
+  const double terminalDamping = terminalSpeed > 0.0 ? pushed / terminalSpeed : 0.0;
+  const double rest = outwardForce + contactDamping * velocityAtForces;
+  radialVelocity = (radialVelocity + h / mass * (rest - pushed)) / (1.0 + h / mass * (contactDamping + terminalDamping));
 }
 
-void drift(PressureSphere& sphere, double dt) { sphere.radius += dt * sphere.radialVelocity; }
+void PressureSphere::takeLoad(const BoundaryLoad& load) {
+  // The grains push the membrane outward with their normal forces (the contact normal points
+  // inward, from the membrane to the grain).
+  outwardForce = load.normalForce;
+  contactDamping = load.normalDamping;
+  velocityAtForces = radialVelocity;
+}
+
+std::optional<std::string> PressureSphere::failure() const {
+  if (!(std::isfinite(mass) && mass > 0.0 && std::isfinite(pressure) && pressure >= 0.0 && center.allFinite() &&
+        std::isfinite(terminalSpeed) && terminalSpeed >= 0.0))
+    return "the pressure sphere's mass, pressure, centre or terminal speed is not valid";
+  if (std::isfinite(radius) && radius > 0.0 && std::isfinite(radialVelocity)) return std::nullopt;
+  std::ostringstream what;
+  what << "the pressure sphere's radius became " << radius << " (its fictitious mass may be too small for the pressure)";
+  return what.str();
+}
+
+std::string PressureSphere::deepOverlapHint() const {
+  std::ostringstream hint;
+  hint << " (the membrane's fictitious mass " << mass << " may be too small for the pressure " << pressure
+       << ": it drags the grains it meets too hard)";
+  return hint.str();
+}
 
 }  // namespace rdem

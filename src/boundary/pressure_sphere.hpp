@@ -1,4 +1,5 @@
-// The pressure-controlled spherical membrane of the radial compaction (paper, eq. 6): a
+// The pressure-controlled spherical membrane of the radial compaction (paper, eq. 6; a
+// boundary of boundary/boundary.hpp): a
 // sphere of centre c and radius R(t) holding the grains inside, pressed inward by the
 // pressure p and pushed outward by the grains. Its radius obeys
 //     M R'' = F_out - p 4 pi R^2,
@@ -21,6 +22,8 @@
 // means the grain crosses the surface.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "contact/contact_geometry.hpp"
@@ -28,7 +31,11 @@
 
 namespace rdem {
 
+struct BoundaryLoad;
+
 struct PressureSphere {
+  static constexpr const char* name = "pressure_sphere";
+  static constexpr bool takesLoad = true;  ///< F_out drives R (eq. 6)
   Vec3 center = Vec3::Zero();
   double radius = 1.0;         ///< R
   double radialVelocity = 0.0; ///< R', > 0 when expanding
@@ -46,15 +53,26 @@ struct PressureSphere {
   Vec3 surfaceVelocity(const Vec3& x) const;
   /// Volume enclosed, 4/3 pi R^3.
   double volume() const;
+
+  /// Append the vertex-membrane contacts of a posed grain with overlap below `range`.
+  int findContacts(const PosedShape& grain, double range, std::vector<ContactGeometry>& out) const;
+  Vec3 velocityAt(const Vec3& x) const { return surfaceVelocity(x); }
+  /// The two halves of the velocity-Verlet step of R, run with the grains' (stages 1, 2, 7);
+  /// the half kick is implicit in R' for the damping (see above).
+  void halfKick(double dt);
+  void drift(double dt) { radius += dt * radialVelocity; }
+  /// F_out = the sum of the normal forces, C = the sum of their dashpots, at this R'.
+  void takeLoad(const BoundaryLoad& load);
+  std::optional<std::string> failure() const;
+  std::string deepOverlapHint() const;
+  std::string label(int) const { return "the pressure sphere"; }
+  template <class Archive>
+  void archive(Archive& a) {
+    a(center);
+    for (double* v : {&radius, &radialVelocity, &mass, &pressure, &terminalSpeed, &outwardForce, &contactDamping,
+                      &velocityAtForces})
+      a(*v);
+  }
 };
-
-/// Append the vertex-membrane contacts of a posed grain with overlap below `range`.
-int findSphereContacts(const PressureSphere& sphere, int boundaryId, const PosedShape& grain, double range,
-                       std::vector<ContactGeometry>& out);
-
-/// The two halves of the velocity-Verlet step of R, run with the grains' (stages 1, 2, 7);
-/// the half kick is implicit in R' for the damping (see above).
-void halfKick(PressureSphere& sphere, double dt);
-void drift(PressureSphere& sphere, double dt);
 
 }  // namespace rdem

@@ -1,32 +1,34 @@
 #include "boundary/wall.hpp"
 
+#include <cmath>
+
 namespace rdem {
 
-int findWallContacts(const Wall& wall, int wallId, const PosedShape& grain, double range,
-                     std::vector<ContactGeometry>& out) {
+int Wall::findContacts(const PosedShape& grain, double range, std::vector<ContactGeometry>& out) const {
   const Shape& s = *grain.shape;
   // The whole grain is farther than its bounding radius from the plane: nothing to do.
-  if ((grain.center - wall.point).dot(wall.normal) >= s.boundingRadius + range) return 0;
+  if ((grain.center - point).dot(normal) >= s.boundingRadius + range) return 0;
   int found = 0;
   for (int v = 0; v < s.vertexCount(); ++v) {
-    const double height = (grain.vertices[v] - wall.point).dot(wall.normal);
+    const double height = (grain.vertices[v] - point).dot(normal);
     const double overlap = height - s.radius;
     if (overlap >= range) continue;
     ContactGeometry c;
-    c.type = ContactType::VertexWall;
+    c.type = ContactType::VertexBoundary;
     c.featureI = v;
-    c.featureJ = wallId;
-    c.normal = wall.normal;
+    c.featureJ = 0;
+    c.normal = normal;
     c.overlap = overlap;
-    c.point = grain.vertices[v] - wall.normal * (s.radius + 0.5 * overlap);
+    c.point = grain.vertices[v] - normal * (s.radius + 0.5 * overlap);
     out.push_back(c);
     ++found;
   }
   return found;
 }
 
-void moveWalls(std::vector<Wall>& walls, double dt) {
-  for (Wall& w : walls) w.point += w.velocity * dt;
+std::optional<std::string> Wall::failure() const {
+  if (point.allFinite() && velocity.allFinite() && std::abs(normal.norm() - 1.0) < 1e-9) return std::nullopt;
+  return "its point, normal or velocity is not finite, or its normal is not a unit vector";
 }
 
 }  // namespace rdem

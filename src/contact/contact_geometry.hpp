@@ -15,12 +15,13 @@
 namespace rdem {
 
 /// The ordered feature pair. VertexEdge = vertex of i on edge of j; EdgeVertex = edge of i
-/// on vertex of j; likewise for faces. Plane walls and the pressure sphere touch grain
-/// vertices (VertexWall, VertexSphere): j is then the boundary's id.
-enum class ContactType : std::uint8_t { VertexVertex, VertexEdge, EdgeVertex, VertexFace, FaceVertex, EdgeEdge, VertexWall, VertexSphere };
+/// on vertex of j; likewise for faces. VertexBoundary: a vertex of grain i on a boundary
+/// (boundary/boundary.hpp); j is then the boundary's id and featureJ its own feature (0 for
+/// a plane or a sphere).
+enum class ContactType : std::uint8_t { VertexVertex, VertexEdge, EdgeVertex, VertexFace, FaceVertex, EdgeEdge, VertexBoundary };
 
 /// The paper's four elementary kinds, merging the two orders of a mixed pair; Wall stands
-/// for any grain-boundary contact (plane or sphere).
+/// for any grain-boundary contact.
 enum class ContactKind : std::uint8_t { VertexVertex, VertexEdge, VertexFace, EdgeEdge, Wall };
 inline constexpr int kContactKindCount = 5;
 
@@ -32,8 +33,7 @@ inline ContactKind kindOf(ContactType t) {
     case ContactType::VertexFace:
     case ContactType::FaceVertex: return ContactKind::VertexFace;
     case ContactType::EdgeEdge: return ContactKind::EdgeEdge;
-    case ContactType::VertexWall:
-    case ContactType::VertexSphere: break;
+    case ContactType::VertexBoundary: break;
   }
   return ContactKind::Wall;
 }
@@ -52,7 +52,7 @@ inline std::string_view kindName(ContactKind k) {
 struct ContactGeometry {
   ContactType type = ContactType::VertexVertex;
   int featureI = -1;  ///< vertex, edge or face id in grain i's shape (per `type`)
-  int featureJ = -1;  ///< vertex, edge or face id in grain j's shape (or the wall id)
+  int featureJ = -1;  ///< vertex, edge or face id in grain j's shape (or the boundary's own feature)
   float weight = 1.0f;  ///< handover blend weight (fills the padding before `normal`)
   Vec3 normal = Vec3::UnitZ();
   Vec3 point = Vec3::Zero();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "contact/contact_geometry.hpp"
+#include "support/assert.hpp"
 #include "support/parallel.hpp"
 
 namespace rdem {
@@ -118,6 +119,7 @@ void ContactStore::fill(int groups, FindGroup find, WorkBefore workBefore) {
       running += groupCount_[g];
     }
     groupBegin_[groups] = running;
+    RDEM_ASSERT(running == current_.size(), "contact groups do not cover the contacts");
     return;
   }
   threadOffset_[0] = 0;

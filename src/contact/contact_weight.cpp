@@ -214,8 +214,7 @@ ContactWeight contactWeight(const PosedShape& a, const PosedShape& b, const Cont
       edgeEdgeWeight(a, c.featureI, b, c.featureJ, s, t, sine2, width, &out);
       break;
     }
-    case ContactType::VertexWall:
-    case ContactType::VertexSphere: break;
+    case ContactType::VertexBoundary: break;
   }
   return out;
 }

@@ -339,8 +339,7 @@ void examineCandidates(PairContext& ctx, const FeaturePair* first, const Feature
       case ContactType::VertexFace: examineRun(ctx, p, runEnd, vertexOnFace); break;
       case ContactType::FaceVertex: examineRun(ctx, p, runEnd, faceOnVertex); break;
       case ContactType::EdgeEdge: examineRun(ctx, p, runEnd, edgeEdge); break;
-      case ContactType::VertexWall:
-      case ContactType::VertexSphere: break;
+      case ContactType::VertexBoundary: break;
     }
     p = runEnd;
   }

@@ -1,9 +1,12 @@
 #include "contact/neighbor_list.hpp"
 
 #include "contact/verlet_criterion.hpp"
+#include "support/assert.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace rdem {
 
@@ -15,6 +18,9 @@ bool NeighborList::needsRebuild(const std::vector<Vec3>& positions) const {
 }
 
 void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<double>& boundingRadii) {
+  for (size_t g = 0; g < positions.size(); ++g)
+    if (!positions[g].allFinite())
+      throw std::domain_error("grain " + std::to_string(g) + " has a non-finite position (the neighbour grid cannot hold it)");
   ++rebuilds_;
   positionsAtBuild_ = positions;
   pairs_.clear();
@@ -32,14 +38,17 @@ void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<d
   }
   // A cell at least as wide as the largest interaction distance: neighbours are in the
   // 27 surrounding cells. Cap the number of cells for dilute systems.
+  // The counts are taken in floating point before any conversion: grains far apart (or a
+  // blown-up state) would overflow an integer count of tiny cells.
   double cell = 2.0 * maxRadius + skin_;
   const Vec3 extent = hi - lo;
-  auto cellsAlong = [&](double length) { return std::max(1, static_cast<int>(length / cell) + 1); };
-  while (double(cellsAlong(extent.x())) * cellsAlong(extent.y()) * cellsAlong(extent.z()) > 8.0 * n + 64) cell *= 1.5;
-  const int nx = cellsAlong(extent.x()), ny = cellsAlong(extent.y()), nz = cellsAlong(extent.z());
+  auto cellsAlong = [&](double length) { return std::floor(length / cell) + 1.0; };
+  while (cellsAlong(extent.x()) * cellsAlong(extent.y()) * cellsAlong(extent.z()) > 8.0 * n + 64) cell *= 1.5;
+  const int nx = static_cast<int>(cellsAlong(extent.x())), ny = static_cast<int>(cellsAlong(extent.y())),
+            nz = static_cast<int>(cellsAlong(extent.z()));
   auto cellIndex = [&](int cx, int cy, int cz) { return (cz * ny + cy) * nx + cx; };
   auto coordinate = [&](double x, double origin, int count) {
-    return std::min(count - 1, static_cast<int>((x - origin) / cell));
+    return static_cast<int>(std::min(count - 1.0, std::floor((x - origin) / cell)));
   };
 
   // Counting sort of the grains by cell.
@@ -77,6 +86,7 @@ void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<d
     std::sort(candidates_.begin(), candidates_.end());
     for (int j : candidates_) pairs_.emplace_back(i, j);
   }
+  RDEM_ASSERT(std::is_sorted(pairs_.begin(), pairs_.end()), "neighbour pairs out of (i, j) order");
   indexPairsByGrain(n);
 }
 

@@ -19,6 +19,7 @@ class NeighborList {
   /// True when grains may have moved enough since the last build to miss a contact.
   bool needsRebuild(const std::vector<Vec3>& positions) const;
 
+  /// Throws std::domain_error when a position is not finite (the grid cannot hold it).
   void build(const std::vector<Vec3>& positions, const std::vector<double>& boundingRadii);
 
   /// Candidate pairs, sorted by (i, j), i < j.

@@ -1,4 +1,4 @@
-// A triangulated picture of an R-shape's surface, for visualisation (io/vtk_*): the union of
+// A triangulated picture of an R-shape's surface, for visualisation (io/vtk/): the union of
 // one closed piece per skeleton feature, whose union is the Minkowski sum of the skeleton and
 // the ball of radius R as drawn by a renderer (hidden parts of a piece lie inside another):
 //   vertex -> UV sphere of radius R centred on it (`resolution` segments around its z axis,

@@ -33,4 +33,5 @@ void writeFileAtomically(const std::string& path, const std::string& content);
 /// throws std::runtime_error saying why not.
 void prepareOutputDirectory(const std::string& directory);
 
+
 }  // namespace rdem

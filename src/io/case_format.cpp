@@ -2,8 +2,8 @@
 
 #include "io/case_reader.hpp"
 #include "io/input_error.hpp"
-#include "io/rockable_conf.hpp"
-#include "io/rockable_import.hpp"
+#include "io/rockable/rockable_conf.hpp"
+#include "io/rockable/rockable_import.hpp"
 
 namespace rdem {
 

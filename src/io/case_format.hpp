@@ -1,5 +1,5 @@
 // A case given in either format rdem reads: its own TOML case (io/case_reader.hpp) or a
-// Rockable configuration file (io/rockable_import.hpp). `Automatic` recognises a Rockable
+// Rockable configuration file (io/rockable/rockable_import.hpp). `Automatic` recognises a Rockable
 // conf by its first word, `Rockable`; anything else is read as TOML.
 #pragma once
 

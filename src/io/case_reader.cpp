@@ -15,17 +15,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void readSimulation(const TomlTable& t, CaseDescription& c) {
   t.allowOnly({"duration", "time_step", "gravity", "seed", "neighbor_skin", "max_overlap", "viscous_damping", "start_time",
-              "start_step"});
+              "start_step", "allow_large_time_step"});
   if (!t.has("duration")) t.fail("duration", "is required (simulated time to run)");
   c.duration = t.number("duration", 0.0, 0.0, kInf, false);
   c.timeStep = t.number("time_step", 0.0, 0.0, kInf);
+  if (t.has("time_step")) c.timeStepLine = t.line("time_step");
+  c.allowLargeTimeStep = t.boolean("allow_large_time_step", false);
   c.gravity = t.vector3("gravity", Vec3::Zero());
   c.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0));
   c.neighborSkin = t.number("neighbor_skin", 0.0, 0.0, kInf);
   c.maxOverlapFraction = t.number("max_overlap", 0.5, 0.0, 1.0, false, true);
   c.viscousDamping = t.number("viscous_damping", 0.0, 0.0, kInf);
   c.startTime = t.number("start_time", 0.0);
-  c.startStep = t.integer("start_step", 0, 0);
+  c.startStep = t.integer("start_step", 0, 0, kMaxSteps);
 }
 
 int shapeIndex(const TomlTable& t, const std::map<std::string, int>& names) {
@@ -80,7 +82,7 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
                  "max_attempts"});
     RandomInsertion in;
     in.shape = shapeIndex(t, names);
-    in.count = static_cast<int>(t.integer("count", 0, 1));
+    in.count = static_cast<int>(t.integer("count", 0, 1, std::numeric_limits<int>::max()));
     if (!t.has("count")) t.fail("count", "is required");
     if (t.has("radius")) {  // a ball
       if (t.has("box_min") || t.has("box_max")) t.fail("radius", "give either a ball (center, radius) or a box, not both");
@@ -94,7 +96,7 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
     }
     in.maxSpeed = t.number("max_speed", 0.0, 0.0, kInf);
     in.maxAngularSpeed = t.number("max_angular_speed", 0.0, 0.0, kInf);
-    in.maxAttemptsPerGrain = static_cast<int>(t.integer("max_attempts", 10000, 1));
+    in.maxAttemptsPerGrain = static_cast<int>(t.integer("max_attempts", 10000, 1, std::numeric_limits<int>::max()));
     c.insertions.push_back(in);
   }
   for (const TomlTable& t : root.tables("wall")) {
@@ -105,7 +107,7 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
     if (!(n.norm() > 0.0)) t.fail("normal", "must not be zero");
     w.normal = n.normalized();
     w.velocity = t.vector3("velocity", Vec3::Zero());
-    c.walls.push_back(w);
+    c.boundaries.push_back(w);
   }
   if (root.has("sphere")) {
     const TomlTable t = root.table("sphere");
@@ -119,18 +121,17 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
     p.mass = t.number("mass", 0.0, 0.0, kInf, false);
     p.pressure = t.number("pressure", 0.0, 0.0, kInf);
     p.terminalSpeed = t.number("terminal_speed", 0.0, 0.0, kInf);
-    c.sphere = p;
+    c.boundaries.push_back(p);
   }
   if (c.grains.empty() && c.insertions.empty()) throw InputError(path, 0, "grain", "the case has no grains ([[grain]] or [[insert]])");
 
   const TomlTable output = root.table("output");
   output.allowOnly({"directory", "every", "vtk_every", "vtk_resolution"});
   c.output.directory = output.string("directory", "out");
-  c.output.every = output.integer("every", 100, 1);
-  c.output.vtkEvery = output.integer("vtk_every", 0, 0);
-  c.output.vtkResolution = static_cast<int>(output.integer("vtk_resolution", kDefaultMeshResolution, kMinimumMeshResolution));
-  if (c.output.vtkResolution > kMaximumMeshResolution)
-    output.fail("vtk_resolution", "must be at most " + std::to_string(kMaximumMeshResolution));
+  c.output.every = output.integer("every", 100, 1, kMaxSteps);
+  c.output.vtkEvery = output.integer("vtk_every", 0, 0, kMaxSteps);
+  c.output.vtkResolution =
+      static_cast<int>(output.integer("vtk_resolution", kDefaultMeshResolution, kMinimumMeshResolution, kMaximumMeshResolution));
   return c;
 }
 

@@ -20,7 +20,10 @@ constexpr char kMagic[8] = {'R', 'D', 'E', 'M', 'C', 'K', 'P', 'T'};
 // Version 2 added the membrane's contact damping and the R' of its forces (its implicit
 // half kick); version 1 files still read, with both taken as for no contact damping.
 // Version 3 added the wall time of the run so far (the last field); older files read with 0.
-constexpr std::uint32_t kVersion = 3;
+// Version 4 writes the boundaries as one list, each as its name and its archived fields
+// (boundary/boundary.hpp), and merges the two vertex-boundary contact types into one; older
+// files read their walls, then their sphere, into that list.
+constexpr std::uint32_t kVersion = 4;
 constexpr std::uint32_t kByteOrder = 0x01020304;
 
 std::uint64_t fnv1a(const char* data, size_t size) {
@@ -72,6 +75,9 @@ class Encoder {
     put(c.normalForce);
     put(c.tangentialForce);
   }
+  /// Archive interface of boundary/boundary.hpp.
+  void operator()(const double& v) { put(v); }
+  void operator()(const Vec3& v) { put(v); }
   std::string& bytes() { return bytes_; }
 
  private:
@@ -82,6 +88,7 @@ class Decoder {
  public:
   Decoder(const std::string& bytes, size_t end, std::string file) : bytes_(bytes), end_(end), file_(std::move(file)) {}
   void field(const char* name) { field_ = name; }
+  void setVersion(std::uint32_t version) { version_ = version; }
   template <class T>
   T get() {
     static_assert(std::is_arithmetic_v<T> || std::is_enum_v<T>);
@@ -124,7 +131,9 @@ class Decoder {
     c.i = get<int>();
     c.j = get<int>();
     c.geometry.type = get<ContactType>();
-    if (static_cast<int>(c.geometry.type) > static_cast<int>(ContactType::VertexSphere)) fail("unknown contact type");
+    // Versions 1 to 3 had VertexWall (6) and VertexSphere (7): both are VertexBoundary now.
+    if (version_ < 4 && static_cast<int>(c.geometry.type) == 7) c.geometry.type = ContactType::VertexBoundary;
+    if (static_cast<int>(c.geometry.type) > static_cast<int>(ContactType::VertexBoundary)) fail("unknown contact type");
     c.geometry.featureI = get<int>();
     c.geometry.featureJ = get<int>();
     c.geometry.normal = getVec3();
@@ -135,6 +144,9 @@ class Decoder {
     c.tangentialForce = getVec3();
     return c;
   }
+  /// Archive interface of boundary/boundary.hpp.
+  void operator()(double& v) { v = get<double>(); }
+  void operator()(Vec3& v) { v = getVec3(); }
   bool atEnd() const { return at_ == end_; }
   [[noreturn]] void fail(const std::string& why) const {
     throw InputError(file_, 0, field_, why + " (not a checkpoint of this rdem, or damaged)");
@@ -147,7 +159,47 @@ class Decoder {
   const std::string& bytes_;
   size_t at_ = 0, end_;
   std::string file_, field_ = "header";
+  std::uint32_t version_ = kVersion;
 };
+
+/// Version 4: a count, then each boundary as its name and its archived fields.
+std::vector<Boundary> decodeBoundaries(Decoder& d) {
+  std::vector<Boundary> out(d.getCount(1));
+  for (Boundary& b : out) {
+    const std::string name = d.getString();
+    if (!boundaryNamed(name, b)) d.fail("unknown boundary '" + name + "'");
+    std::visit([&](auto& boundary) { boundary.archive(d); }, b);
+  }
+  return out;
+}
+
+/// Versions 1 to 3: the walls (point, normal, velocity), then an optional sphere (without its
+/// contact damping and R' of the forces before version 2).
+std::vector<Boundary> decodeVersion3Boundaries(Decoder& d, std::uint32_t version) {
+  std::vector<Boundary> out;
+  const size_t walls = d.getCount(72);
+  for (size_t k = 0; k < walls; ++k) {
+    Wall w;
+    w.point = d.getVec3();
+    w.normal = d.getVec3();
+    w.velocity = d.getVec3();
+    out.push_back(w);
+  }
+  if (d.get<std::uint8_t>()) {
+    PressureSphere p;
+    p.center = d.getVec3();
+    for (double* v : {&p.radius, &p.radialVelocity, &p.mass, &p.pressure, &p.terminalSpeed, &p.outwardForce})
+      *v = d.get<double>();
+    if (version >= 2) {
+      p.contactDamping = d.get<double>();
+      p.velocityAtForces = d.get<double>();
+    } else {
+      p.velocityAtForces = p.radialVelocity;
+    }
+    out.push_back(p);
+  }
+  return out;
+}
 
 constexpr size_t kContactBytes = 2 * sizeof(int) + 1 + 2 * sizeof(int) + 14 * sizeof(double);
 
@@ -183,19 +235,11 @@ std::string encodeCheckpoint(const Checkpoint& c) {
   e.put(g.torque);
   e.put(s.positionsAtListBuild);
   e.put(s.orientationsAtListBuild);
-  e.put<std::uint64_t>(s.walls.size());
-  for (const Wall& w : s.walls) {
-    e.put(w.point);
-    e.put(w.normal);
-    e.put(w.velocity);
-  }
-  e.put<std::uint8_t>(s.sphere.has_value());
-  if (s.sphere) {
-    const PressureSphere& p = *s.sphere;
-    e.put(p.center);
-    for (double v : {p.radius, p.radialVelocity, p.mass, p.pressure, p.terminalSpeed, p.outwardForce,
-                     p.contactDamping, p.velocityAtForces})
-      e.put(v);
+  e.put<std::uint64_t>(s.boundaries.size());
+  for (const Boundary& b : s.boundaries) {
+    e.put(std::string(boundaryName(b)));
+    Boundary copy = b;
+    std::visit([&](auto& boundary) { boundary.archive(e); }, copy);
   }
   e.put(s.grainContacts);
   e.put<std::uint64_t>(s.grainContactGroups.size());
@@ -230,6 +274,7 @@ Checkpoint decodeCheckpoint(const std::string& bytes, const std::string& file) {
   if (version < 1 || version > kVersion)
     d.fail("version " + std::to_string(version) + ", this rdem reads versions 1 to " + std::to_string(kVersion));
   if (fnv1a(bytes.data(), end) != stored) d.fail("its checksum does not match its contents");
+  d.setVersion(version);
 
   Checkpoint c;
   d.field("command");
@@ -260,28 +305,8 @@ Checkpoint decodeCheckpoint(const std::string& bytes, const std::string& file) {
   d.field("verlet lists");
   s.positionsAtListBuild = d.getVector<Vec3>(24, vec3);
   s.orientationsAtListBuild = d.getVector<Quat>(32, quat);
-  d.field("walls");
-  s.walls = d.getVector<Wall>(72, [&] {
-    Wall w;
-    w.point = d.getVec3();
-    w.normal = d.getVec3();
-    w.velocity = d.getVec3();
-    return w;
-  });
-  d.field("sphere");
-  if (d.get<std::uint8_t>()) {
-    PressureSphere p;
-    p.center = d.getVec3();
-    for (double* v : {&p.radius, &p.radialVelocity, &p.mass, &p.pressure, &p.terminalSpeed, &p.outwardForce})
-      *v = d.get<double>();
-    if (version >= 2) {
-      p.contactDamping = d.get<double>();
-      p.velocityAtForces = d.get<double>();
-    } else {
-      p.velocityAtForces = p.radialVelocity;
-    }
-    s.sphere = p;
-  }
+  d.field("boundaries");
+  s.boundaries = version >= 4 ? decodeBoundaries(d) : decodeVersion3Boundaries(d, version);
   auto offset = [&] { return static_cast<size_t>(d.get<std::uint64_t>()); };
   d.field("grain contacts");
   s.grainContacts = d.getVector<Contact>(kContactBytes, [&] { return d.getContact(); });

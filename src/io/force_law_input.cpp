@@ -18,6 +18,7 @@ bool readLawByName(const std::string& name, const TomlTable& t, const std::vecto
     for (const auto& p : Law::parameters())
       law.*(p.field) = t.number(p.key, p.defaultValue, p.minimum, p.maximum, p.minimumIncluded, p.maximumIncluded);
     law.completeDefaults([&](const char* key) { return t.has(key); });
+    if (const std::optional<LawProblem> problem = law.inconsistency()) t.fail(problem->key, problem->why);
     out = law;
     return true;
   }

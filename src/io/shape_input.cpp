@@ -4,7 +4,7 @@
 
 #include "geometry/mass_properties.hpp"
 #include "io/obj_reader.hpp"
-#include "io/shp_format.hpp"
+#include "io/rockable/shp_format.hpp"
 
 namespace rdem {
 namespace {

@@ -35,6 +35,7 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
   o << "[simulation]\n";
   o << "duration = " << original.duration << "\n";
   o << "time_step = " << sim.timeStep() << "\n";
+  if (original.allowLargeTimeStep) o << "allow_large_time_step = true\n";
   o << "gravity = " << vec(sim.gravity()) << "\n";
   o << "seed = " << original.seed << "\n";
   o << "neighbor_skin = " << sim.neighborSkin() << "\n";
@@ -72,14 +73,15 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
     }
     o << "volume = " << s.volume << "\ninertia_per_mass = " << vec(s.inertiaPerMass) << "\n";
   }
-  for (const Wall& w : sim.walls())
-    o << "\n[[wall]]\npoint = " << vec(w.point) << "\nnormal = " << vec(w.normal) << "\nvelocity = " << vec(w.velocity)
-      << "\n";
-  if (sim.hasPressureSphere()) {
-    const PressureSphere& p = sim.pressureSphere();
-    o << "\n[sphere]\ncenter = " << vec(p.center) << "\nradius = " << p.radius << "\nradial_velocity = " << p.radialVelocity
-      << "\nmass = " << p.mass << "\npressure = " << p.pressure << "\nterminal_speed = " << p.terminalSpeed << "\n";
-  }
+  for (const Boundary& b : sim.boundaries())
+    if (const Wall* w = std::get_if<Wall>(&b))
+      o << "\n[[wall]]\npoint = " << vec(w->point) << "\nnormal = " << vec(w->normal) << "\nvelocity = " << vec(w->velocity)
+        << "\n";
+  for (const Boundary& b : sim.boundaries())
+    if (const PressureSphere* p = std::get_if<PressureSphere>(&b))
+      o << "\n[sphere]\ncenter = " << vec(p->center) << "\nradius = " << p->radius
+        << "\nradial_velocity = " << p->radialVelocity << "\nmass = " << p->mass << "\npressure = " << p->pressure
+        << "\nterminal_speed = " << p->terminalSpeed << "\n";
   const GrainSet& g = sim.grains();
   for (int k = 0; k < g.size(); ++k) {
     const Quat& q = g.orientation[k];

@@ -1,6 +1,7 @@
 #include "io/timeseries_writer.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -27,9 +28,12 @@ TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const Simulation& si
     if (old && std::getline(old, line) && line == header) {
       while (std::getline(old, line)) {
         const size_t comma = line.find(',');
-        // A row cut short by a kill is the last one, and later than the checkpoint.
+        // A row cut short by a kill is the last one, and later than the checkpoint; a row
+        // whose step is not a number ends the kept rows too.
         if (comma == std::string::npos || std::count(line.begin(), line.end(), ',') != columns) break;
-        if (std::stol(line.substr(0, comma)) > resumeAfterStep) break;
+        long step = 0;
+        const auto [end, error] = std::from_chars(line.data(), line.data() + comma, step);
+        if (error != std::errc() || end != line.data() + comma || step > resumeAfterStep) break;
         kept += line + "\n";
       }
     }

@@ -1,6 +1,7 @@
 #include "io/toml_input.hpp"
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -62,7 +63,12 @@ void TomlTable::allowOnly(const std::vector<std::string>& keys) const {
 }
 
 double TomlTable::toNumber(const toml::value& v, const std::string& key) const {
-  if (v.is_floating()) return v.as_floating();
+  if (v.is_floating()) {
+    // A literal beyond the double range (1e309) is read as the largest double: refused, as
+    // no value of a case is that large.
+    if (std::abs(v.as_floating()) == std::numeric_limits<double>::max()) fail(key, "is out of the range of a number");
+    return v.as_floating();
+  }
   if (v.is_integer()) return static_cast<double>(v.as_integer());
   fail(key, "must be a number");
 }
@@ -90,12 +96,13 @@ double TomlTable::number(const std::string& key, double defaultValue, double lo,
   return x;
 }
 
-long TomlTable::integer(const std::string& key, long defaultValue, long minimum) const {
+long TomlTable::integer(const std::string& key, long defaultValue, long minimum, long maximum) const {
   if (!has(key)) return defaultValue;
   const toml::value& v = at(key);
   if (!v.is_integer()) fail(key, "must be an integer");
   const long x = static_cast<long>(v.as_integer());
   if (x < minimum) fail(key, "must be >= " + std::to_string(minimum) + " (got " + std::to_string(x) + ")");
+  if (x > maximum) fail(key, "must be <= " + std::to_string(maximum) + " (got " + std::to_string(x) + ")");
   return x;
 }
 
@@ -197,9 +204,55 @@ std::vector<TomlTable> TomlTable::tables(const std::string& key) const {
 
 namespace {
 
+/// TOML nests arrays, inline tables and dotted keys without bound, and toml11 parses them by
+/// recursion: a deep enough input overflows the stack, and a long dotted header takes
+/// quadratic time. No case nests more than a few levels, so deeper ones are refused first,
+/// by a scan that follows strings and comments: the line of the first level past the bound,
+/// or 0.
+constexpr int kMaxTomlNesting = 32;
+
+int tooDeeplyNested(const std::string& text) {
+  int line = 1, brackets = 0, dots = 0;
+  bool inComment = false, inKey = true;  // inKey: before the '=' of a key, or in a [header]
+  char quote = 0;                         // strings are taken to end with their line
+  for (size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (c == '\n') {
+      ++line;
+      inComment = false;
+      quote = 0;
+      inKey = brackets == 0;
+      dots = 0;
+      continue;
+    }
+    if (inComment) continue;
+    if (quote != 0) {
+      if (c == '\\' && quote == '"') ++k;
+      else if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '#') inComment = true;
+    else if (c == '"' || c == '\'') quote = c;
+    else if (c == '=') inKey = false;
+    else if (c == '.' && inKey) ++dots;
+    else if ((c == '[' || c == '{') && !(inKey && brackets == 0)) ++brackets;  // a header's [ is not a level
+    else if ((c == ']' || c == '}') && brackets > 0 && !inKey) --brackets;
+    if (brackets > kMaxTomlNesting || dots > kMaxTomlNesting) return line;
+  }
+  return 0;
+}
+
 TomlTable parseTomlStream(std::istream& in, const std::string& path) {
+  std::ostringstream whole;
+  whole << in.rdbuf();
+  const std::string text = whole.str();
+  if (const int line = tooDeeplyNested(text))
+    throw InputError(path, line, "",
+                     "nested more than " + std::to_string(kMaxTomlNesting) +
+                         " levels deep (arrays, inline tables or dotted keys); a case needs a few");
   try {
-    auto root = std::make_shared<const toml::value>(toml::parse(in, path));
+    std::istringstream parsed(text);
+    auto root = std::make_shared<const toml::value>(toml::parse(parsed, path));
     return TomlTable(root.get(), root, path, "");
   } catch (const toml::syntax_error& e) {
     // toml11's message already shows the offending line with a caret.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <initializer_list>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,7 +37,9 @@ class TomlTable {
   /// A number in [lo, hi] (bounds open when the flags say so).
   double number(const std::string& key, double defaultValue, double lo, double hi, bool loIncluded = true,
                 bool hiIncluded = true) const;
-  long integer(const std::string& key, long defaultValue, long minimum) const;
+  /// An integer in [minimum, maximum].
+  long integer(const std::string& key, long defaultValue, long minimum,
+               long maximum = std::numeric_limits<long>::max()) const;
   bool boolean(const std::string& key, bool defaultValue) const;
   std::string string(const std::string& key) const;
   std::string string(const std::string& key, const std::string& defaultValue) const;

@@ -5,6 +5,8 @@
 // force exerted by j on i: normal component f_n >= 0 along `normal`, plus a tangential part.
 #pragma once
 
+#include <string>
+
 #include "geometry/math.hpp"
 
 namespace rdem {
@@ -21,6 +23,12 @@ struct ContactKinematics {
 struct ContactForce {
   double normal = 0.0;               ///< f_n >= 0
   Vec3 tangential = Vec3::Zero();    ///< f_t, in the tangent plane
+};
+
+/// Parameters of a force law that contradict each other: the key to blame and why.
+struct LawProblem {
+  const char* key;
+  std::string why;
 };
 
 /// One scalar parameter of a force law, as the case file names it. The io layer reads

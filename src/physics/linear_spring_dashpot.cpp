@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 #include "geometry/math.hpp"
 
@@ -16,6 +17,22 @@ const std::vector<LawParameter<LinearSpringDashpot>>& LinearSpringDashpot::param
       {"mu", "-", "Coulomb friction coefficient", 0.0, 0.0, inf, true, false, &LinearSpringDashpot::friction},
   };
   return list;
+}
+
+std::optional<LawProblem> LinearSpringDashpot::inconsistency() const {
+  if (friction > 0.0 && tangentialStiffness <= 0.0)
+    return LawProblem{"kt", "is 0 while mu > 0: the tangential spring carries the friction force (eq. 3), so there "
+                            "would be no friction; give kt > 0 (its default is 2/7 kn) or mu = 0"};
+  return std::nullopt;
+}
+
+LinearSpringDashpot LinearSpringDashpot::example() {
+  LinearSpringDashpot law;
+  law.normalStiffness = 1e4;
+  law.restitution = 0.5;
+  law.friction = 0.4;
+  law.completeDefaults([](const char* key) { return std::string_view(key) != "kt"; });
+  return law;
 }
 
 double LinearSpringDashpot::dampingRatio() const {

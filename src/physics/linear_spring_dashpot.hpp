@@ -10,6 +10,7 @@
 // as the contact rolls [Luding, Granular Matter 10, 235 (2008)]).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "physics/contact_kinematics.hpp"
@@ -31,6 +32,12 @@ struct LinearSpringDashpot {
   void completeDefaults(Has has) {
     if (!has("kt")) tangentialStiffness = 2.0 / 7.0 * normalStiffness;
   }
+
+  /// mu > 0 with k_t = 0: the tangential spring carries the friction force, so there would
+  /// be none.
+  std::optional<LawProblem> inconsistency() const;
+  /// Damped, frictional, with its default k_t: every term of the law active.
+  static LinearSpringDashpot example();
 
   /// xi_n of eq. 2.
   double dampingRatio() const;

@@ -7,10 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <optional>
-
-#include "boundary/pressure_sphere.hpp"
-#include "boundary/wall.hpp"
+#include "boundary/boundary.hpp"
 #include "simulation/random_insertion.hpp"
 #include "geometry/rshape_mesh.hpp"
 #include "geometry/shape.hpp"
@@ -42,15 +39,28 @@ struct RandomInsertion {
 struct OutputSettings {
   std::string directory = "out";
   long every = 100;  ///< steps between two rows of the time series
-  long vtkEvery = 0;  ///< steps between two VTK frames (io/vtk_frame_writer); 0: none
+  long vtkEvery = 0;  ///< steps between two VTK frames (io/vtk/vtk_frame_writer); 0: none
   int vtkResolution = kDefaultMeshResolution;  ///< segments around a grain's spheres and cylinders
 };
+
+/// The most steps a run may take (or start at): a bound far beyond any run, so that step
+/// counts never overflow.
+inline constexpr long kMaxSteps = 1'000'000'000'000'000L;
+
+/// A time step above this fraction of the shortest collision time resolves a collision in
+/// fewer than 5 steps: velocity Verlet's energy error per collision, of order (pi dt/t_col)^2,
+/// is then 40 % or more, and the integration is unstable beyond 2/pi (0.64).
+inline constexpr double kLargestTimeStepFraction = 0.2;
 
 struct CaseDescription {
   std::string sourceFile;
   // [simulation]
   double duration = 0.0;
   double timeStep = 0.0;  ///< 0: automatic
+  int timeStepLine = 0;   ///< where the source file gives it (0: not given), for messages
+  /// A time step above kLargestTimeStepFraction of the shortest collision time is refused
+  /// unless this is set.
+  bool allowLargeTimeStep = false;
   Vec3 gravity = Vec3::Zero();
   std::uint64_t seed = 1;
   double neighborSkin = 0.0;  ///< 0: automatic
@@ -63,11 +73,11 @@ struct CaseDescription {
   ForceLaw law{LinearSpringDashpot{}};
   // [[shape]]: in their principal frames, mass data set.
   std::vector<Shape> shapes;
-  // [[grain]], [[insert]], [[wall]]
+  // [[grain]], [[insert]]
   std::vector<GrainPlacement> grains;
   std::vector<RandomInsertion> insertions;
-  std::vector<Wall> walls;
-  std::optional<PressureSphere> sphere;  ///< [sphere]: the pressure-controlled membrane
+  /// [[wall]], [sphere]: in the simulation's order (their ids), walls first
+  std::vector<Boundary> boundaries;
   OutputSettings output;
 };
 

@@ -75,7 +75,7 @@ CaseDescription compactionCase(const CompactionSettings& s) {
   sphere.mass = membraneMass(s, radius);
   sphere.pressure = s.pressure;
   sphere.terminalSpeed = s.membraneSpeedLimit * d * std::sqrt(law.normalStiffness / s.shape.volume);
-  c.sphere = sphere;
+  c.boundaries.push_back(sphere);
   return c;
 }
 

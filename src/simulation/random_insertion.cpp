@@ -64,17 +64,21 @@ Vec3 randomVector(std::mt19937_64& rng, double maxLength) {
 }
 
 int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const InsertionRegion& region,
-                   const std::vector<Wall>& walls, int maxAttemptsPerGrain, std::mt19937_64& rng,
+                   const std::vector<Boundary>& boundaries, int maxAttemptsPerGrain, std::mt19937_64& rng,
                    std::vector<PlacedGrain>& placed) {
   double maxBounding = 0.0;
   for (const Shape& s : shapes) maxBounding = std::max(maxBounding, s.boundingRadius);
   const double cell = 2.0 * maxBounding;
   std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
   std::vector<PosedCopy> posed;
-  auto keyOf = [&](const Vec3& x) {
-    return CellKey{static_cast<long>(std::floor(x.x() / cell)), static_cast<long>(std::floor(x.y() / cell)),
-                   static_cast<long>(std::floor(x.z() / cell))};
+  // A cell index, clamped so that the conversion (and the neighbour offsets added to it)
+  // cannot overflow however far or however small the cells are.
+  const auto index = [&](double v) {
+    constexpr double kLimit = 4e18;
+    const double c = std::floor(v / cell);
+    return static_cast<long>(c > kLimit ? kLimit : c < -kLimit ? -kLimit : c == c ? c : 0.0);
   };
+  auto keyOf = [&](const Vec3& x) { return CellKey{index(x.x()), index(x.y()), index(x.z())}; };
   for (const PlacedGrain& g : placed) {
     posed.push_back(pose(shapes[g.shape], g.position, g.orientation));
     grid[keyOf(g.position)].push_back(static_cast<int>(posed.size()) - 1);
@@ -109,11 +113,11 @@ int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const
       const Quat q = uniformRandomRotation(rng);
       PosedCopy candidate = pose(s, x, q);
       ok = true;
-      for (size_t w = 0; w < walls.size() && ok; ++w) {
+      // A grain behind a wall or outside a membrane touches it too: one test for both.
+      for (size_t b = 0; b < boundaries.size() && ok; ++b) {
         contacts.clear();
-        if ((x - walls[w].point).dot(walls[w].normal) <= 0.0 ||
-            findWallContacts(walls[w], static_cast<int>(w), candidate.view(), 0.0, contacts) > 0)
-          ok = false;
+        ok = std::visit([&](const auto& boundary) { return boundary.findContacts(candidate.view(), 0.0, contacts); },
+                        boundaries[b]) == 0;
       }
       const CellKey key = keyOf(x);
       for (long dz = -1; dz <= 1 && ok; ++dz)

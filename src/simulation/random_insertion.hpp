@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "boundary/wall.hpp"
+#include "boundary/boundary.hpp"
 #include "geometry/shape.hpp"
 
 namespace rdem {
@@ -33,10 +33,10 @@ struct InsertionRegion {
   bool isBall() const { return radius > 0.0; }
 };
 
-/// Places `count` grains of `shape` in `region`, avoiding `placed` and `walls`, and appends
+/// Places `count` grains of `shape` in `region`, avoiding `placed` and any contact with `boundaries`, and appends
 /// them to `placed`. Returns how many it placed (fewer than count when maxAttempts failed).
 int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const InsertionRegion& region,
-                   const std::vector<Wall>& walls, int maxAttemptsPerGrain, std::mt19937_64& rng,
+                   const std::vector<Boundary>& boundaries, int maxAttemptsPerGrain, std::mt19937_64& rng,
                    std::vector<PlacedGrain>& placed);
 
 }  // namespace rdem

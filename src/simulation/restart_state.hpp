@@ -6,11 +6,9 @@
 // lists are rebuilt exactly as they were (their next rebuild then falls on the same step).
 #pragma once
 
-#include <optional>
 #include <vector>
 
-#include "boundary/pressure_sphere.hpp"
-#include "boundary/wall.hpp"
+#include "boundary/boundary.hpp"
 #include "contact/contact_store.hpp"
 #include "physics/grain_set.hpp"
 
@@ -22,8 +20,7 @@ struct RestartState {
   double timeStep = 0.0;
   double neighborSkin = 0.0;
   GrainSet grains;  ///< with the forces and torques of the current step (the next half-kick uses them)
-  std::vector<Wall> walls;
-  std::optional<PressureSphere> sphere;
+  std::vector<Boundary> boundaries;  ///< in the simulation's order (their ids)
   std::vector<Contact> grainContacts, boundaryContacts;
   std::vector<size_t> grainContactGroups, boundaryContactGroups;  ///< ContactStore::groupBegin()
   std::vector<Vec3> positionsAtListBuild;

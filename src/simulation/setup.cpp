@@ -19,8 +19,7 @@ void setUpSimulation(const CaseDescription& c, Simulation& sim) {
   sim.setViscousDamping(c.viscousDamping);
   sim.setTime(c.startTime, c.startStep);
   for (const Shape& s : c.shapes) sim.addShape(s);
-  for (const Wall& w : c.walls) sim.addWall(w);
-  if (c.sphere) sim.setPressureSphere(*c.sphere);
+  for (const Boundary& b : c.boundaries) sim.addBoundary(b);
 
   // Explicit grains come first in the numbering, then each insertion's grains in order.
   std::vector<PlacedGrain> placed;
@@ -32,7 +31,7 @@ void setUpSimulation(const CaseDescription& c, Simulation& sim) {
   for (size_t k = 0; k < c.insertions.size(); ++k) {
     const RandomInsertion& in = c.insertions[k];
     const size_t before = placed.size();
-    const int done = insertRandomly(c.shapes, in.shape, in.count, in.region, c.walls, in.maxAttemptsPerGrain, rng, placed);
+    const int done = insertRandomly(c.shapes, in.shape, in.count, in.region, c.boundaries, in.maxAttemptsPerGrain, rng, placed);
     if (done < in.count) {
       std::ostringstream msg;
       msg << "insertion " << k << ": placed only " << done << " of " << in.count << " grains of shape '"

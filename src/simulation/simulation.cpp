@@ -6,10 +6,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "boundary/wall.hpp"
 #include "contact/contact_weight.hpp"
 #include "contact/narrow_phase.hpp"
 #include "physics/contact_forces.hpp"
+#include "support/assert.hpp"
 #include "support/parallel.hpp"
 #include "physics/energy.hpp"
 #include "physics/integrator.hpp"
@@ -43,6 +43,18 @@ int Simulation::addGrain(int shape, const Vec3& position, const Quat& orientatio
   return grains_.add(shape, mass, mass * s.inertiaPerMass, position, orientation, velocity, angularVelocity);
 }
 
+int Simulation::addBoundary(const Boundary& boundary) {
+  boundaries_.push_back(boundary);
+  return static_cast<int>(boundaries_.size()) - 1;
+}
+
+int Simulation::setPressureSphere(const PressureSphere& sphere) {
+  const int existing = pressureSphereId();
+  if (existing < 0) return addBoundary(sphere);
+  boundaries_[existing] = sphere;
+  return existing;
+}
+
 double Simulation::shortestCollisionTime() const {
   double smallest = 1e300;
   for (const Shape& s : shapes_) {
@@ -62,10 +74,10 @@ void Simulation::initialize() {
   if (skin_ < 0.0) skin_ = 0.5 * smallestRadius;
   prepareCaches();
   grains_.updateAngularVelocities();
-  initialized_ = true;
   poseGrains();
   detectContacts();
-  computeForces();
+  computeForces();  // checks the initial state (fail() then blames the placement)
+  initialized_ = true;
 }
 
 void Simulation::prepareCaches() {
@@ -92,8 +104,7 @@ RestartState Simulation::restartState() const {
   s.timeStep = dt_;
   s.neighborSkin = skin_;
   s.grains = grains_;
-  s.walls = walls_;
-  s.sphere = sphere_;
+  s.boundaries = boundaries_;
   s.grainContacts = grainContacts_.contacts();
   s.grainContactGroups = grainContacts_.groupBegin();
   s.boundaryContacts = boundaryContacts_.contacts();
@@ -118,18 +129,26 @@ void Simulation::restore(const RestartState& s) {
       throw std::invalid_argument("restart state: grain " + std::to_string(g) + " has shape " +
                                   std::to_string(s.grains.shape[g]) + ", but the case has " +
                                   std::to_string(shapes_.size()) + " shape(s)");
+  // The saved masses are kept (they are what the run used); they must be those of the
+  // shapes and density up to the last bits, which another build of rdem may round otherwise.
+  const auto close = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); };
   for (int g = 0; g < n; ++g) {
     const Shape& shape = shapes_[s.grains.shape[g]];
     const double mass = density_ * shape.volume;
-    if (s.grains.mass[g] != mass || s.grains.principalInertia[g] != mass * shape.inertiaPerMass)
+    const Vec3 inertia = mass * shape.inertiaPerMass;
+    if (!close(s.grains.mass[g], mass) || !close(s.grains.principalInertia[g].x(), inertia.x()) ||
+        !close(s.grains.principalInertia[g].y(), inertia.y()) || !close(s.grains.principalInertia[g].z(), inertia.z()))
       throw std::invalid_argument("restart state: the mass of grain " + std::to_string(g) + " is not that of its shape '" +
                                   shape.name + "' (the shape or the density changed since it was saved)");
   }
-  if (s.sphere.has_value() != sphere_.has_value() || s.walls.size() != walls_.size())
-    throw std::invalid_argument("restart state: its boundaries are not those of the case");
+  if (const std::optional<std::string> problem = restartStateProblem(s))
+    throw std::invalid_argument("restart state: " + *problem);
+  bool sameBoundaries = s.boundaries.size() == boundaries_.size();
+  for (size_t b = 0; sameBoundaries && b < boundaries_.size(); ++b)
+    sameBoundaries = s.boundaries[b].index() == boundaries_[b].index();
+  if (!sameBoundaries) throw std::invalid_argument("restart state: its boundaries are not those of the case");
   grains_ = s.grains;
-  walls_ = s.walls;
-  sphere_ = s.sphere;
+  boundaries_ = s.boundaries;
   dt_ = s.timeStep;
   skin_ = s.neighborSkin;
   time_ = s.time;
@@ -172,7 +191,11 @@ void Simulation::detectContacts() {
     // The feature-pair list's criterion (vertex and centre displacements) implies the
     // neighbour list's (centre displacements, same skin): both are rebuilt together.
     if (features_.needsRebuild(posed_)) {
-      neighbors_.build(grains_.position, boundingRadii_);
+      try {
+        neighbors_.build(grains_.position, boundingRadii_);
+      } catch (const std::domain_error& e) {
+        fail(e.what());
+      }
       features_.build(neighbors_.pairs(), posed_);
       positionsAtListBuild_ = grains_.position;
       orientationsAtListBuild_ = grains_.orientation;
@@ -233,16 +256,10 @@ void Simulation::detectContacts() {
   boundaryContacts_.fill(grains_.size(), [&](int g, std::vector<Contact>& out) {
     thread_local std::vector<ContactGeometry> found;
     const PosedShape grain = posed_.view(g);
-    for (int w = 0; w < static_cast<int>(walls_.size()); ++w) {
+    for (int b = 0; b < static_cast<int>(boundaries_.size()); ++b) {
       found.clear();
-      findWallContacts(walls_[w], w, grain, 0.0, found);
-      for (const ContactGeometry& c : found) out.push_back(Contact{g, w, c, Vec3::Zero(), 0.0, Vec3::Zero()});
-    }
-    if (sphere_) {
-      found.clear();
-      findSphereContacts(*sphere_, pressureSphereId(), grain, 0.0, found);
-      for (const ContactGeometry& c : found)
-        out.push_back(Contact{g, pressureSphereId(), c, Vec3::Zero(), 0.0, Vec3::Zero()});
+      std::visit([&](const auto& boundary) { boundary.findContacts(grain, 0.0, found); }, boundaries_[b]);
+      for (const ContactGeometry& c : found) out.push_back(Contact{g, b, c, Vec3::Zero(), 0.0, Vec3::Zero()});
     }
   });
   if (keepsHistory) boundaryContacts_.carryOverHistory(true);
@@ -253,34 +270,45 @@ void Simulation::computeForces() {
   evaluateGrainContactForces(law_, grainContacts_.contacts(), grains_, dt_, grainWrenches_, [&](const Contact& c) {
     return contactWeight(posed_.view(c.i), posed_.view(c.j), c.geometry);
   });
-  const int sphereId = pressureSphereId();
   evaluateBoundaryContactForces(law_, boundaryContacts_.contacts(), grains_, dt_, [&](const Contact& c) {
-    return c.j == sphereId ? sphere_->surfaceVelocity(c.geometry.point) : walls_[c.j].velocity;
+    return std::visit([&](const auto& boundary) { return boundary.velocityAt(c.geometry.point); }, boundaries_[c.j]);
   });
   gatherContactForces(grains_, gravity_, grainWrenches_, grainContacts_.groupBegin(),
                       neighbors_.pairsOfGrainBegin(), neighbors_.pairsOfGrain(), boundaryContacts_.contacts(),
                       boundaryContacts_.groupBegin());
   applyViscousDamping(grains_, viscousDamping_);
-  if (sphere_) {
-    // F_out of eq. 6: the grains push the membrane outward with their normal forces (the
-    // contact normal points inward, from the membrane to the grain). With it, in the same
-    // pass, how F_out depends on R' through the dashpots (the contact's effective mass is
-    // the grain's), for the membrane's implicit half kick.
-    const std::vector<Contact>& boundary = boundaryContacts_.contacts();
-    const Eigen::Vector2d sums = std::visit(
-        [&](const auto& law) {
-          return deterministicSum(static_cast<long>(boundary.size()), [&](long k) -> Eigen::Vector2d {
-            const Contact& c = boundary[k];
-            if (c.j != sphereId) return Eigen::Vector2d::Zero();
-            return {c.normalForce, c.normalForce > 0.0 ? law.normalDamping(grains_.mass[c.i]) : 0.0};
-          });
-        },
-        law_);
-    sphere_->outwardForce = sums[0];
-    sphere_->contactDamping = sums[1];
-    sphere_->velocityAtForces = sphere_->radialVelocity;
-  }
+  takeBoundaryLoads();
   checkState();
+}
+
+BoundaryLoad Simulation::boundaryLoad(int b) const {
+  // One pass over the boundary contacts in their order, in fixed blocks (deterministicSum):
+  // [sum f_n, sum of the unclamped dashpots, force on the boundary]. The contact's effective
+  // mass is the grain's.
+  using Sums = Eigen::Matrix<double, 5, 1>;
+  const std::vector<Contact>& contacts = boundaryContacts_.contacts();
+  const Sums sums = std::visit(
+      [&](const auto& law) {
+        return deterministicSum(static_cast<long>(contacts.size()), [&](long k) -> Sums {
+          const Contact& c = contacts[k];
+          if (c.j != b) return Sums::Zero();
+          const Vec3 onBoundary = -(c.normalForce * c.geometry.normal + c.tangentialForce);
+          Sums term;
+          term << c.normalForce, c.normalForce > 0.0 ? law.normalDamping(grains_.mass[c.i]) : 0.0, onBoundary;
+          return term;
+        });
+      },
+      law_);
+  return BoundaryLoad{sums.tail<3>(), sums[0], sums[1]};
+}
+
+void Simulation::takeBoundaryLoads() {
+  for (int b = 0; b < static_cast<int>(boundaries_.size()); ++b)
+    std::visit(
+        [&](auto& boundary) {
+          if constexpr (std::decay_t<decltype(boundary)>::takesLoad) boundary.takeLoad(boundaryLoad(b));
+        },
+        boundaries_[b]);
 }
 
 bool Simulation::stateLooksSane() const {
@@ -305,46 +333,49 @@ bool Simulation::stateLooksSane() const {
   return !bad.load();
 }
 
+std::optional<std::string> Simulation::boundaryFailure() const {
+  for (const Boundary& b : boundaries_)
+    if (auto failure = std::visit([](const auto& boundary) { return boundary.failure(); }, b)) return failure;
+  return std::nullopt;
+}
+
+void Simulation::fail(const std::string& what) const {
+  std::ostringstream msg;
+  msg << "step " << step_ << " (t = " << time_ << "): " << what << ". Likely cause: ";
+  const double collision = shortestCollisionTime();
+  if (!initialized_)  // the state as it was given: no step has moved anything yet
+    msg << "the initial placement: the grains were placed overlapping each other or a boundary (behind a wall, "
+           "outside the membrane); move the grains named apart, or place fewer or smaller grains.";
+  else if (dt_ > 0.1 * collision)
+    msg << "the time step " << dt_ << " is too large for the contact stiffness (shortest collision time " << collision
+        << "; use at most a tenth of it), or grains were placed overlapping.";
+  else  // the step resolves the collisions: the springs are too soft for what they carry
+    msg << "the contacts are too soft for the forces they carry (the time step " << dt_ << " is already "
+        << dt_ / collision << " of the shortest collision time): raise the normal stiffness (rdem compact: "
+        << "--stiffness-level; long grains carry forces of about p x their length squared), or grains were "
+        << "placed overlapping.";
+  throw SimulationError(msg.str());
+}
+
 void Simulation::checkState() const {
   // A parallel scan first; the (rare) failure is then located and described serially.
-  const bool sphereSane =
-      !sphere_ || (std::isfinite(sphere_->radius) && sphere_->radius > 0.0 && std::isfinite(sphere_->radialVelocity));
-  if (sphereSane && stateLooksSane()) return;
-  auto fail = [&](const std::string& what) {
-    std::ostringstream msg;
-    const double collision = shortestCollisionTime();
-    msg << "step " << step_ << " (t = " << time_ << "): " << what << ". Likely cause: ";
-    if (dt_ > 0.1 * collision)
-      msg << "the time step " << dt_ << " is too large for the contact stiffness (shortest collision time "
-          << collision << "; use at most a tenth of it), or grains were placed overlapping.";
-    else  // the step resolves the collisions: the springs are too soft for what they carry
-      msg << "the contacts are too soft for the forces they carry (the time step " << dt_ << " is already "
-          << dt_ / collision << " of the shortest collision time): raise the normal stiffness (rdem compact: "
-          << "--stiffness-level; long grains carry forces of about p x their length squared), or grains were "
-          << "placed overlapping.";
-    throw SimulationError(msg.str());
-  };
-  auto checkOverlap = [&](const Contact& c, bool wall) {
+  const std::optional<std::string> boundaryFailed = boundaryFailure();
+  if (!boundaryFailed && stateLooksSane()) return;
+  auto checkOverlap = [&](const Contact& c, bool boundary) {
     const double ri = shapes_[grains_.shape[c.i]].radius;
-    const double r = wall ? ri : std::min(ri, shapes_[grains_.shape[c.j]].radius);
+    const double r = boundary ? ri : std::min(ri, shapes_[grains_.shape[c.j]].radius);
     if (-c.geometry.overlap > maxOverlapFraction_ * r) {
       std::ostringstream what;
-      const bool membrane = wall && c.geometry.type == ContactType::VertexSphere;
-      what << "grain " << c.i << (membrane ? " and the pressure sphere" : wall ? " and wall " : " and grain ");
-      if (!membrane) what << c.j;
-      what << " overlap by " << -c.geometry.overlap << ", more than " << maxOverlapFraction_
-           << " of the sweeping radius " << r;
-      if (membrane)
-        what << " (the membrane's fictitious mass " << sphere_->mass << " may be too small for the pressure "
-             << sphere_->pressure << ": it drags the grains it meets too hard)";
+      what << "grain " << c.i << " and " << (boundary ? boundaryLabel(boundaries_[c.j], c.j) : "grain " + std::to_string(c.j))
+           << " overlap by " << -c.geometry.overlap << ", more than " << maxOverlapFraction_ << " of the sweeping radius "
+           << r;
+      if (boundary && initialized_) what << std::visit([](const auto& b) { return b.deepOverlapHint(); }, boundaries_[c.j]);
       fail(what.str());
     }
   };
   for (const Contact& c : grainContacts_.contacts()) checkOverlap(c, false);
   for (const Contact& c : boundaryContacts_.contacts()) checkOverlap(c, true);
-  if (sphere_ && !(std::isfinite(sphere_->radius) && sphere_->radius > 0.0 && std::isfinite(sphere_->radialVelocity)))
-    fail("the pressure sphere's radius became " + std::to_string(sphere_->radius) +
-         " (its fictitious mass may be too small for the pressure)");
+  if (boundaryFailed) fail(*boundaryFailed);
   for (int g = 0; g < grains_.size(); ++g)
     if (!grains_.position[g].allFinite() || !grains_.velocity[g].allFinite() || !grains_.force[g].allFinite() ||
         !grains_.angularMomentum[g].allFinite())
@@ -357,11 +388,13 @@ void Simulation::step() {
     StageTimer timer(times_.integration);
     halfKick(grains_, dt_);
     drift(grains_, dt_);
-    moveWalls(walls_, dt_);
-    if (sphere_) {
-      halfKick(*sphere_, dt_);
-      drift(*sphere_, dt_);
-    }
+    for (Boundary& b : boundaries_)
+      std::visit(
+          [&](auto& boundary) {
+            boundary.halfKick(dt_);
+            boundary.drift(dt_);
+          },
+          b);
   }
   time_ += dt_;
   ++step_;
@@ -370,15 +403,12 @@ void Simulation::step() {
   computeForces();
   StageTimer timer(times_.integration);
   halfKick(grains_, dt_);
-  if (sphere_) halfKick(*sphere_, dt_);
+  for (Boundary& b : boundaries_) std::visit([&](auto& boundary) { boundary.halfKick(dt_); }, b);
   grains_.updateAngularVelocities();
-}
-
-Vec3 Simulation::wallForce(int w) const {
-  Vec3 f = Vec3::Zero();
-  for (const Contact& c : boundaryContacts_.contacts())
-    if (c.j == w && c.geometry.type == ContactType::VertexWall) f -= c.normalForce * c.geometry.normal + c.tangentialForce;
-  return f;
+  if constexpr (kValidate) {
+    const std::vector<std::string> problems = validate();
+    RDEM_ASSERT(problems.empty(), "step " + std::to_string(step_) + ": " + problems.front());
+  }
 }
 
 double Simulation::kineticEnergy() const { return translationalKineticEnergy(grains_) + rotationalKineticEnergy(grains_); }

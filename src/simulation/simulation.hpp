@@ -1,27 +1,25 @@
 // One DEM system and its time step. The stages of a step run in this fixed order
 // (ARCHITECTURE.md):
 //   1. halfKick        v, L  += F, torque  * dt/2              physics/integrator
-//   2. drift           x, q  advance by dt; walls move, R moves  physics/integrator, boundary/
+//   2. drift           x, q  advance by dt; boundaries move      physics/integrator, boundary/
 //   3. pose            world vertices and normals of each grain contact/posed_shape
 //   4. broadPhase      Verlet list rebuilt only when needed      contact/neighbor_list
 //   5. narrowPhase     elementary contacts, history carried over contact/narrow_phase, contact_store
 //   6. forces          force law on every contact, gravity;      physics/contact_forces
 //                      the optional background drag             physics/viscous_damping
-//                      the membrane's outward force F_out        boundary/pressure_sphere
-//   7. halfKick        v, L  += F, torque  * dt/2; R' by eq. 6
+//                      the boundaries' loads (F_out of eq. 6)    boundary/
+//   7. halfKick        v, L  += F, torque  * dt/2; boundaries' own (R' by eq. 6)
 // Forces of step n are those at positions n with the half-step velocities (the usual DEM
 // velocity Verlet). Units: any consistent set; the examples use SI.
 #pragma once
 
 #include <array>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <optional>
-
-#include "boundary/pressure_sphere.hpp"
-#include "boundary/wall.hpp"
+#include "boundary/boundary.hpp"
 #include "contact/contact_store.hpp"
 #include "contact/feature_pair_list.hpp"
 #include "contact/neighbor_list.hpp"
@@ -53,9 +51,11 @@ class Simulation {
   int addShape(const Shape& shape);
   int addGrain(int shape, const Vec3& position, const Quat& orientation, const Vec3& velocity = Vec3::Zero(),
                const Vec3& angularVelocity = Vec3::Zero());
-  void addWall(const Wall& wall) { walls_.push_back(wall); }
-  /// The pressure-controlled membrane (at most one); its boundary id follows the walls'.
-  void setPressureSphere(const PressureSphere& sphere) { sphere_ = sphere; }
+  /// Adds a boundary (boundary/boundary.hpp); returns its id, the j of its contacts.
+  int addBoundary(const Boundary& boundary);
+  int addWall(const Wall& wall) { return addBoundary(wall); }
+  /// The pressure-controlled membrane of eq. 6 (at most one: a second replaces the first).
+  int setPressureSphere(const PressureSphere& sphere);
   void setForceLaw(const ForceLaw& law) { law_ = law; }
   void setDensity(double density) { density_ = density; }
   void setGravity(const Vec3& g) { gravity_ = g; }
@@ -93,20 +93,27 @@ class Simulation {
   const std::vector<Shape>& shapes() const { return shapes_; }
   const GrainSet& grains() const { return grains_; }
   GrainSet& grains() { return grains_; }
-  const std::vector<Wall>& walls() const { return walls_; }
-  /// Walls may be driven between steps (e.g. a new velocity).
-  std::vector<Wall>& walls() { return walls_; }
-  /// Force exerted by the grains on wall w during the last step.
-  Vec3 wallForce(int w) const;
-  bool hasPressureSphere() const { return sphere_.has_value(); }
-  const PressureSphere& pressureSphere() const { return sphere_.value(); }
-  PressureSphere& pressureSphere() { return sphere_.value(); }
-  /// Boundary id of the membrane in boundary contacts (Contact::j).
-  int pressureSphereId() const { return static_cast<int>(walls_.size()); }
+  const std::vector<Boundary>& boundaries() const { return boundaries_; }
+  /// Boundaries may be driven between steps (e.g. a wall given a new velocity).
+  std::vector<Boundary>& boundaries() { return boundaries_; }
+  /// The id of the first boundary of type B, or -1.
+  template <class B>
+  int firstBoundaryOf() const {
+    for (size_t b = 0; b < boundaries_.size(); ++b)
+      if (std::holds_alternative<B>(boundaries_[b])) return static_cast<int>(b);
+    return -1;
+  }
+  /// What the grains exerted on boundary b during the last step (boundary/boundary.hpp).
+  BoundaryLoad boundaryLoad(int b) const;
+  bool hasPressureSphere() const { return firstBoundaryOf<PressureSphere>() >= 0; }
+  const PressureSphere& pressureSphere() const { return std::get<PressureSphere>(boundaries_.at(pressureSphereId())); }
+  PressureSphere& pressureSphere() { return std::get<PressureSphere>(boundaries_.at(pressureSphereId())); }
+  /// Boundary id of the membrane in boundary contacts (Contact::j); -1 without one.
+  int pressureSphereId() const { return firstBoundaryOf<PressureSphere>(); }
   /// Grain g's skeleton in the world at the current step (valid after initialize()).
   PosedShape posedGrain(int g) const { return posed_.view(g); }
   const ContactStore& grainContacts() const { return grainContacts_; }
-  /// Grain-wall and grain-membrane contacts; Contact::j is the boundary id.
+  /// Grain-boundary contacts, grouped by grain; Contact::j is the boundary id.
   const ContactStore& boundaryContacts() const { return boundaryContacts_; }
   const ForceLaw& forceLaw() const { return law_; }
   double density() const { return density_; }
@@ -126,6 +133,16 @@ class Simulation {
   /// benchmarks; the contacts are the same).
   void setCandidateSkipping(bool on) { features_.setSkipping(on); }
 
+  /// The invariants of the current step, checked from scratch (simulation/validation.cpp):
+  /// unit quaternions, the neighbour list and its per-grain index, the contact groups, and
+  /// that no touching grain pair, elementary contact or boundary contact is missing. Returns
+  /// what is wrong (at most 20 items); empty when all holds. RDEM_VALIDATE builds run it after
+  /// every step and stop at the first problem.
+  std::vector<std::string> validate() const;
+  /// What makes a saved state unusable with this set-up (an index out of range, a value that
+  /// is not finite, groups that do not cover the contacts), or nothing.
+  std::optional<std::string> restartStateProblem(const RestartState& state) const;
+
   double kineticEnergy() const;
   double elasticEnergy() const;
   double potentialEnergy() const;
@@ -135,13 +152,17 @@ class Simulation {
   void poseGrains();
   void detectContacts();
   void computeForces();
+  void takeBoundaryLoads();
+  std::optional<std::string> boundaryFailure() const;
+  /// Throws SimulationError: "step n (t): <what>. Likely cause: ..." (the placement before
+  /// the first step, else the time step or the stiffness).
+  [[noreturn]] void fail(const std::string& what) const;
   void checkState() const;
   bool stateLooksSane() const;
 
   std::vector<Shape> shapes_;
   GrainSet grains_;
-  std::vector<Wall> walls_;
-  std::optional<PressureSphere> sphere_;
+  std::vector<Boundary> boundaries_;
   ForceLaw law_{LinearSpringDashpot{}};
   double density_ = 1.0;
   Vec3 gravity_ = Vec3::Zero();

@@ -64,3 +64,26 @@ TEST(Coordination, AContactAcrossTheCoreBoundaryIsNotACoreContact) {
   EXPECT_EQ(z.maxOverlapCore, 0.0);
   EXPECT_EQ(z.meanOverlapCore, 0.0);
 }
+
+// f of isostaticity per shape: contact normals pass through the skeleton, so a sphere's
+// rotations are free (3 left), a spherocylinder's spin about its axis too (5), and any
+// skeleton that is not on one line is held in all six (hexapods, plates, polyhedra).
+TEST(Coordination, FrictionlessDegreesOfFreedomFollowTheSkeleton) {
+  const auto of = [](const std::string& kind, double alpha) {
+    rdem::ShapeSpec spec;
+    spec.kind = kind;
+    spec.alpha = alpha;
+    spec.diameter = 1.0;
+    return rdem::frictionlessDegreesOfFreedom(rdem::makePreparedShape(spec));
+  };
+  EXPECT_EQ(of("sphere", 1.0), 3);
+  EXPECT_EQ(of("spherocylinder", 3.0), 5);
+  EXPECT_EQ(of("hexapod", 2.0), 6);
+  EXPECT_EQ(of("pentagon", 3.0), 6);
+  rdem::Shape chain;  // three collinear vertices: still a line
+  chain.radius = 0.1;
+  chain.vertices = {rdem::Vec3(0, 0, 0), rdem::Vec3(1, 1, 0), rdem::Vec3(2, 2, 0)};
+  EXPECT_EQ(rdem::frictionlessDegreesOfFreedom(chain), 5);
+  chain.vertices.push_back(rdem::Vec3(2, 2, 0.5));
+  EXPECT_EQ(rdem::frictionlessDegreesOfFreedom(chain), 6);
+}

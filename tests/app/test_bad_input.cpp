@@ -67,9 +67,12 @@ class BadInput : public ::testing::Test {
     const fs::path out = dir_ / "out";
     const Outcome o = runRdem("run " + file.string() + " --out " + out.string());
     EXPECT_EQ(o.exitCode, 2) << o.stderrText;
-    const std::string where = file.string() + (line > 0 ? ":" + std::to_string(line) : "");
+    std::string where = file.string();
+    if (line > 0) where.append(":").append(std::to_string(line));
     EXPECT_NE(o.stderrText.find(where), std::string::npos) << "expected '" << where << "' in: " << o.stderrText;
-    if (!key.empty()) EXPECT_NE(o.stderrText.find("'" + key + "'"), std::string::npos) << o.stderrText;
+    if (!key.empty()) {
+      EXPECT_NE(o.stderrText.find("'" + key + "'"), std::string::npos) << o.stderrText;
+    }
     EXPECT_FALSE(fs::exists(out)) << "output written despite bad input";
   }
   fs::path dir_;
@@ -124,4 +127,50 @@ TEST_F(BadInput, ShapeInfoRejectsUnknownShape) {
   const Outcome o = runRdem("shape-info --shape blob --d 1");
   EXPECT_EQ(o.exitCode, 2);
   EXPECT_NE(o.stderrText.find("blob"), std::string::npos) << o.stderrText;
+}
+
+// A time step above a fifth of the shortest collision time resolves a collision in fewer
+// than five steps (t_col ~ 1.3e-4 s here; 1e-2 is 75 of it): refused, naming the key, unless
+// the case opts in (tests/app/test_blow_up.cpp runs one that does).
+TEST_F(BadInput, TimeStepAboveAFifthOfTheCollisionTime) {
+  expectRefused(variant("duration = 0.001", "duration = 0.001\ntime_step = 1e-2"), 3, "simulation.time_step");
+}
+TEST_F(BadInput, FrictionWithoutATangentialSpring) {
+  expectRefused(variant("mu = 0.3", "mu = 0.3\nkt = 0.0"), 10, "material.kt");
+}
+TEST_F(BadInput, DurationOfMoreStepsThanACounterHolds) {
+  expectRefused(variant("duration = 0.001", "duration = 1e300"), 0, "simulation.duration");
+}
+TEST_F(BadInput, DurationShorterThanOneStep) {
+  expectRefused(variant("duration = 0.001", "duration = 1e-300"), 0, "simulation.duration");
+}
+TEST_F(BadInput, StartStepNearTheLargestInteger) {
+  expectRefused(variant("duration = 0.001", "duration = 0.001\nstart_step = 9223372036854775000"), 3,
+                "simulation.start_step");
+}
+TEST_F(BadInput, CountsBeyondAnIntAreRefusedNotTruncated) {
+  const std::string insert = "[[insert]]\nshape = \"ball\"\nbox_min = [-0.1, -0.1, 0.01]\nbox_max = [0.1, 0.1, 0.2]\n";
+  expectRefused(variant("[[wall]]", insert + "count = 2147483648\n\n[[wall]]"), 24, "insert[0].count");
+  expectRefused(variant("[[wall]]", insert + "count = 3\nmax_attempts = 4294967296\n\n[[wall]]"), 25,
+                "insert[0].max_attempts");
+  expectRefused(std::string(kGoodCase) + "\n[output]\nvtk_resolution = 4294967300\n", 25, "output.vtk_resolution");
+}
+TEST_F(BadInput, AGrainPlacedBehindAWallBlamesThePlacement) {
+  const fs::path file = dir_ / "case.toml";
+  std::ofstream(file) << variant("position = [0.0, 0.0, 0.006]", "position = [0.0, 0.0, 0.001]");
+  const fs::path out = dir_ / "out";
+  const Outcome o = runRdem("run " + file.string() + " --out " + out.string());
+  EXPECT_EQ(o.exitCode, 2) << o.stderrText;
+  EXPECT_NE(o.stderrText.find("grain 0 and wall 0 overlap"), std::string::npos) << o.stderrText;
+  EXPECT_NE(o.stderrText.find("initial placement"), std::string::npos) << o.stderrText;
+  EXPECT_EQ(o.stderrText.find("stiffness"), std::string::npos) << o.stderrText;
+  EXPECT_FALSE(fs::exists(out));
+}
+TEST_F(BadInput, ThreadsBeyondTheLimitAreRefused) {
+  const fs::path file = dir_ / "case.toml";
+  std::ofstream(file) << kGoodCase;
+  const Outcome o = runRdem("run " + file.string() + " --threads 2147483647 --out " + (dir_ / "out").string());
+  EXPECT_EQ(o.exitCode, 2) << o.stderrText;
+  EXPECT_NE(o.stderrText.find("--threads"), std::string::npos) << o.stderrText;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
 }

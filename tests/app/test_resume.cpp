@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "io/checkpoint.hpp"
-#include "io/vtk_frame_writer.hpp"
+#include "io/vtk/vtk_frame_writer.hpp"
 #include "support/run_rdem.hpp"
 #include "support/scratch_directory.hpp"
 

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "io/case_reader.hpp"
-#include "io/rockable_import.hpp"
+#include "io/rockable/rockable_import.hpp"
 #include "io/text_tokens.hpp"
 
 using rdem::support::Outcome;

@@ -83,10 +83,10 @@ TEST(PressureSphere, StiffDashpotsOnALightMembraneSettleAtEquilibrium) {
   evaluate();
   std::vector<double> last;
   for (int n = 0; n < 20000; ++n) {
-    halfKick(p, dt);
-    drift(p, dt);
+    p.halfKick(dt);
+    p.drift(dt);
     evaluate();
-    halfKick(p, dt);
+    p.halfKick(dt);
     if (n >= 19990) last.push_back(p.outwardForce / (p.pressure * p.area()));
   }
   // Equilibrium radius: K (R0 - R) = 4 pi p R^2, the positive root.
@@ -118,11 +118,11 @@ TEST(PressureSphere, ContactsAreVertexContactsPointingInward) {
   // so at x = 1.6 the far vertex is at 2.6 and overlaps by 3 - 2.6 - 0.5 = -0.1.
   cache.update(0, Vec3(1.6, 0, 0), Quat::Identity());
   std::vector<ContactGeometry> out;
-  ASSERT_EQ(findSphereContacts(p, 7, cache.view(0), 0.0, out), 1);
+  ASSERT_EQ(p.findContacts(cache.view(0), 0.0, out), 1);
   EXPECT_NEAR(out[0].overlap, 3.0 - 2.6 - 0.5, 1e-12);
   EXPECT_NEAR(out[0].normal.x(), -1.0, 1e-12);
-  EXPECT_EQ(out[0].featureJ, 7);
-  EXPECT_EQ(out[0].type, ContactType::VertexSphere);
+  EXPECT_EQ(out[0].featureJ, 0);  // the membrane's one feature: the sphere itself
+  EXPECT_EQ(out[0].type, ContactType::VertexBoundary);
 }
 
 }  // namespace

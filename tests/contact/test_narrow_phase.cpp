@@ -185,7 +185,9 @@ TEST(NarrowPhase, SphereAroundBoxHasOneContactAtTheDistanceField) {
       // Farther than the band from every seam (the planes of the box's faces through its
       // edges and corners): a single contact.
       const Vec3 fromSeams = (x.cwiseAbs() - half).cwiseAbs();
-      if (fromSeams.minCoeff() > handoverBlendWidth(0.25, 0.1)) EXPECT_EQ(contacts.size(), 1u) << "at " << x.transpose();
+      if (fromSeams.minCoeff() > handoverBlendWidth(0.25, 0.1)) {
+        EXPECT_EQ(contacts.size(), 1u) << "at " << x.transpose();
+      }
     } else {
       EXPECT_TRUE(contacts.empty());
     }

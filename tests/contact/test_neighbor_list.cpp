@@ -63,8 +63,8 @@ TEST(NeighborList, RunFindsTheSameContactsAsAllPairs) {
   in.maxAngularSpeed = 5.0;
   c.insertions.push_back(in);
   for (int k = 0; k < 3; ++k) {
-    c.walls.push_back(Wall{-2.0 * Vec3::Unit(k), Vec3::Unit(k), Vec3::Zero()});
-    c.walls.push_back(Wall{2.0 * Vec3::Unit(k), -Vec3::Unit(k), Vec3::Zero()});
+    c.boundaries.push_back(Wall{-2.0 * Vec3::Unit(k), Vec3::Unit(k), Vec3::Zero()});
+    c.boundaries.push_back(Wall{2.0 * Vec3::Unit(k), -Vec3::Unit(k), Vec3::Zero()});
   }
   Simulation sim;
   setUpSimulation(c, sim);

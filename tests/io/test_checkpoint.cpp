@@ -5,7 +5,10 @@
 
 #include <omp.h>
 
+#include <cmath>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
@@ -13,6 +16,7 @@
 #include "simulation/compaction_case.hpp"
 #include "simulation/setup.hpp"
 #include "support/frictional_pour.hpp"
+#include "support/resume_check.hpp"
 
 using namespace rdem;
 
@@ -35,68 +39,13 @@ CaseDescription compaction() {
   return compactionCase(s);
 }
 
-bool sameBits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
-
-void expectSameState(const Simulation& a, const Simulation& b) {
-  ASSERT_EQ(a.stepCount(), b.stepCount());
-  ASSERT_EQ(a.time(), b.time());
-  ASSERT_EQ(a.grains().size(), b.grains().size());
-  for (int g = 0; g < a.grains().size(); ++g) {
-    ASSERT_TRUE(sameBits(a.grains().position[g], b.grains().position[g])) << "grain " << g;
-    ASSERT_TRUE(sameBits(a.grains().velocity[g], b.grains().velocity[g])) << "grain " << g;
-    ASSERT_TRUE(sameBits(a.grains().angularMomentum[g], b.grains().angularMomentum[g])) << "grain " << g;
-    ASSERT_EQ(std::memcmp(a.grains().orientation[g].coeffs().data(), b.grains().orientation[g].coeffs().data(), 32), 0);
-    ASSERT_TRUE(sameBits(a.grains().force[g], b.grains().force[g])) << "grain " << g;
-  }
-  const auto& ca = a.grainContacts().contacts();
-  const auto& cb = b.grainContacts().contacts();
-  ASSERT_EQ(ca.size(), cb.size());
-  for (size_t k = 0; k < ca.size(); ++k) ASSERT_TRUE(sameBits(ca[k].tangentialSpring, cb[k].tangentialSpring)) << k;
-  if (a.hasPressureSphere()) {
-    EXPECT_EQ(a.pressureSphere().radius, b.pressureSphere().radius);
-    EXPECT_EQ(a.pressureSphere().radialVelocity, b.pressureSphere().radialVelocity);
-  }
-  EXPECT_EQ(a.neighborListBuilds(), b.neighborListBuilds());
-}
-
-void expectResumeIsExact(const CaseDescription& c, int stepsBefore, int stepsAfter, int threadsAfter) {
-  Simulation straight, first;
-  setUpSimulation(c, straight);
-  straight.initialize();
-  setUpSimulation(c, first);
-  first.initialize();
-  // Checkpoint at a step where grains touch each other, so that springs cross it.
-  while (first.stepCount() < stepsBefore || (first.grainContacts().size() == 0 && first.stepCount() < 4 * stepsBefore))
-    first.step();
-  ASSERT_GT(first.grainContacts().size(), 0u) << "no contact carries a history across the checkpoint";
-  stepsBefore = static_cast<int>(first.stepCount());
-  Checkpoint saved{"test", "{}", first.restartState(), {}};
-  const Checkpoint read = decodeCheckpoint(encodeCheckpoint(saved), "memory");
-
-  CaseDescription bare = c;
-  bare.insertions.clear();
-  bare.grains.clear();
-  Simulation resumed;
-  setUpSimulation(bare, resumed);
-  resumed.restore(read.simulation);
-
-  const int before = omp_get_max_threads();
-  for (int n = 0; n < stepsBefore + stepsAfter; ++n) straight.step();
-  omp_set_num_threads(threadsAfter);
-  for (int n = 0; n < stepsAfter; ++n) resumed.step();
-  omp_set_num_threads(before);
-  // Frictional contacts kept their springs across the checkpoint (else forces differ).
-  bool sliding = false;
-  for (const Contact& k : straight.grainContacts().contacts()) sliding |= k.tangentialSpring.norm() > 0.0;
-  EXPECT_TRUE(sliding);
-  expectSameState(straight, resumed);
-}
-
 }  // namespace
 
-TEST(Checkpoint, PourResumedGoesOnBitForBit) { expectResumeIsExact(pour(), 3000, 2000, 1); }
+TEST(Checkpoint, PourResumedGoesOnBitForBit) { support::expectResumeIsExact(pour(), 3000, 2000, 1); }
 
-TEST(Checkpoint, CompactionResumedOnTwoThreadsGoesOnBitForBit) { expectResumeIsExact(compaction(), 2000, 2000, 2); }
+TEST(Checkpoint, CompactionResumedOnTwoThreadsGoesOnBitForBit) {
+  support::expectResumeIsExact(compaction(), 2000, 2000, 2);
+}
 
 TEST(Checkpoint, StopCriterionWindowAndOptionsSurvive) {
   Simulation sim;
@@ -170,38 +119,106 @@ std::string asVersion(std::string body, std::uint32_t version) {
 
 }  // namespace
 
+// Files that rdem wrote before version 4 (the binary of commit 04fa69e, tests/io/data/):
+// checkpoint_v3_compaction.bin, `rdem compact --shape hexapod --alpha 2 --np 60 --mu 0.3
+// --seed 2 --max-steps 300 --checkpoint-every 300` (the membrane, at step 300), and
+// checkpoint_v3_walls.bin, `rdem run checkpoint_v3_walls_case.toml --max-steps 8000
+// --checkpoint-every 8000` (six cubes on a floor, a second wall moving at 0.01 along x).
+namespace {
+
+const std::string kData = std::string(RDEM_SOURCE_DIR) + "/tests/io/data/";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+}  // namespace
+
+// Version 3 held the walls, then an optional sphere; version 4 reads them, in that order,
+// as its one list of boundaries, and both old vertex-boundary contact types as one.
+TEST(Checkpoint, VersionThreeFilesReadTheirWallsThenTheirSphereAsTheBoundaries) {
+  const Checkpoint walls = readCheckpoint(kData + "checkpoint_v3_walls.bin");
+  const RestartState& w = walls.simulation;
+  ASSERT_EQ(w.boundaries.size(), 2u);
+  const Wall& floor = std::get<Wall>(w.boundaries[0]);
+  const Wall& pusher = std::get<Wall>(w.boundaries[1]);
+  EXPECT_EQ(floor.normal, Vec3::UnitZ());
+  EXPECT_EQ(pusher.normal, Vec3::UnitX());
+  EXPECT_EQ(pusher.velocity, Vec3(0.01, 0, 0));
+  // The wall moved from x = -0.03 at 0.01 for the run's time: 8 000 additions of v dt to a
+  // coordinate of size 0.03, each rounded by at most half an ulp of 0.03 (3.5e-18), so
+  // 2.8e-14 at most; the time's own 8 000 additions add 0.01 x 8 000 x half an ulp of 0.1.
+  ASSERT_EQ(w.step, 8000);
+  const double halfUlp003 = 0.5 * (std::nextafter(0.03, 1.0) - 0.03), halfUlp01 = 0.5 * (std::nextafter(0.1, 1.0) - 0.1);
+  EXPECT_NEAR(pusher.point.x(), -0.03 + 0.01 * w.time, 8000 * (halfUlp003 + 0.01 * halfUlp01));
+  ASSERT_GT(w.boundaryContacts.size(), 0u);
+  for (const Contact& c : w.boundaryContacts) {
+    EXPECT_EQ(c.geometry.type, ContactType::VertexBoundary);
+    EXPECT_TRUE(c.j == 0 || c.j == 1) << c.j;
+  }
+
+  const Checkpoint compaction = readCheckpoint(kData + "checkpoint_v3_compaction.bin");
+  const RestartState& c = compaction.simulation;
+  EXPECT_EQ(compaction.command, "compact");
+  EXPECT_EQ(c.step, 300);
+  ASSERT_EQ(c.boundaries.size(), 1u);
+  const PressureSphere& sphere = std::get<PressureSphere>(c.boundaries[0]);
+  EXPECT_GT(sphere.radius, 0.0);
+  EXPECT_GT(sphere.pressure, 0.0);
+  ASSERT_GT(c.boundaryContacts.size(), 0u);
+  for (const Contact& k : c.boundaryContacts) {
+    EXPECT_EQ(k.geometry.type, ContactType::VertexBoundary);  // VertexSphere (7) in version 3
+    EXPECT_EQ(k.j, 0);
+  }
+  EXPECT_GT(compaction.wallSeconds, 0.0);
+}
+
+// Version 2 files end with the stop criterion's reason: they read with a wall time of 0 and
+// every other field as written.
+TEST(Checkpoint, VersionTwoFilesReadWithoutTheWallTime) {
+  const std::string v3 = slurp(kData + "checkpoint_v3_compaction.bin");
+  const Checkpoint saved = decodeCheckpoint(v3, "v3.bin");
+  const std::string v2 = asVersion(v3.substr(0, v3.size() - 16), 2);  // without the wall time
+  const Checkpoint read = decodeCheckpoint(v2, "v2.bin");
+  EXPECT_EQ(read.wallSeconds, 0.0);
+  EXPECT_EQ(read.stop.reason, saved.stop.reason);
+  EXPECT_EQ(read.stop.samples, saved.stop.samples);
+  EXPECT_EQ(read.options, saved.options);
+  EXPECT_EQ(read.simulation.step, saved.simulation.step);
+  EXPECT_EQ(std::get<PressureSphere>(read.simulation.boundaries[0]).velocityAtForces,
+            std::get<PressureSphere>(saved.simulation.boundaries[0]).velocityAtForces);
+  // The same bytes marked version 3 are refused: the wall time is missing.
+  EXPECT_THROW(decodeCheckpoint(asVersion(v2.substr(0, v2.size() - 8), 3), "v2.bin"), InputError);
+}
+
 // Version 1 files (written before the membrane's implicit half kick) have no contact
-// damping and no R' of the forces after the membrane's six doubles. Built here from a
-// version 3 encoding by dropping those 16 bytes and the wall time: it reads with damping 0
-// and R' of the forces = R', and every other field as written.
+// damping and no R' of the forces after the membrane's six doubles. Built from the version 3
+// file by dropping those 16 bytes and the wall time: it reads with damping 0 and R' of the
+// forces = R', and every other field as written.
 TEST(Checkpoint, VersionOneFilesReadWithoutTheMembraneDampingFields) {
-  Simulation sim;
-  setUpSimulation(compaction(), sim);
-  sim.initialize();
-  for (int n = 0; n < 200; ++n) sim.step();
-  RestartState state = sim.restartState();
-  ASSERT_TRUE(state.sphere.has_value());
-  // Values that occur nowhere else in the file, to find the two fields by their bytes.
-  state.sphere->contactDamping = 12345.678901;
-  state.sphere->velocityAtForces = -8765.4321012;
-  const std::string v2 = encodeCheckpoint(Checkpoint{"compact", "{}", state, {}, 0.0});
+  const std::string v3 = slurp(kData + "checkpoint_v3_compaction.bin");
+  const Checkpoint saved = decodeCheckpoint(v3, "v3.bin");
+  const PressureSphere& sphere = std::get<PressureSphere>(saved.simulation.boundaries[0]);
   char pattern[16];
-  std::memcpy(pattern, &state.sphere->contactDamping, 8);
-  std::memcpy(pattern + 8, &state.sphere->velocityAtForces, 8);
-  const size_t at = v2.find(std::string(pattern, 16));
+  std::memcpy(pattern, &sphere.contactDamping, 8);
+  std::memcpy(pattern + 8, &sphere.velocityAtForces, 8);
+  const size_t at = v3.find(std::string(pattern, 16));
   ASSERT_NE(at, std::string::npos);
-  ASSERT_EQ(v2.find(std::string(pattern, 16), at + 1), std::string::npos);
+  ASSERT_EQ(v3.find(std::string(pattern, 16), at + 1), std::string::npos);
   // Drop the membrane's two fields, and version 3's wall time (the 8 bytes before the checksum).
-  const std::string v1 = asVersion(v2.substr(0, at) + v2.substr(at + 16, v2.size() - 16 - at - 16), 1);
+  const std::string v1 = asVersion(v3.substr(0, at) + v3.substr(at + 16, v3.size() - 16 - at - 16), 1);
 
   const Checkpoint read = decodeCheckpoint(v1, "v1.bin");
-  ASSERT_TRUE(read.simulation.sphere.has_value());
-  EXPECT_EQ(read.simulation.sphere->contactDamping, 0.0);
-  EXPECT_EQ(read.simulation.sphere->velocityAtForces, state.sphere->radialVelocity);
-  EXPECT_EQ(read.simulation.sphere->radius, state.sphere->radius);
-  EXPECT_EQ(read.simulation.sphere->outwardForce, state.sphere->outwardForce);
-  EXPECT_EQ(read.simulation.step, state.step);
-  EXPECT_EQ(read.simulation.grainContacts.size(), state.grainContacts.size());
+  const PressureSphere& back = std::get<PressureSphere>(read.simulation.boundaries.at(0));
+  EXPECT_EQ(back.contactDamping, 0.0);
+  EXPECT_EQ(back.velocityAtForces, sphere.radialVelocity);
+  EXPECT_EQ(back.radius, sphere.radius);
+  EXPECT_EQ(back.outwardForce, sphere.outwardForce);
+  EXPECT_EQ(read.simulation.step, saved.simulation.step);
+  EXPECT_EQ(read.simulation.grainContacts.size(), saved.simulation.grainContacts.size());
   // The same bytes still marked version 2 are refused (the checksum is right, the layout not).
   EXPECT_THROW(decodeCheckpoint(asVersion(v1.substr(0, v1.size() - 8), 2), "v1.bin"), InputError);
 }
@@ -214,23 +231,3 @@ TEST(Checkpoint, WallTimeOfTheEarlierLegsSurvives) {
   EXPECT_EQ(r.wallSeconds, 1234.5);
 }
 
-// Version 2 files end with the stop criterion's reason: they read with a wall time of 0 and
-// every other field as written.
-TEST(Checkpoint, VersionTwoFilesReadWithoutTheWallTime) {
-  Simulation sim;
-  setUpSimulation(compaction(), sim);
-  sim.initialize();
-  for (int n = 0; n < 200; ++n) sim.step();
-  const Checkpoint saved{"compact", "{\"np\": 60}", sim.restartState(), {{{100, 1.5}}, 0.25, "energy"}, 99.0};
-  const std::string v3 = encodeCheckpoint(saved);
-  const std::string v2 = asVersion(v3.substr(0, v3.size() - 16), 2);  // without the wall time
-  const Checkpoint read = decodeCheckpoint(v2, "v2.bin");
-  EXPECT_EQ(read.wallSeconds, 0.0);
-  EXPECT_EQ(read.stop.reason, "energy");
-  EXPECT_EQ(read.stop.elasticChange, 0.25);
-  EXPECT_EQ(read.options, saved.options);
-  EXPECT_EQ(read.simulation.step, saved.simulation.step);
-  EXPECT_EQ(read.simulation.sphere->velocityAtForces, saved.simulation.sphere->velocityAtForces);
-  // The same bytes marked version 3 are refused: the wall time is missing.
-  EXPECT_THROW(decodeCheckpoint(asVersion(v2.substr(0, v2.size() - 8), 3), "v2.bin"), InputError);
-}

@@ -26,7 +26,7 @@ TEST(StateWriter, StateReadsBackToTheSameGrainsAndShapes) {
     in.maxAngularSpeed = 1.0;
     c.insertions.push_back(in);
   }
-  c.walls.push_back(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3(0.1, 0, 0)});
+  c.boundaries.push_back(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3(0.1, 0, 0)});
   Simulation sim;
   setUpSimulation(c, sim);
   sim.initialize();
@@ -61,5 +61,5 @@ TEST(StateWriter, StateReadsBackToTheSameGrainsAndShapes) {
   }
   EXPECT_EQ(back.startStep, sim.stepCount());
   EXPECT_EQ(back.startTime, sim.time());
-  EXPECT_EQ(back.walls[0].point, sim.walls()[0].point);
+  EXPECT_EQ(std::get<Wall>(back.boundaries[0]).point, std::get<Wall>(sim.boundaries()[0]).point);
 }

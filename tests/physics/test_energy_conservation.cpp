@@ -52,8 +52,8 @@ CaseDescription gasOf(const ShapeSpec& spec, int count, std::uint64_t seed, doub
   in.maxAngularSpeed = 2.0;
   c.insertions.push_back(in);
   for (int k = 0; k < 3; ++k) {
-    c.walls.push_back(Wall{-half * Vec3::Unit(k), Vec3::Unit(k), Vec3::Zero()});
-    c.walls.push_back(Wall{half * Vec3::Unit(k), -Vec3::Unit(k), Vec3::Zero()});
+    c.boundaries.push_back(Wall{-half * Vec3::Unit(k), Vec3::Unit(k), Vec3::Zero()});
+    c.boundaries.push_back(Wall{half * Vec3::Unit(k), -Vec3::Unit(k), Vec3::Zero()});
   }
   return c;
 }

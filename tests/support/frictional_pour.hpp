@@ -33,7 +33,7 @@ inline CaseDescription frictionalPentagonPour(std::uint64_t seed) {
   in.maxSpeed = 0.5;
   in.maxAngularSpeed = 3.0;
   c.insertions.push_back(in);
-  c.walls.push_back(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
+  c.boundaries.push_back(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
   return c;
 }
 

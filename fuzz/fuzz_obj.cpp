@@ -1,0 +1,19 @@
+// Fuzz target: a Wavefront OBJ surface (io/obj_reader) turned into a ready R-shape (merged
+// faces, principal frame, mass properties), as a [[shape]] of kind "obj" is.
+#include "fuzz_target.hpp"
+#include "io/input_error.hpp"
+#include "io/shape_input.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
+  using namespace rdem;
+  if (size > fuzz::kMaxInput) return 0;
+  ShapeSpec spec;
+  spec.kind = "obj";
+  spec.file = fuzz::asFile(data, size, ".obj");
+  spec.radius = 0.05;
+  try {
+    makePreparedShape(spec);
+  } catch (const InputError&) {
+  }
+  return 0;
+}

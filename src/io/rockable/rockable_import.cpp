@@ -1,0 +1,419 @@
+#include "io/rockable/rockable_import.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "io/input_error.hpp"
+#include "io/text_tokens.hpp"
+
+namespace rdem {
+namespace {
+
+// Rockable's defaults (Rockable::Rockable in src/Core/Rockable.cpp).
+constexpr double kDefaultTmax = 1.0;
+constexpr double kDefaultTimeStep = 1e-6;
+const Vec3 kDefaultGravity(0.0, -9.81, 0.0);
+
+// A plate's vertices must lie in its face's plane to this fraction of its size: the tolerance
+// only absorbs the rounding of coordinates written with a few digits (1e-9 is far above the
+// 1e-16 of doubles and far below any deliberate relief).
+constexpr double kPlanarityTolerance = 1e-9;
+
+// A quaternion further than this from unit length is reported: rdem normalises it, Rockable
+// uses it as given until its first step.
+constexpr double kUnitQuaternionTolerance = 1e-6;
+
+std::string where(const std::string& file, int line) { return file + (line > 0 ? ":" + std::to_string(line) : ""); }
+
+std::string vecText(const Vec3& v) {
+  auto n = [](double x) { return shortestNumber(x + 0.0); };  // + 0.0: no "-0" in messages
+  return "(" + n(v.x()) + ", " + n(v.y()) + ", " + n(v.z()) + ")";
+}
+
+class Importer {
+ public:
+  Importer(const RockableConf& conf, const std::vector<ShapeLibraryEntry>& library, std::string libraryFile,
+           const std::map<long long, RockableVelocityControl>& controls, std::string drivingFile)
+      : conf_(conf), library_(library), libraryFile_(std::move(libraryFile)), controls_(controls),
+        drivingFile_(std::move(drivingFile)) {}
+
+  RockableImport run() {
+    CaseDescription& c = out_.description;
+    c.sourceFile = conf_.file;
+    out_.warnings = conf_.warnings;
+    if (conf_.particles.empty())
+      fail(conf_.particlesLine, "Particles", "the conf has no particles (rdem needs at least one grain)");
+    driven_ = conf_.nDriven.value;
+    if (driven_ > static_cast<long long>(conf_.particles.size()))
+      fail(conf_.nDriven.line, "nDriven",
+           "nDriven is " + std::to_string(driven_) + " but the conf has only " + std::to_string(conf_.particles.size()) +
+               " particles");
+    if (driven_ == static_cast<long long>(conf_.particles.size()))
+      fail(conf_.nDriven.line, "nDriven", "every particle is driven: rdem needs at least one free grain");
+
+    readTime(c);
+    c.gravity = conf_.gravity.given() ? conf_.gravity.value : kDefaultGravity;
+    if (!conf_.gravity.given()) warn(0, "gravity", "not given: Rockable's default " + vecText(kDefaultGravity) + " is used");
+    readGrains(c);
+    readDensity(c);
+    readForceLaw(c);
+    readWalls(c);
+    reportIgnored();
+    return std::move(out_);
+  }
+
+ private:
+  [[noreturn]] void fail(int line, const std::string& key, const std::string& message) const {
+    throw InputError(conf_.file, line, key, message);
+  }
+  void warn(int line, const std::string& key, const std::string& message) {
+    out_.warnings.push_back(where(conf_.file, line) + ": key '" + key + "': " + message);
+  }
+
+  void readTime(CaseDescription& c) {
+    const double t = conf_.t.given() ? conf_.t.value : 0.0;
+    const double tmax = conf_.tmax.given() ? conf_.tmax.value : kDefaultTmax;
+    c.timeStep = conf_.dt.given() ? conf_.dt.value : kDefaultTimeStep;
+    c.timeStepLine = conf_.dt.line;
+    if (!conf_.tmax.given()) warn(0, "tmax", "not given: Rockable's default " + shortestNumber(kDefaultTmax) + " is used");
+    if (!conf_.dt.given()) warn(0, "dt", "not given: Rockable's default " + shortestNumber(kDefaultTimeStep) + " is used");
+    c.duration = tmax - t;
+    if (!(c.duration > 0.0))
+      fail(conf_.tmax.line, "tmax",
+           "tmax " + shortestNumber(tmax) + " is not after t " + shortestNumber(t) + ": nothing to simulate");
+    c.startTime = t;
+    c.startStep = std::llround(t / c.timeStep);  // Rockable's step counter is t / dt too
+  }
+
+  const ShapeLibraryEntry& entryFor(const RockableParticle& p) const {
+    for (const ShapeLibraryEntry& e : library_)
+      if (e.shape.name == p.shapeName) {
+        if (!e.massPrecomputed)
+          throw InputError(libraryFile_, e.line, "preCompDone",
+                           "shape '" + p.shapeName + "' (used on " + where(conf_.file, p.line) +
+                               ") has preCompDone n: Rockable then moves it into a principal frame found by Monte "
+                               "Carlo integration, and the conf's positions and orientations refer to that frame, "
+                               "which rdem cannot reproduce. Give the shape in its principal frame with preCompDone y, "
+                               "volume and I/m");
+        return e;
+      }
+    std::string known;
+    for (const ShapeLibraryEntry& e : library_) known += (known.empty() ? "" : ", ") + e.shape.name;
+    fail(p.line, "Particles",
+         "no shape named '" + p.shapeName + "' in the library " + libraryFile_ + " (it has: " + known + ")");
+  }
+
+  Quat checkedOrientation(const RockableParticle& p) {
+    const double norm = p.orientation.norm();
+    if (!(norm > 0.0)) fail(p.line, "Particles", "the quaternion Q.w Q.x Q.y Q.z is zero");
+    if (std::abs(norm - 1.0) > kUnitQuaternionTolerance)
+      warn(p.line, "Particles",
+           "the quaternion has norm " + shortestNumber(norm) + "; rdem normalises it (Rockable uses it as given until "
+           "its first step)");
+    return p.orientation;
+  }
+
+  // One rdem shape per (library shape, homothety).
+  int shapeIndex(const RockableParticle& p) {
+    if (!(p.homothety > 0.0)) fail(p.line, "Particles", "the homothety must be > 0, got " + shortestNumber(p.homothety));
+    const auto key = std::make_pair(p.shapeName, p.homothety);
+    if (const auto it = shapeIndices_.find(key); it != shapeIndices_.end()) return it->second;
+    const Shape& base = entryFor(p).shape;
+    Shape s = base;
+    if (p.homothety != 1.0) {
+      const double h = p.homothety;
+      std::vector<Vec3> vertices;
+      for (const Vec3& v : base.vertices) vertices.push_back(h * v);
+      std::vector<std::vector<int>> loops;
+      for (const Face& f : base.faces) loops.push_back(f.loop);
+      try {
+        s = Shape::build(base.name + "@" + shortestNumber(h), h * base.radius, vertices, base.edges, loops,
+                         !base.solid);
+      } catch (const ShapeError& e) {  // e.g. a homothety so small that edges vanish
+        fail(p.line, "Particles", "the shape scaled by the homothety is not an R-shape: " + std::string(e.what()));
+      }
+      // The products in Rockable's order (Particles reader): mass = (h h h V) rho, I = (h h I/m) m.
+      s.volume = h * h * h * base.volume;
+      s.inertiaPerMass = (h * h) * base.inertiaPerMass;
+      for (const ShapeLibraryEntry& e : library_)
+        if (e.shape.name == s.name)
+          fail(p.line, "Particles",
+               "the copy of '" + base.name + "' scaled by the homothety would be named '" + s.name +
+                   "', a name the library already uses");
+    }
+    const int index = static_cast<int>(out_.description.shapes.size());
+    out_.description.shapes.push_back(std::move(s));
+    shapeIndices_[key] = index;
+    return index;
+  }
+
+  void readGrains(CaseDescription& c) {
+    bool clusters = false;
+    for (size_t i = static_cast<size_t>(driven_); i < conf_.particles.size(); ++i) {
+      const RockableParticle& p = conf_.particles[i];
+      GrainPlacement g;
+      g.shape = shapeIndex(p);
+      g.position = p.position;
+      g.orientation = checkedOrientation(p);
+      g.velocity = p.velocity;
+      g.angularVelocity = p.angularVelocity;
+      c.grains.push_back(g);
+      freeGroups_[p.group].push_back(static_cast<int>(i));
+      clusters = clusters || p.cluster != 0;
+    }
+    if (clusters)
+      warn(conf_.particlesLine, "Particles",
+           "cluster numbers are ignored (they matter in Rockable only for bonds, which rdem does not have)");
+  }
+
+  void readDensity(CaseDescription& c) {
+    std::optional<GivenValue<double>> first;
+    long long firstGroup = 0;
+    for (const auto& [group, members] : freeGroups_) {
+      const auto it = conf_.density.find(group);
+      if (it == conf_.density.end())
+        fail(conf_.particles[members.front()].line, "density",
+             "no density for group " + std::to_string(group) + " (Rockable would give these grains no mass)");
+      if (!first) {
+        first = it->second;
+        firstGroup = group;
+      } else if (it->second.value != first->value) {
+        fail(it->second.line, "density",
+             "group " + std::to_string(group) + " has density " + shortestNumber(it->second.value) + " but group " +
+                 std::to_string(firstGroup) + " has " + shortestNumber(first->value) + " (line " +
+                 std::to_string(first->line) + "): rdem has one density for all grains");
+      }
+    }
+    c.density = first->value;
+  }
+
+  // The group pairs that can touch: two free grains (a group with one grain cannot touch
+  // itself), or a driven body and a free grain (two driven bodies never interact in Rockable).
+  std::set<GroupPair> touchingPairs() const {
+    std::set<GroupPair> pairs;
+    for (const auto& [a, membersA] : freeGroups_)
+      for (const auto& [b, membersB] : freeGroups_)
+        if (a < b || (a == b && membersA.size() > 1)) pairs.insert({a, b});
+    for (long long i = 0; i < driven_; ++i)
+      for (const auto& [f, members] : freeGroups_) {
+        const long long d = conf_.particles[i].group;
+        pairs.insert({std::min(d, f), std::max(d, f)});
+      }
+    return pairs;
+  }
+
+  static std::string pairText(const GroupPair& p) {
+    return "groups " + std::to_string(p.first) + " " + std::to_string(p.second);
+  }
+
+  /// The value shared by every touching pair (line 0 when none gives it); mixed → error.
+  GivenValue<double> uniform(const std::string& key, const std::set<GroupPair>& pairs) const {
+    static const std::map<GroupPair, GivenValue<double>> none;
+    const auto table = conf_.contactParameters.count(key) ? conf_.contactParameters.at(key) : none;
+    auto lookup = [&](const GroupPair& p) {
+      const auto it = table.find(p);
+      return it == table.end() ? GivenValue<double>{} : it->second;
+    };
+    const GroupPair& reference = *pairs.begin();
+    const GivenValue<double> value = lookup(reference);
+    for (const GroupPair& p : pairs) {
+      const GivenValue<double> other = lookup(p);
+      if (other.given() == value.given() && (!value.given() || other.value == value.value)) continue;
+      auto describe = [&](const GroupPair& q, const GivenValue<double>& v) {
+        return pairText(q) + (v.given() ? " have " + shortestNumber(v.value) + " (line " + std::to_string(v.line) + ")"
+                                        : " have none");
+      };
+      fail(other.given() ? other.line : value.line, key,
+           describe(p, other) + " but " + describe(reference, value) +
+               ": rdem has one force law for every contact, so every pair of groups that can touch needs the same " +
+               key);
+    }
+    return value;
+  }
+
+  void readForceLaw(CaseDescription& c) {
+    std::set<GroupPair> pairs = touchingPairs();
+    if (pairs.empty()) {
+      // A single free grain and nothing driven: no contact can occur, but the parameters of its
+      // group, when given, are kept (a state written from this case will carry them).
+      const long long g = freeGroups_.begin()->first;
+      const auto kn = conf_.contactParameters.find("knContact");
+      if (kn == conf_.contactParameters.end() || !kn->second.count({g, g})) {
+        c.law = LinearSpringDashpot{};
+        return;
+      }
+      pairs.insert({g, g});
+    }
+    const GivenValue<double> kn = uniform("knContact", pairs);
+    const GivenValue<double> en2 = uniform("en2Contact", pairs);
+    const GivenValue<double> kt = uniform("ktContact", pairs);
+    const GivenValue<double> mu = uniform("muContact", pairs);
+    const std::string pairsText = pairText(*pairs.begin());
+    if (!kn.given())
+      fail(conf_.particlesLine, "knContact",
+           "not given for " + pairsText + ", which can touch (Rockable would give them no repulsion)");
+    if (!(kn.value > 0.0)) fail(kn.line, "knContact", "the normal stiffness must be > 0, got " + shortestNumber(kn.value));
+    if (!en2.given())
+      fail(conf_.particlesLine, "en2Contact",
+           "not given for " + pairsText + ": Rockable then damps critically (en2 = 0), which rdem's law (en > 0) "
+           "cannot represent");
+    if (!(en2.value > 0.0))
+      fail(en2.line, "en2Contact",
+           shortestNumber(en2.value) + ": Rockable damps critically for en2 <= 0, which rdem's law (en > 0) cannot "
+           "represent");
+    if (en2.value > 1.0)
+      warn(en2.line, "en2Contact", shortestNumber(en2.value) + " > 1: no damping, as in Rockable (en = 1)");
+    if (kt.given() && !(kt.value >= 0.0)) fail(kt.line, "ktContact", "must be >= 0, got " + shortestNumber(kt.value));
+    if (mu.given() && !(mu.value >= 0.0)) fail(mu.line, "muContact", "must be >= 0, got " + shortestNumber(mu.value));
+    for (const GroupPair& p : pairs) {
+      auto at = [&](const char* key) {
+        const auto table = conf_.contactParameters.find(key);
+        if (table == conf_.contactParameters.end()) return GivenValue<double>{};
+        const auto it = table->second.find(p);
+        return it == table->second.end() ? GivenValue<double>{} : it->second;
+      };
+      const GivenValue<double> kr = at("krContact"), mur = at("murContact");
+      if (kr.value > 0.0 && mur.value > 0.0)
+        fail(mur.line, "murContact",
+             pairText(p) + ": krContact and murContact > 0 give a rolling resistance, which rdem does not have");
+    }
+    LinearSpringDashpot law;
+    law.normalStiffness = kn.value;
+    law.restitution = en2.value >= 1.0 ? 1.0 : std::sqrt(en2.value);
+    law.tangentialStiffness = kt.value;  // 0 when not given, as in Rockable
+    law.friction = mu.value;
+    if (law.inconsistency())  // Rockable's own behaviour, but a surprise: say so
+      warn(kt.given() ? kt.line : mu.line, "ktContact",
+           std::string(kt.given() ? "is 0" : "is not given (0)") + " while muContact = " + shortestNumber(mu.value) +
+               " > 0: as in Rockable, the tangential spring then carries no force and there is no friction");
+    c.law = law;
+  }
+
+  void readWalls(CaseDescription& c) {
+    for (const auto& [body, control] : controls_)
+      if (body >= driven_)
+        throw InputError(drivingFile_, control.line, "Control",
+                         "body " + std::to_string(body) + " is not a driven body (nDriven = " + std::to_string(driven_) +
+                             "): rdem imposes velocities on walls only");
+    for (long long i = 0; i < driven_; ++i) c.boundaries.push_back(wallFrom(conf_.particles[i], i, c));
+  }
+
+  Wall wallFrom(const RockableParticle& p, long long body, const CaseDescription& c) {
+    const std::string label = "driven body " + std::to_string(body) + " ('" + p.shapeName + "')";
+    const Shape& plate = entryFor(p).shape;
+    if (plate.faceCount() != 1)
+      fail(p.line, "nDriven",
+           label + " has " + std::to_string(plate.faceCount()) +
+               " faces: rdem turns only flat plates (one face) into walls, and has no other driven bodies");
+    if (!(p.homothety > 0.0)) fail(p.line, "Particles", "the homothety must be > 0, got " + shortestNumber(p.homothety));
+    const Face& face = plate.faces.front();
+    const double size = std::max(plate.skeletonSize(), plate.radius);
+    for (const Vec3& v : plate.vertices)
+      if (std::abs(face.normal.dot(v) - face.offset) > kPlanarityTolerance * size)
+        fail(p.line, "nDriven", label + " has a vertex outside its face's plane: it is not a flat plate");
+    if (p.angularVelocity != Vec3::Zero())
+      fail(p.line, "Particles", label + " has vrot " + vecText(p.angularVelocity) + ": rdem's walls do not rotate");
+    const auto control = controls_.find(body);
+    Vec3 velocity = Vec3::Zero();
+    for (int axis = 0; axis < 3; ++axis) {
+      const bool controlled = control != controls_.end() && control->second.controlled[axis];
+      if (controlled) {
+        velocity[axis] = control->second.velocity[axis];
+      } else if (p.velocity[axis] != 0.0) {
+        fail(p.line, "Particles",
+             label + " has a velocity " + vecText(p.velocity) + " without a velocity control in " +
+                 (drivingFile_.empty() ? std::string("drivingSystem.txt (there is none)") : drivingFile_) +
+                 ": Rockable does not move it, yet uses that velocity in its contacts; rdem cannot represent this");
+      }
+    }
+    const Quat q = checkedOrientation(p).normalized();
+    const double h = p.homothety;
+    const Vec3 normal = (q * face.normal).normalized();
+    const Vec3 onPlane = p.position + q * (h * plate.vertices[face.loop.front()]);
+    int above = 0, below = 0;
+    for (const GrainPlacement& g : c.grains) {
+      const double height = (g.position - onPlane).dot(normal);
+      above += height > 0.0;
+      below += height < 0.0;
+    }
+    if (above > 0 && below > 0)
+      fail(p.line, "nDriven",
+           label + ": grains lie on both sides of its plane (" + std::to_string(above) + " and " +
+               std::to_string(below) + "); rdem's walls are infinite planes that push one way");
+    if (above == 0 && below == 0)
+      fail(p.line, "nDriven", label + ": every grain centre lies in its plane; cannot tell which side it holds");
+    Wall w;
+    w.normal = above > 0 ? normal : Vec3(-normal);
+    // The foot of the plate's origin on its plane, moved to the plate's surface on the grains' side.
+    const Vec3 foot = p.position - (p.position - onPlane).dot(normal) * normal;
+    w.point = foot + w.normal * (h * plate.radius);
+    w.velocity = velocity;
+    warn(p.line, "nDriven",
+         label + " becomes an infinite wall through " + vecText(w.point) + " with normal " + vecText(w.normal) +
+             (velocity == Vec3::Zero() ? std::string(", fixed") : ", moving at " + vecText(velocity)) +
+             " (Rockable's plate is finite)");
+    return w;
+  }
+
+  void reportIgnored() {
+    if (conf_.interactions.given() && conf_.interactions.value > 0)
+      warn(conf_.interactions.line, "Interactions",
+           std::to_string(conf_.interactions.value) +
+               " contact histories are not carried over: rdem restarts the tangential springs from zero");
+    if (conf_.ignoredKeys.empty()) return;
+    std::string list;
+    for (const auto& [key, line] : conf_.ignoredKeys)
+      list += (list.empty() ? "" : ", ") + key + " (line " + std::to_string(line) + ")";
+    out_.warnings.push_back(conf_.file + ": keys without effect on rdem's physics, ignored: " + list);
+  }
+
+  const RockableConf& conf_;
+  const std::vector<ShapeLibraryEntry>& library_;
+  std::string libraryFile_;
+  const std::map<long long, RockableVelocityControl>& controls_;
+  std::string drivingFile_;
+  long long driven_ = 0;
+  std::map<long long, std::vector<int>> freeGroups_;  // group -> particle indices
+  std::map<std::pair<std::string, double>, int> shapeIndices_;
+  RockableImport out_;
+};
+
+}  // namespace
+
+RockableImport importRockableConf(const RockableConf& conf, const std::vector<ShapeLibraryEntry>& library,
+                                  const std::string& libraryFile,
+                                  const std::map<long long, RockableVelocityControl>& controls,
+                                  const std::string& drivingSystemFile) {
+  return Importer(conf, library, libraryFile, controls, drivingSystemFile).run();
+}
+
+RockableImport readRockableConf(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "", "cannot open the Rockable conf file");
+  const RockableConf conf = parseRockableConf(in, path);
+  if (!conf.shapeFile.given()) throw InputError(path, 0, "shapeFile", "no shapeFile: the conf names no shape library");
+  const fs::path directory = fs::path(path).parent_path();
+  const fs::path shapeFile(conf.shapeFile.value);
+  const std::string libraryPath = (shapeFile.is_absolute() ? shapeFile : directory / shapeFile).string();
+  std::ifstream libraryStream(libraryPath);
+  if (!libraryStream)
+    throw InputError(path, conf.shapeFile.line, "shapeFile", "cannot open the shape library '" + libraryPath + "'");
+  const std::vector<ShapeLibraryEntry> library = parseShapeLibraryEntries(libraryStream, libraryPath);
+
+  std::map<long long, RockableVelocityControl> controls;
+  std::string drivingPath;
+  if (const fs::path driving = directory / "drivingSystem.txt"; fs::exists(driving)) {
+    drivingPath = driving.string();
+    std::ifstream drivingStream(drivingPath);
+    if (!drivingStream) throw InputError(drivingPath, 0, "", "cannot open the driving system file");
+    controls = parseRockableDrivingSystem(drivingStream, drivingPath);
+  }
+  return importRockableConf(conf, library, libraryPath, controls, drivingPath);
+}
+
+}  // namespace rdem

@@ -1,0 +1,85 @@
+#include "run/compaction_summary_observer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "analysis/coordination.hpp"
+#include "analysis/packing_fraction.hpp"
+#include "io/state_writer.hpp"
+
+namespace rdem {
+
+void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunControl& loop) {
+  if (how != RunEnd::Completed) return;
+  const CompactionSettings& s = run_.settings;
+  const double wall = wallSeconds_();
+  double grainVolume = 0.0;
+  for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
+
+  const PressureSphere& sphere = sim.pressureSphere();
+  const double boundingDiameter = 2.0 * s.shape.boundingRadius;
+  const double coreRadius = std::max(0.0, sphere.radius - run_.coreMargin * boundingDiameter);
+  const PackingFraction phi = measurePackingFraction(sim, coreRadius);
+  const Coordination z = measureCoordination(sim, sphere.center, coreRadius);
+  const double d = sweepingDiameter(s.shape);
+
+  CompactionSummary out;
+  out.shape = run_.shapeLabel;
+  out.alpha = run_.alpha;
+  out.eta = 1.0 - 1.0 / run_.alpha;
+  out.d = d;
+  out.np = s.count;
+  out.mu = s.friction;
+  out.en = s.restitution;
+  out.pressure = s.pressure;
+  out.stiffnessLevel = s.stiffnessLevel;
+  out.seed = s.seed;
+  out.threads = run_.threads;
+  out.initialPackingFraction = s.initialPackingFraction > 0 ? s.initialPackingFraction : initialPackingFractionFor(s.shape);
+  out.membraneMassRatio = sphere.mass / (grainVolume * case_.density);
+  out.viscousDamping = s.viscousDamping;
+  out.timeStep = sim.timeStep();
+  out.phi = phi.global;
+  out.phiCore = phi.core;
+  out.phiCoreError = phi.coreError;
+  out.coreRadius = coreRadius;
+  out.sphereRadius = sphere.radius;
+  out.Z = z.Z;
+  out.Zc = z.Zc;
+  out.ZAllGrains = z.ZAllGrains;
+  out.ZcAllGrains = z.ZcAllGrains;
+  out.coreGrains = z.coreGrains;
+  out.isostaticity = z.constraintsPerDegreeOfFreedom;
+  out.nSimple = z.simple;
+  out.nDouble = z.doubles;
+  out.nTriple = z.triples;
+  out.contactsByKind = z.contactsByKind;
+  out.boundaryContacts = z.boundaryContacts;
+  out.rattlers = z.rattlerFraction;
+  const double elastic = sim.elasticEnergy();
+  out.kineticOverElastic = elastic > 0 ? sim.kineticEnergy() / elastic : INFINITY;
+  out.elasticChange = stop_.elasticChange();
+  out.pressureBalance = sphere.outwardForce / (sphere.pressure * sphere.area());
+  out.meanOverlapOverD = z.meanOverlap / d;
+  out.maxOverlapOverD = z.maxOverlap / d;
+  out.meanOverlapCoreOverD = z.meanOverlapCore / d;
+  out.maxOverlapCoreOverD = z.maxOverlapCore / d;
+  out.stoppedBy = stop_.reason();
+  out.steps = sim.stepCount();
+  out.simulatedTime = sim.time();
+  out.wallSeconds = wall;
+  out.grainStepsPerSecond = static_cast<double>(sim.stepCount() - loop.firstStep()) * s.count / loop.elapsedSeconds();
+
+  // The state is a case `rdem run` continues for as long again (duration must be > 0), into
+  // a folder of its own inside this one (io/earlier_run: a folder holds one run).
+  CaseDescription forState = case_;
+  forState.duration = std::max(sim.time(), sim.timeStep());
+  forState.output.directory = (std::filesystem::path(run_.outDirectory) / "continued").string();
+  const auto path = [&](const char* name) { return (std::filesystem::path(run_.outDirectory) / name).string(); };
+  writeState(path("state.toml"), sim, forState);
+  writeSummary(path("summary.json"), out);
+  summary_ = out;
+}
+
+}  // namespace rdem

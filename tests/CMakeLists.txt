@@ -1,0 +1,100 @@
+# The test suite: one GoogleTest binary, its tests registered with ctest under three labels
+#   unit        pieces on their own, fast (ctest -L unit: about a minute)
+#   physics     closed-form physics of whole systems (collisions, energy, rotation, friction)
+#   validation  end-to-end runs of the binary: compactions, resume, signals, ParaView, install
+# A test is `validation` or `physics` when its suite (or its name) is listed below; every other
+# test is `unit`.
+find_package(GTest REQUIRED)
+
+set(RDEM_TEST_SOURCES
+  analysis/test_contact_classification.cpp
+  analysis/test_coordination.cpp
+  app/test_bad_input.cpp
+  app/test_blow_up.cpp
+  app/test_compact_options.cpp
+  app/test_interrupt.cpp
+  app/test_progress.cpp
+  app/test_resume.cpp
+  app/test_rockable_run.cpp
+  app/test_vtk_commands.cpp
+  boundary/test_pressure_sphere.cpp
+  contact/test_candidate_skips.cpp
+  contact/test_contact_weight.cpp
+  contact/test_feature_pair_list.cpp
+  contact/test_narrow_phase.cpp
+  contact/test_neighbor_list.cpp
+  geometry/test_mass_properties.cpp
+  geometry/test_morton_order.cpp
+  geometry/test_rshape_mesh.cpp
+  geometry/test_shape.cpp
+  io/rockable/test_rockable_conf.cpp
+  io/rockable/test_shp_format.cpp
+  io/test_checkpoint.cpp
+  io/test_compaction_summary.cpp
+  io/test_earlier_run.cpp
+  io/test_obj_reader.cpp
+  io/test_state_writer.cpp
+  io/vtk/test_vtk_frames.cpp
+  io/vtk/test_vtk_paraview.cpp
+  io/vtk/test_vtk_xml_appended.cpp
+  physics/test_binary_collision.cpp
+  physics/test_energy_conservation.cpp
+  physics/test_force_law_contract.cpp
+  physics/test_free_rotation.cpp
+  physics/test_incline.cpp
+  physics/test_linear_spring_dashpot.cpp
+  physics/test_resting_stack.cpp
+  physics/test_viscous_damping.cpp
+  run/test_compaction.cpp
+  run/test_run_loop.cpp
+  run/test_trigger.cpp
+  simulation/test_determinism.cpp
+  simulation/test_stop_criterion.cpp
+  simulation/test_stop_estimate.cpp
+  simulation/test_validation.cpp
+)
+add_executable(rdem_tests ${RDEM_TEST_SOURCES})
+target_include_directories(rdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rdem_tests PRIVATE rdem_cli CLI11::CLI11 nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(rdem_tests PRIVATE
+  RDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RDEM_BINARY="$<TARGET_FILE:rdem>")
+add_dependencies(rdem_tests rdem)
+set_target_properties(rdem_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+set(RDEM_VALIDATION_TESTS
+  Compaction.* VtkParaView.* VtkCommands.* Interrupt.* Resume.* NarrowPhase.DistanceMatchesBruteForceOnRandomPoses)
+set(RDEM_PHYSICS_TESTS
+  *BinaryCollision.* *EnergyConservation.* *ForceLawContract* FreeRotation.* Incline.* RestingStack.* ViscousDamping.*
+  LinearSpringDashpot.* Determinism.*)
+list(JOIN RDEM_VALIDATION_TESTS ":" validation_filter)
+list(JOIN RDEM_PHYSICS_TESTS ":" physics_filter)
+
+include(GoogleTest)
+# One thread per test: ctest runs tests side by side (the thread tests set their own count).
+foreach(label IN ITEMS unit physics validation)
+  if(label STREQUAL "unit")
+    set(filter "-${validation_filter}:${physics_filter}")
+  elseif(label STREQUAL "physics")
+    set(filter "${physics_filter}")
+  else()
+    set(filter "${validation_filter}")
+  endif()
+  gtest_discover_tests(rdem_tests TEST_FILTER "${filter}" DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 900 LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1)
+endforeach()
+
+# Installing rdem and building a program against it (find_package(rdem)).
+add_test(NAME Install.AProgramBuildsAgainstTheInstalledLibrary
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
+          -DWORK_DIR=${CMAKE_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(Install.AProgramBuildsAgainstTheInstalledLibrary PROPERTIES LABELS validation TIMEOUT 600)
+
+# The include direction of ARCHITECTURE.md: no folder includes one later in the pipeline.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME Layers.NoFolderIncludesALaterOne
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${CMAKE_SOURCE_DIR}/src)
+  add_test(NAME Layers.EverySourceFileIsListedInTheBuild
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sources.py ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Layers.NoFolderIncludesALaterOne Layers.EverySourceFileIsListedInTheBuild PROPERTIES LABELS unit)
+endif()
