@@ -30,6 +30,11 @@ find_package(ZLIB REQUIRED)  # compressed VTK output (io/vtk/vtk_xml_appended)
 # (RDEM_NATIVE) gives other bits than a portable one: it contracts a * b + c into FMAs and
 # Eigen sums its vectors in wider packets (README, "What is bitwise").
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 warns of overlapping memcpy in std::string concatenation at -O3, wrongly (GCC bug
+  # 105651): off, so that warnings can be errors.
+  add_compile_options(-Wno-restrict)
+endif()
 if(RDEM_WERROR)
   add_compile_options(-Werror)
 endif()

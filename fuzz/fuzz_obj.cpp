@@ -14,6 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   try {
     makePreparedShape(spec);
   } catch (const InputError&) {
+  } catch (const ShapeError&) {  // readShapeTable turns it into an InputError at the [[shape]]'s key
   }
   return 0;
 }

@@ -5,6 +5,8 @@
 // values that overflow conversions, deep nesting), seeded so that a run is reproducible.
 //   fuzz_<target> FILE|DIR...                      run each input once (regression mode)
 //   fuzz_<target> [--seconds S] [--runs N] [--seed K] [--crash-dir D] DIR...
+//   fuzz_<target> --seed K --write-run N [--crash-dir D] DIR...   write mutation N of seed K to
+//                                                                 D/run-K-N (to keep a finding)
 // An input that crashes the target (a sanitizer report, a signal, an escaping exception) is
 // written to D/crash-<seed>-<run> before the process dies; rerun it to reproduce.
 #include <signal.h>
@@ -183,7 +185,7 @@ class Mutator {
 
 int main(int argc, char** argv) {
   double seconds = 0.0;
-  long runs = 0;
+  long runs = 0, writeRun = -1;
   std::uint64_t seed = 1;
   std::string crashDirectory = ".";
   std::vector<fs::path> inputs;
@@ -200,6 +202,7 @@ int main(int argc, char** argv) {
     else if (a == "--runs") runs = std::atol(value().c_str());
     else if (a == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
     else if (a == "--crash-dir") crashDirectory = value();
+    else if (a == "--write-run") writeRun = std::atol(value().c_str());
     else inputs.emplace_back(a);
   }
   std::vector<std::string> corpus;
@@ -222,6 +225,15 @@ int main(int argc, char** argv) {
   for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGALRM}) ::signal(s, onSignal);
   if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(saveCurrent);
 
+  if (writeRun >= 0) {  // the same mutations as a run, without running them
+    Mutator mutator(seed, corpus);
+    std::string input;
+    for (long k = 0; k <= writeRun; ++k) input = mutator.mutate(corpus[k % corpus.size()]);
+    const fs::path out = fs::path(crashDirectory) / ("run-" + std::to_string(seed) + "-" + std::to_string(writeRun));
+    std::ofstream(out, std::ios::binary) << input;
+    std::cerr << "fuzz: wrote " << out.string() << "\n";
+    return 0;
+  }
   // Every input of the corpus as it is, then (when asked) mutations of them.
   crashPath = (fs::path(crashDirectory) / ("crash-seed-" + std::to_string(seed))).string();
   for (const std::string& input : corpus) run(input);

@@ -167,12 +167,39 @@ Moments pilotMoments(const Shape& shape) {
       .value;
 }
 
+/// The cost of the integration grows as about E^2.3 with the skeleton's edges E (a flat
+/// 100-gon 0.2 s, a 250-gon 1.4 s, a 500-gon 7 s; prisms alike per edge) and sharply with the
+/// reach of the skeleton in radii R (the smallest moment, of order R^2, is resolved to the
+/// tolerance beside moments of order reach^2: a hexapod of reach 300 R takes 0.01 s, 500 R
+/// 5 s, 700 R 12 s). Beyond kMaxMassEdges and kMaxReachOverRadius the shape is refused with
+/// that reason instead of computed for minutes.
+void refuseCostlyShape(const Shape& shape) {
+  if (shape.edgeCount() > kMaxMassEdges)
+    throw ShapeError("shape '" + shape.name + "': " + std::to_string(shape.edgeCount()) + " edges, more than " +
+                         std::to_string(kMaxMassEdges) + ": the mass properties' cost grows as about edges^2.3 (7 s "
+                         "at 500 edges); merge coplanar faces or simplify the mesh",
+                     "edges");
+  double reach = 0.0;
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& v : shape.vertices) centre += v / static_cast<double>(shape.vertices.size());
+  for (const Vec3& v : shape.vertices) reach = std::max(reach, (v - centre).norm());
+  if (reach > kMaxReachOverRadius * shape.radius) {
+    std::ostringstream msg;
+    msg << "shape '" << shape.name << "': its skeleton reaches " << reach / shape.radius
+        << " radii R from its centre, more than " << kMaxReachOverRadius
+        << ": the mass properties resolve moments of order R^2 beside ones of order reach^2, at a cost that grows "
+           "sharply with the ratio (5 s at 500); give a larger radius or a shorter skeleton";
+    throw ShapeError(msg.str(), "radius");
+  }
+}
+
 }  // namespace
 
 MassProperties computeMassProperties(const Shape& shape, double relativeTolerance) {
   if (!(relativeTolerance >= 1e-13 && relativeTolerance <= 0.1))
     throw ShapeError("shape '" + shape.name + "': mass properties need a relative tolerance in [1e-13, 0.1]");
   if (shape.vertices.empty() || !(shape.radius > 0.0)) throw ShapeError("shape '" + shape.name + "': empty shape");
+  refuseCostlyShape(shape);
   const double R = shape.radius;
 
   // Pilot pass about the skeleton's bounding-box centre (moments about a far origin would

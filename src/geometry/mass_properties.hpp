@@ -19,6 +19,12 @@ struct MassProperties {
   Mat3 principalAxes = Mat3::Identity();   ///< columns: the matching unit eigenvectors; a rotation (det = +1)
 };
 
+/// The largest shapes computeMassProperties takes (see refuseCostlyShape in the .cpp for
+/// the measured costs): skeleton edges, and skeleton reach (largest vertex distance from the
+/// vertices' centroid) in radii R.
+inline constexpr int kMaxMassEdges = 500;
+inline constexpr double kMaxReachOverRadius = 500.0;
+
 /// relativeTolerance: target relative error of the volume and of each principal moment
 /// (the centre of mass to that fraction of the smallest gyration radius), in [1e-13, 0.1].
 /// It is met by error estimates, not bounds: the worst error seen was 1.1 times the
@@ -27,8 +33,8 @@ struct MassProperties {
 /// Cost grows with the number of faces and edges: milliseconds for a hexapod, pentagon or
 /// Platonic solid given in its own frame, up to ~0.5 s for one in a generic orientation,
 /// seconds for meshes of ~100 faces.
-/// Throws ShapeError for a tolerance out of range or when the tolerance was not reached
-/// (the message says by how much).
+/// Throws ShapeError for a tolerance out of range, a shape beyond the two limits above, or
+/// when the tolerance was not reached (the message says by how much).
 MassProperties computeMassProperties(const Shape& shape, double relativeTolerance = 1e-9);
 
 /// Compute the mass properties, then move the shape so that its centre of mass is the

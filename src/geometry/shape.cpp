@@ -20,12 +20,17 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
                    bool surfaceOnly) {
   Shape s;
   s.name = std::move(name);
-  if (!(radius > 0.0) || !std::isfinite(radius))
-    throw ShapeError(where(s.name) + "radius must be > 0 (got " + std::to_string(radius) + ")", "radius");
+  if (!(radius >= kSmallestLength && radius <= kLargestLength)) {
+    std::ostringstream msg;
+    msg << where(s.name) << "radius must be in [" << kSmallestLength << ", " << kLargestLength << "] (got " << radius
+        << ")";
+    throw ShapeError(msg.str(), "radius");
+  }
   if (vertices.empty()) throw ShapeError(where(s.name) + "needs at least one vertex", "vertices");
   for (size_t v = 0; v < vertices.size(); ++v)
-    if (!vertices[v].allFinite())
-      throw ShapeError(where(s.name) + "vertex " + std::to_string(v) + " is not finite", "vertices", static_cast<int>(v));
+    if (!(vertices[v].allFinite() && vertices[v].cwiseAbs().maxCoeff() <= kLargestLength))
+      throw ShapeError(where(s.name) + "vertex " + std::to_string(v) + " is not finite or lies beyond 1e100",
+                       "vertices", static_cast<int>(v));
   s.radius = radius;
   s.vertices = std::move(vertices);
   const int nv = s.vertexCount();
@@ -60,14 +65,17 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
   for (size_t e = 0; e < edges.size(); ++e)
     addEdge(edges[e][0], edges[e][1], {"edge " + std::to_string(e), "edges", static_cast<int>(e)});
 
+  std::map<std::set<int>, size_t> faceOfVertexSet;
   for (size_t f = 0; f < faceLoops.size(); ++f) {
     const auto& loop = faceLoops[f];
     const std::string what = "face " + std::to_string(f);
     const int index = static_cast<int>(f);
     if (loop.size() < 3) throw ShapeError(where(s.name) + what + " has fewer than 3 vertices", "faces", index);
     for (int id : loop) checkId(id, {what, "faces", index});
-    if (std::set<int>(loop.begin(), loop.end()).size() != loop.size())
-      throw ShapeError(where(s.name) + what + " repeats a vertex", "faces", index);
+    const std::set<int> vertexSet(loop.begin(), loop.end());
+    if (vertexSet.size() != loop.size()) throw ShapeError(where(s.name) + what + " repeats a vertex", "faces", index);
+    if (const auto [it, added] = faceOfVertexSet.emplace(vertexSet, f); !added)
+      throw ShapeError(where(s.name) + what + " repeats face " + std::to_string(it->second), "faces", index);
     // Newell's method: robust normal of a polygon, oriented by the loop's winding.
     Vec3 normal = Vec3::Zero();
     Vec3 centroid = Vec3::Zero();

@@ -15,6 +15,10 @@
 
 namespace rdem {
 
+/// The range of lengths a shape may have (vertex coordinates, radius), in its own units: far
+/// beyond any use, so that volumes and moments (length^5) stay within doubles.
+inline constexpr double kSmallestLength = 1e-100, kLargestLength = 1e100;
+
 /// Thrown for a shape that cannot be an R-shape (bad radius, zero-length edge,
 /// non-planar or non-convex face...). The message says what and where.
 struct ShapeError : std::runtime_error {

@@ -306,7 +306,8 @@ Shape readObjShape(const std::string& path, double radius, double scale, const s
         if (!x) fail(line, key, "'" + args[k] + "' is not a finite number");
         if (k < 3) p[static_cast<int>(k)] = *x * scale;
       }
-      if (!p.allFinite()) fail(line, key, "a coordinate overflows once multiplied by the scale");
+      if (!(p.allFinite() && p.cwiseAbs().maxCoeff() <= kLargestLength))
+        fail(line, key, "a coordinate (times the scale) lies beyond 1e100, or overflows");
       vertices.push_back(p);
     } else if (key == "f" || key == "l") {
       const size_t minimum = key == "f" ? 3 : 2;

@@ -83,7 +83,9 @@ Shape readShapeTable(const TomlTable& t, const std::string& baseDirectory) {
     return makePreparedShape(spec);
   } catch (const ShapeError& e) {
     // Point at the offending parameter when the shape code names it.
-    const std::string key = !e.parameter.empty() && t.has(e.parameter) ? e.parameter : "kind";
+    // The radius may be given as the diameter d.
+    const std::string parameter = e.parameter == "radius" && !t.has("radius") && t.has("d") ? "d" : e.parameter;
+    const std::string key = !parameter.empty() && t.has(parameter) ? parameter : "kind";
     throw InputError(t.file(), t.line(key), t.keyPath(key), e.what());
   }
 }

@@ -174,3 +174,6 @@ TEST_F(BadInput, ThreadsBeyondTheLimitAreRefused) {
   EXPECT_NE(o.stderrText.find("--threads"), std::string::npos) << o.stderrText;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
+
+// fuzz/regressions/case_toml/radius_1e-308.toml: a rounding radius whose volume underflows.
+TEST_F(BadInput, ARadiusBelowTheSmallestLengthIsRefused) { expectRefused(variant("d = 0.01", "d = 1e-308"), 14, "shape[0].d"); }

@@ -2,8 +2,6 @@
 // coplanar faces (a triangulated cube must come out as a cube), and errors naming the line.
 #include <gtest/gtest.h>
 
-#include "support/scratch_directory.hpp"
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +9,8 @@
 
 #include "io/input_error.hpp"
 #include "io/obj_reader.hpp"
+#include "io/shape_input.hpp"
+#include "support/scratch_directory.hpp"
 
 using namespace rdem;
 namespace fs = std::filesystem;
@@ -202,5 +202,41 @@ TEST_F(ObjReader, BadArgumentsAndMissingFile) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), (dir_ / "absent.obj").string());
+  }
+}
+
+// Inputs the fuzz campaign found (fuzz/regressions/obj): a coordinate so large that the mass
+// properties overflow, one that makes the skeleton reach 10^9 radii (minutes of integration),
+// a repeated face, and a polygon of more edges than the mass properties take in seconds.
+TEST_F(ObjReader, ACoordinateBeyondTheRangeOfLengthsIsRefusedAtItsLine) {
+  expectError("v 0 0 0\nv 1e308 0 0\nv 0 1 0\nf 1 2 3\n", 2, "v");
+}
+
+TEST_F(ObjReader, RepeatedFacesAreRefused) {
+  expectError(kCubeVertices + "f 1 2 3 4\nf 5 6 7 8\nf 2 3 4 1\n", 11, "f");  // the 8 vertex lines first
+}
+
+TEST_F(ObjReader, ShapesWhoseMassPropertiesWouldTakeMinutesAreRefusedWithTheReason) {
+  ShapeSpec spec;
+  spec.kind = "obj";
+  spec.radius = 0.05;
+  spec.file = write("v 0 1e8 0\nv 2 0 0\nv 0 2 0\nf 1 2 3\n");
+  try {
+    makePreparedShape(spec);
+    ADD_FAILURE() << "a skeleton of 2e9 radii was prepared";
+  } catch (const ShapeError& e) {
+    EXPECT_NE(std::string(e.what()).find("radii R"), std::string::npos) << e.what();
+  }
+  std::string polygon;
+  for (int k = 0; k < 600; ++k)
+    polygon += "v " + std::to_string(std::cos(2 * kPi * k / 600)) + " " + std::to_string(std::sin(2 * kPi * k / 600)) + " 0\n";
+  polygon += "f";
+  for (int k = 1; k <= 600; ++k) polygon += " " + std::to_string(k);
+  spec.file = write(polygon + "\n", "polygon.obj");
+  try {
+    makePreparedShape(spec);
+    ADD_FAILURE() << "a 600-gon was prepared";
+  } catch (const ShapeError& e) {
+    EXPECT_NE(std::string(e.what()).find("600 edges"), std::string::npos) << e.what();
   }
 }
