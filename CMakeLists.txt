@@ -14,6 +14,7 @@ option(RDEM_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
 option(RDEM_VALIDATE "Run the costly invariant checks of support/assert.hpp every step" OFF)
 set(RDEM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
 option(RDEM_BUILD_TESTS "Build the test suite" ON)
+set(RDEM_TESTS "all" CACHE STRING "Which tests to build: all, or unit (the files that hold unit tests)")
 option(RDEM_BUILD_BENCH "Build the benchmarks" ON)
 option(RDEM_BUILD_FUZZ "Build the fuzz targets (fuzz/)" ON)
 set(RDEM_FUZZ_ENGINE "auto" CACHE STRING

@@ -13,6 +13,9 @@ JOBS  ?= $(shell nproc)
 DEBIAN_PACKAGES = g++ cmake make libeigen3-dev libcli11-dev libtoml11-dev nlohmann-json3-dev \
                   libgtest-dev libbenchmark-dev python3 python3-numpy python3-matplotlib \
                   zlib1g-dev paraview xvfb
+# The asan-ubsan preset builds with clang (faster to compile with sanitizers than g++) and its
+# libFuzzer and OpenMP runtimes.
+ASAN_PACKAGES = clang libclang-rt-14-dev libomp-14-dev
 BOX_EXAMPLE ?= examples/hexapods_in_a_box/case.toml
 
 CMAKE_FLAGS ?=
@@ -20,7 +23,7 @@ CMAKE_FLAGS ?=
 .PHONY: deps build run box-example test unit asan ci bench clean
 
 deps:
-	@missing=""; for p in $(DEBIAN_PACKAGES); do \
+	@missing=""; for p in $(DEBIAN_PACKAGES) $(EXTRA_PACKAGES); do \
 	  dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
 	if [ -n "$$missing" ]; then \
 	  echo "Installing Debian packages:$$missing"; \
@@ -44,7 +47,8 @@ test: build
 unit: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L unit
 
-asan: deps
+asan:
+	$(MAKE) deps EXTRA_PACKAGES="$(ASAN_PACKAGES)"
 	cmake --preset asan-ubsan
 	cmake --build --preset asan-ubsan -j $(JOBS)
 	ctest --preset asan-ubsan -j $(JOBS)
@@ -53,8 +57,11 @@ ci:
 	$(MAKE) test CMAKE_FLAGS=-DRDEM_WERROR=ON
 	$(MAKE) asan
 
-bench: build
-	./$(BUILD)/bench_step --benchmark_counters_tabular=true
+# Benchmarks run on the native build (BENCHMARKS.md): build-native/, -march=native.
+bench: deps
+	cmake --preset native
+	cmake --build --preset native -j $(JOBS)
+	./build-native/bench_step --benchmark_counters_tabular=true
 
 clean:
 	rm -rf $(BUILD) build-asan build-debug build-validate build-native

@@ -35,10 +35,11 @@ foreach(target ${RDEM_FUZZ_TARGETS})
     add_test(NAME Fuzz.${target} COMMAND ${exe} ${run_args} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
     set_tests_properties(Fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 600)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
-      add_test(NAME FuzzRegressions.${target} COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}
-               WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
-      set_tests_properties(FuzzRegressions.${target} PROPERTIES LABELS "fuzz;unit" TIMEOUT 300)
+    # Each kept input once (as files: libFuzzer would take a folder for a corpus to grow).
+    file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}/*)
+    if(regressions)
+      add_test(NAME FuzzRegressions.${target} COMMAND ${exe} ${regressions} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+      set_tests_properties(FuzzRegressions.${target} PROPERTIES LABELS unit TIMEOUT 120)
     endif()
   endif()
 endforeach()

@@ -14,6 +14,7 @@ set(RDEM_TEST_SOURCES
   app/test_compact_options.cpp
   app/test_interrupt.cpp
   app/test_progress.cpp
+  app/test_render_out.cpp
   app/test_resume.cpp
   app/test_rockable_run.cpp
   app/test_vtk_commands.cpp
@@ -34,6 +35,7 @@ set(RDEM_TEST_SOURCES
   io/test_earlier_run.cpp
   io/test_obj_reader.cpp
   io/test_state_writer.cpp
+  io/test_timeseries_writer.cpp
   io/vtk/test_vtk_frames.cpp
   io/vtk/test_vtk_paraview.cpp
   io/vtk/test_vtk_xml_appended.cpp
@@ -53,6 +55,27 @@ set(RDEM_TEST_SOURCES
   simulation/test_stop_estimate.cpp
   simulation/test_validation.cpp
 )
+# The files that hold no unit test; RDEM_TESTS=unit (the asan-ubsan preset) leaves them out of
+# the build, so that a sanitizer build compiles only what its fast tests need.
+set(RDEM_NON_UNIT_TEST_SOURCES
+  app/test_interrupt.cpp
+  app/test_resume.cpp
+  app/test_vtk_commands.cpp
+  io/vtk/test_vtk_paraview.cpp
+  physics/test_binary_collision.cpp
+  physics/test_energy_conservation.cpp
+  physics/test_force_law_contract.cpp
+  physics/test_free_rotation.cpp
+  physics/test_incline.cpp
+  physics/test_linear_spring_dashpot.cpp
+  physics/test_resting_stack.cpp
+  physics/test_viscous_damping.cpp
+  run/test_compaction.cpp
+  simulation/test_determinism.cpp
+)
+if(RDEM_TESTS STREQUAL "unit")
+  list(REMOVE_ITEM RDEM_TEST_SOURCES ${RDEM_NON_UNIT_TEST_SOURCES})
+endif()
 add_executable(rdem_tests ${RDEM_TEST_SOURCES})
 target_include_directories(rdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rdem_tests PRIVATE rdem_cli CLI11::CLI11 nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
@@ -84,10 +107,12 @@ foreach(label IN ITEMS unit physics validation)
 endforeach()
 
 # Installing rdem and building a program against it (find_package(rdem)).
+if(NOT RDEM_TESTS STREQUAL "unit")
 add_test(NAME Install.AProgramBuildsAgainstTheInstalledLibrary
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
           -DWORK_DIR=${CMAKE_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
 set_tests_properties(Install.AProgramBuildsAgainstTheInstalledLibrary PROPERTIES LABELS validation TIMEOUT 600)
+endif()
 
 # The include direction of ARCHITECTURE.md: no folder includes one later in the pipeline.
 find_package(Python3 COMPONENTS Interpreter)

@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include "app/commands.hpp"
+#include "simulation/setup.hpp"
 #include "app/compaction_options.hpp"
 #include "run/compaction_run.hpp"
 #include "app/resume_options.hpp"
@@ -73,6 +74,9 @@ Command addCompactCommand(CLI::App& app) {
             } catch (const Interrupted& e) {
               std::cerr << "\nrdem: " << e.what() << std::endl;
               return e.exitCode();
+            } catch (const CaseSetUpError& e) {  // --np beyond the machine, or a region too small
+              std::cerr << "rdem: error: <command line>: option '--np': " << e.what() << std::endl;
+              return kExitBadInput;
             } catch (const SimulationError& e) {
               std::cerr << "\nrdem: compaction stopped: " << e.what() << std::endl;
               return kExitSimulationFailed;

@@ -2,12 +2,15 @@
 
 #include "app/commands.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "simulation/setup.hpp"
 
 namespace rdem {
 
@@ -77,10 +80,27 @@ std::string CompactionOptions::shapeLabel() const {
 }
 
 CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValue, const std::string& directory) const {
-  auto bad = [](const std::string& option, const std::string& why) {
-    throw InputError("<command line>", 0, option, why);
+  // Options read back from a checkpoint are blamed on it, by their saved key.
+  auto bad = [&](const std::string& option, const std::string& why) {
+    if (source == "<command line>") throw InputError(source, 0, option, why);
+    std::string key = option.substr(2);
+    std::replace(key.begin(), key.end(), '-', '_');
+    throw InputError(source, 0, key, why + " (in the options saved there)");
   };
+  for (const auto& [option, value] :
+       {std::pair<const char*, double>{"--alpha", alphaValue}, {"--pressure", pressure}, {"--mu", mu}, {"--en", en},
+        {"--stiffness-level", stiffnessLevel}, {"--initial-packing-fraction", initialPackingFraction},
+        {"--membrane-mass", membraneMassRatio}, {"--membrane-speed-limit", membraneSpeedLimit}, {"--skin", skinRatio},
+        {"--viscous-damping", viscousDamping}, {"--initial-speed", initialSpeed}, {"--dt-fraction", timeStepFraction},
+        {"--ke-ratio", kineticRatio}, {"--elastic-tolerance", elasticTolerance}, {"--core-margin", coreMargin},
+        {"--progress-interval", progressInterval}})
+    if (!std::isfinite(value)) bad(option, "must be a finite number");
+  const bool elongatedKind = shape.shapeFile.empty() &&
+                             (shape.kind == "hexapod" || shape.kind == "pentagon" || shape.kind == "spherocylinder");
+  if (!elongatedKind && alphaValue != 1.0)
+    bad("--alpha", "applies to hexapod, pentagon and spherocylinder only, not to " + shapeLabel());
   if (np <= 0) bad("--np", "must be > 0");
+  if (const std::optional<std::string> shortfall = memoryShortfall(np)) bad("--np", *shortfall);
   if (!(pressure > 0.0)) bad("--pressure", "must be > 0");
   if (!(mu >= 0.0)) bad("--mu", "must be >= 0");
   if (!(en > 0.0 && en <= 1.0)) bad("--en", "must be in (0, 1]");
@@ -109,7 +129,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   ShapeOptions s = shape;
   if (s.kind.empty() && s.shapeFile.empty()) s.kind = "sphere";
   if (s.diameter == 0.0 && s.radius == 0.0) s.diameter = 1.0;
-  s.alpha = alphaValue;
+  if (elongatedKind) s.alpha = alphaValue;
   CompactionRun run;
   run.settings.shape = s.build();
   run.shapeLabel = shapeLabel();
@@ -241,6 +261,7 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
       throw InputError(file, 0, key, std::string("wrong type in the saved options: ") + e.what());
     }
   });
+  o.source = file;
   return o;
 }
 

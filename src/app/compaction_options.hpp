@@ -16,6 +16,9 @@ namespace rdem {
 struct CompactionOptions {
   ShapeOptions shape;
   double alpha = 1.0;
+  /// Where the options come from, for messages: the command line, or the checkpoint whose
+  /// saved options they are (fromJson).
+  std::string source = "<command line>";
   std::vector<double> alphas;                 // sweep
   std::vector<std::uint64_t> seeds{1};        // sweep
   int np = 500;

@@ -104,6 +104,9 @@ int render(const RenderOptions& o) {
     return bad("<command line>: option '--resolution': must be in [" + std::to_string(kMinimumMeshResolution) + ", " +
                std::to_string(kMaximumMeshResolution) + "]");
   if (o.width < 200 || o.width > 8000) return bad("<command line>: option '--width': must be in [200, 8000]");
+  const std::string png = o.out.empty() ? (fs::path(o.directory) / "render.png").string() : o.out;
+  if (const std::string why = unwritablePicture(png); !why.empty())
+    return bad("<command line>: option '--out': " + png + ": " + why);
   std::optional<std::string> pvpython;
   std::string renderScript;
   try {
@@ -118,9 +121,7 @@ int render(const RenderOptions& o) {
   std::string statePath = (fs::path(o.directory) / "state.toml").string();
   if (!fs::exists(statePath) && fs::exists(fs::path(o.directory) / "final_state.toml"))
     statePath = (fs::path(o.directory) / "final_state.toml").string();
-  const std::string png = o.out.empty() ? (fs::path(o.directory) / "render.png").string() : o.out;
-  if (const std::string why = unwritablePicture(png); !why.empty())
-    return bad("<command line>: option '--out': " + png + ": " + why);
+
   Simulation sim;
   try {
     const CaseDescription c = readCaseFile(statePath);

@@ -183,6 +183,9 @@ int runCase(const CLI::App& command, RunOptions options) {
   } catch (const InputError& e) {
     std::cerr << "rdem: error: " << e.what() << std::endl;
     return kExitBadInput;
+  } catch (const CaseSetUpError& e) {
+    std::cerr << "rdem: error: " << InputError(options.caseFile, e.line, e.key, e.what()).what() << std::endl;
+    return kExitBadInput;
   } catch (const SimulationError& e) {
     std::cerr << "rdem: error: " << options.caseFile << ": the initial state is not admissible: " << e.what() << std::endl;
     return kExitBadInput;

@@ -25,6 +25,20 @@ void ShapeOptions::addTo(CLI::App& c, bool withAlpha) {
   c.add_option("--name", libraryName, "name of the shape in the --shape-file library");
 }
 
+void ShapeOptions::refuseOptionsOfOtherShapes() const {
+  const auto refuse = [&](const char* option, const std::string& which) {
+    throw InputError("<command line>", 0, option, "applies to " + which + " only, not to --shape " + kind);
+  };
+  const bool platonic = kind == "tetrahedron" || kind == "cube" || kind == "octahedron" || kind == "dodecahedron" ||
+                        kind == "icosahedron";
+  if ((alpha != 0.0 || length != 0.0) && kind != "hexapod" && kind != "pentagon" && kind != "spherocylinder")
+    refuse(alpha != 0.0 ? "--alpha" : "--L", "hexapod, pentagon and spherocylinder");
+  if (edge != 0.0 && !platonic) refuse("--edge", "the Platonic solids");
+  if (!size.empty() && kind != "box") refuse("--size", "box");
+  if ((!objFile.empty() || scale != 1.0) && kind != "obj") refuse(objFile.empty() ? "--scale" : "--obj", "obj");
+  if (!libraryName.empty()) refuse("--name", "--shape-file");
+}
+
 Shape ShapeOptions::build(Vec3* centerOfMass, Mat3* principalAxes) const {
   if (!shapeFile.empty()) {
     if (!kind.empty()) throw InputError("<command line>", 0, "--shape", "give either --shape or --shape-file, not both");
@@ -40,6 +54,7 @@ Shape ShapeOptions::build(Vec3* centerOfMass, Mat3* principalAxes) const {
     return readShapeFromLibrary(shapeFile, libraryName);  // throws, listing the names it has
   }
   if (kind.empty()) throw InputError("<command line>", 0, "--shape", "a shape is needed: --shape NAME or --shape-file F --name N");
+  refuseOptionsOfOtherShapes();
   try {
     Shape s;
     if (kind == "obj") {

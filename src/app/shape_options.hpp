@@ -20,6 +20,11 @@ struct ShapeOptions {
   /// The shape in its principal frame; `centerOfMass` receives its centre in the frame the
   /// shape was described in. Throws InputError naming the offending option.
   Shape build(Vec3* centerOfMass = nullptr, Mat3* principalAxes = nullptr) const;
+
+ private:
+  /// An option given for a generator it does not apply to (--alpha for a sphere): refused
+  /// rather than ignored. Throws InputError naming the option.
+  void refuseOptionsOfOtherShapes() const;
 };
 
 }  // namespace rdem

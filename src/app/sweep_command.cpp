@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "simulation/setup.hpp"
 #include "app/pvpython.hpp"
 #include "app/tool_path.hpp"
 #include "app/compaction_options.hpp"
@@ -73,6 +74,9 @@ int runSweep(const CompactionOptions& options) {
       // for the same sweep command, which resumes the point and skips the finished ones).
       std::cerr << "\nrdem sweep: " << e.what() << "; rerun the sweep to go on" << std::endl;
       return e.exitCode();
+    } catch (const CaseSetUpError& e) {  // --np beyond the machine, or a region too small
+      std::cerr << "rdem: error: <command line>: option '--np': " << e.what() << std::endl;
+      return kExitBadInput;
     } catch (const SimulationError& e) {
       std::cerr << "rdem sweep: " << run.outDirectory << " failed: " << e.what() << std::endl;
       return kExitSimulationFailed;

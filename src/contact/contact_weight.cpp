@@ -49,11 +49,6 @@ class WeightProduct {
   double weight_ = 1.0;
 };
 
-const Vec3& otherEnd(const PosedShape& s, int edge, int vertex) {
-  const auto& e = s.shape->edges[edge];
-  return s.vertices[e[0] == vertex ? e[1] : e[0]];
-}
-
 /// The factor 1 - h(M / width) of a condition the contact is kept beyond (vertex-edge).
 void fallingFactor(WeightProduct& w, double margin, double width, bool pIsI) {
   const double x = margin / width;

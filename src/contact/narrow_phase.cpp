@@ -71,11 +71,6 @@ struct PairContext {
   }
 };
 
-const Vec3& otherEnd(const PosedShape& s, int edge, int vertex) {
-  const auto& e = s.shape->edges[edge];
-  return s.vertices[e[0] == vertex ? e[1] : e[0]];
-}
-
 /// Vertex-vertex, with the Voronoi conditions on both sides.
 double vertexVertex(PairContext& ctx, int va, int vb) {
   const Vec3& x = ctx.a.vertices[va];

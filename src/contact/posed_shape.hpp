@@ -17,6 +17,12 @@ struct PosedShape {
   Vec3 center = Vec3::Zero();         ///< world position of the shape-frame origin (centre of mass)
 };
 
+/// The world position of the end of edge `edge` that is not vertex `vertex` (one of its ends).
+inline const Vec3& otherEnd(const PosedShape& s, int edge, int vertex) {
+  const auto& e = s.shape->edges[edge];
+  return s.vertices[e[0] == vertex ? e[1] : e[0]];
+}
+
 /// World vertices and normals of all grains in two contiguous arrays, indexed by per-grain
 /// offsets that depend only on the grains' shapes (set once by reserve()).
 class PosedShapeCache {

@@ -81,6 +81,7 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
     t.allowOnly({"shape", "count", "box_min", "box_max", "center", "radius", "max_speed", "max_angular_speed",
                  "max_attempts"});
     RandomInsertion in;
+    in.sourceLine = t.line();
     in.shape = shapeIndex(t, names);
     in.count = static_cast<int>(t.integer("count", 0, 1, std::numeric_limits<int>::max()));
     if (!t.has("count")) t.fail("count", "is required");

@@ -60,4 +60,12 @@ std::string shortestNumber(double x) {
   return std::string(buf, end);
 }
 
+std::string shortestNumbers(const Vec3& v) {
+  return shortestNumber(v.x()) + " " + shortestNumber(v.y()) + " " + shortestNumber(v.z());
+}
+
+bool isRockableComment(const std::string& token) {
+  return !token.empty() && (token[0] == '#' || token[0] == '/' || token[0] == '!');
+}
+
 }  // namespace rdem

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "geometry/math.hpp"
+
 namespace rdem {
 
 struct TextToken {
@@ -26,5 +28,11 @@ std::optional<long long> parseInteger(const std::string& text);
 
 /// Shortest decimal form that parses back to exactly x.
 std::string shortestNumber(double x);
+/// The three coordinates so, separated by spaces.
+std::string shortestNumbers(const Vec3& v);
+
+/// A token that starts a comment running to the end of its line in Rockable's files ('#',
+/// '/' or '!' first).
+bool isRockableComment(const std::string& token);
 
 }  // namespace rdem

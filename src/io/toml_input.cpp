@@ -242,10 +242,49 @@ int tooDeeplyNested(const std::string& text) {
   return 0;
 }
 
+/// TOML is UTF-8 text without control characters but tab and line ends (TOML 1.0). toml11
+/// reads past the end of its buffer on some invalid bytes inside strings (found by fuzzing
+/// Debian's toml11 3.7.1 under AddressSanitizer), so such input is refused before parsing:
+/// the line of the first offending byte, and what it is, or 0.
+int firstInvalidByte(const std::string& text, std::string& what) {
+  int line = 1;
+  for (size_t k = 0; k < text.size();) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    if (c == '\n') ++line;
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+        what = "a control character (byte " + std::to_string(c) + ")";
+        return line;
+      }
+      ++k;
+      continue;
+    }
+    // A multi-byte UTF-8 sequence: its length from the lead byte, then continuation bytes,
+    // no overlong forms, no surrogates, nothing beyond U+10FFFF.
+    const int length = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+    bool valid = length > 0 && k + length <= text.size();
+    for (int b = 1; valid && b < length; ++b) valid = (static_cast<unsigned char>(text[k + b]) & 0xc0) == 0x80;
+    if (valid && length >= 3) {
+      const auto second = static_cast<unsigned char>(text[k + 1]);
+      valid = !(c == 0xe0 && second < 0xa0) && !(c == 0xed && second >= 0xa0) && !(c == 0xf0 && second < 0x90) &&
+              !(c == 0xf4 && second >= 0x90);
+    }
+    if (!valid) {
+      what = "a byte that is not UTF-8 text (" + std::to_string(c) + ")";
+      return line;
+    }
+    k += length;
+  }
+  return 0;
+}
+
 TomlTable parseTomlStream(std::istream& in, const std::string& path) {
   std::ostringstream whole;
   whole << in.rdbuf();
   const std::string text = whole.str();
+  std::string invalid;
+  if (const int line = firstInvalidByte(text, invalid))
+    throw InputError(path, line, "", "holds " + invalid + "; a TOML file is UTF-8 text");
   if (const int line = tooDeeplyNested(text))
     throw InputError(path, line, "",
                      "nested more than " + std::to_string(kMaxTomlNesting) +

@@ -34,6 +34,7 @@ struct RandomInsertion {
   double maxSpeed = 0.0;
   double maxAngularSpeed = 0.0;
   int maxAttemptsPerGrain = 10000;
+  int sourceLine = 0;  ///< where the case gives its [[insert]] table (0: not from a file), for messages
 };
 
 struct OutputSettings {

@@ -1,5 +1,7 @@
 #include "simulation/setup.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <random>
 #include <sstream>
@@ -8,6 +10,32 @@
 #include "simulation/random_insertion.hpp"
 
 namespace rdem {
+
+std::optional<std::string> memoryShortfall(double grains) {
+  constexpr double kBytesPerGrain = 5e3;
+  const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  if (!(memory > 0.0) || grains * kBytesPerGrain <= memory) return std::nullopt;
+  std::ostringstream msg;
+  msg << grains << " grains need about " << grains * kBytesPerGrain / 1e9 << " GB (5 kB each); this machine has "
+      << memory / 1e9 << " GB";
+  return msg.str();
+}
+
+namespace {
+
+void refuseWhatWouldNotFitInMemory(const CaseDescription& c) {
+  double grains = static_cast<double>(c.grains.size());
+  for (const RandomInsertion& in : c.insertions) grains += in.count;
+  const std::optional<std::string> shortfall = memoryShortfall(grains);
+  if (!shortfall) return;
+  const int biggest = static_cast<int>(std::max_element(c.insertions.begin(), c.insertions.end(),
+                                                        [](const auto& a, const auto& b) { return a.count < b.count; }) -
+                                       c.insertions.begin());
+  throw CaseSetUpError(c.insertions.empty() ? "grain" : "insert[" + std::to_string(biggest) + "].count",
+                       c.insertions.empty() ? 0 : c.insertions[biggest].sourceLine, *shortfall);
+}
+
+}  // namespace
 
 void setUpSimulation(const CaseDescription& c, Simulation& sim) {
   sim.setForceLaw(c.law);
@@ -27,6 +55,7 @@ void setUpSimulation(const CaseDescription& c, Simulation& sim) {
     placed.push_back({g.shape, g.position, g.orientation});
     sim.addGrain(g.shape, g.position, g.orientation, g.velocity, g.angularVelocity);
   }
+  refuseWhatWouldNotFitInMemory(c);
   std::mt19937_64 rng(c.seed);
   for (size_t k = 0; k < c.insertions.size(); ++k) {
     const RandomInsertion& in = c.insertions[k];
@@ -34,10 +63,10 @@ void setUpSimulation(const CaseDescription& c, Simulation& sim) {
     const int done = insertRandomly(c.shapes, in.shape, in.count, in.region, c.boundaries, in.maxAttemptsPerGrain, rng, placed);
     if (done < in.count) {
       std::ostringstream msg;
-      msg << "insertion " << k << ": placed only " << done << " of " << in.count << " grains of shape '"
-          << c.shapes[in.shape].name << "' without overlap (" << in.maxAttemptsPerGrain
-          << " attempts for the next one failed); enlarge the box or insert fewer grains";
-      throw SimulationError(msg.str());
+      msg << "placed only " << done << " of " << in.count << " grains of shape '" << c.shapes[in.shape].name
+          << "' without overlap (" << in.maxAttemptsPerGrain
+          << " attempts for the next one failed); enlarge the region or insert fewer grains";
+      throw CaseSetUpError("insert[" + std::to_string(k) + "].count", in.sourceLine, msg.str());
     }
     // The inserted grains are numbered in space (Morton) order, not in the random order
     // they were placed in, so that grains near each other are near each other in memory

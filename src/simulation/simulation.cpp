@@ -327,7 +327,7 @@ bool Simulation::stateLooksSane() const {
     const long n = grains_.size();
     for (long g = sliceBegin(n, t, slices); g < sliceBegin(n, t + 1, slices); ++g)
       found |= !(grains_.position[g].allFinite() && grains_.velocity[g].allFinite() && grains_.force[g].allFinite() &&
-                 grains_.angularMomentum[g].allFinite());
+                 grains_.angularMomentum[g].allFinite() && grains_.orientation[g].coeffs().allFinite());
     if (found) bad.store(true, std::memory_order_relaxed);
   });
   return !bad.load();
@@ -378,8 +378,8 @@ void Simulation::checkState() const {
   if (boundaryFailed) fail(*boundaryFailed);
   for (int g = 0; g < grains_.size(); ++g)
     if (!grains_.position[g].allFinite() || !grains_.velocity[g].allFinite() || !grains_.force[g].allFinite() ||
-        !grains_.angularMomentum[g].allFinite())
-      fail("grain " + std::to_string(g) + " has a non-finite position, velocity or force");
+        !grains_.angularMomentum[g].allFinite() || !grains_.orientation[g].coeffs().allFinite())
+      fail("grain " + std::to_string(g) + " has a non-finite position, velocity, orientation or force");
 }
 
 void Simulation::step() {

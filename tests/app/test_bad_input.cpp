@@ -177,3 +177,26 @@ TEST_F(BadInput, ThreadsBeyondTheLimitAreRefused) {
 
 // fuzz/regressions/case_toml/radius_1e-308.toml: a rounding radius whose volume underflows.
 TEST_F(BadInput, ARadiusBelowTheSmallestLengthIsRefused) { expectRefused(variant("d = 0.01", "d = 1e-308"), 14, "shape[0].d"); }
+
+// Found by fuzzing toml11 (which parses nesting by recursion): deep arrays, inline tables and
+// dotted headers are refused at their line before parsing, quickly.
+TEST_F(BadInput, DeepNestingIsRefusedBeforeParsing) {
+  expectRefused(std::string(kGoodCase) + "\n[output]\nx = " + std::string(10000, '[') + "\n", 25, "");
+  expectRefused(std::string(kGoodCase) + "\n[output]\ny = " + std::string(10000, '{') + "\n", 25, "");
+  std::string header = "[a";
+  for (int k = 0; k < 30000; ++k) header += ".a";
+  expectRefused(std::string(kGoodCase) + "\n" + header + "]\n", 24, "");
+}
+TEST_F(BadInput, AFloatBeyondTheDoubleRangeIsRefused) {
+  expectRefused(variant("kn = 1e4", "kn = 1e309"), 7, "material.kn");
+}
+TEST_F(BadInput, MoreGrainsThanTheMachineHoldsAreRefusedBeforeAnyAllocation) {
+  const std::string insert = "[[insert]]\nshape = \"ball\"\nbox_min = [-1e3, -1e3, 0.01]\nbox_max = [1e3, 1e3, 1e3]\n";
+  expectRefused(variant("[[wall]]", insert + "count = 2000000000\n\n[[wall]]"), 20, "insert[0].count");
+}
+// fuzz/regressions/case_toml/toml11_reads_past_its_buffer.toml: bytes that are not UTF-8 made
+// toml11 read past its buffer; such a file is refused at the line of the first one.
+TEST_F(BadInput, BytesThatAreNotUtf8AreRefusedAtTheirLine) {
+  expectRefused(variant("name = \"ball\"", "name = 'b\xba'"), 12, "");
+  expectRefused(variant("name = \"ball\"", "name = \"b\x01\""), 12, "");
+}

@@ -50,7 +50,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BadOption{"compact --shape sphere --mu -0.1", "--mu"},
                       BadOption{"compact --shape sphere --viscous-damping -1", "--viscous-damping"},
                       BadOption{"sweep --shape hexapod --alpha 1,0.5 --np 10", "alpha"},
-                      BadOption{"compact --shape-file /nonexistent.shp --name x", "/nonexistent.shp"}));
+                      BadOption{"compact --shape-file /nonexistent.shp --name x", "/nonexistent.shp"},
+                      BadOption{"compact --shape sphere --pressure inf", "--pressure"},
+                      BadOption{"compact --shape sphere --alpha -1", "--alpha"},
+                      BadOption{"compact --shape sphere --edge 2", "--edge"},
+                      BadOption{"compact --shape hexapod --alpha 2 --size 1 1 1", "--size"},
+                      BadOption{"compact --shape sphere --threads 2147483647", "--threads"},
+                      BadOption{"compact --shape sphere --np 2000000000", "--np"}));
 
 TEST(CompactBadOutput, UnwritableDirectoryIsRefused) {
   // A path below a regular file can never be created, even by root.
@@ -83,4 +89,19 @@ TEST(CompactOptionsJson, MissingCadencesTakeTheirDefaultsMissingPhysicsIsRefused
   EXPECT_EQ(rdem::CompactionOptions::fromJson(withDrag.dump(), "ck").viscousDamping, 0.0);
   j.erase("np");
   EXPECT_THROW(rdem::CompactionOptions::fromJson(j.dump(), "ck"), rdem::InputError);
+}
+
+// Options read back from a checkpoint are blamed on it and on their saved key, not on the
+// command line.
+TEST(CompactOptionsJson, InvalidSavedOptionsAreBlamedOnTheCheckpoint) {
+  rdem::CompactionOptions o;
+  o.pressure = -1.0;
+  const rdem::CompactionOptions back = rdem::CompactionOptions::fromJson(o.toJson(), "DIR/checkpoint.bin");
+  try {
+    back.toRun(back.alpha, back.seed, "DIR");
+    FAIL() << "a negative pressure was accepted";
+  } catch (const rdem::InputError& e) {
+    EXPECT_EQ(e.file(), "DIR/checkpoint.bin");
+    EXPECT_EQ(e.key(), "pressure");
+  }
 }

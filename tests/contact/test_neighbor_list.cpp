@@ -91,3 +91,15 @@ TEST(NeighborList, RunFindsTheSameContactsAsAllPairs) {
   }
   EXPECT_GT(contacts, 100);
 }
+
+// Grains far apart for their size (two balls of d = 0.01 at x = -2e7 and 2e7: 4e9 cells of
+// the natural size along x) build a list without overflowing the grid's cell count, and a
+// non-finite position is refused instead of cast to a cell.
+TEST(NeighborList, GrainsFarApartOrNotFiniteDoNotOverflowTheGrid) {
+  rdem::NeighborList list;
+  list.setSkin(0.0025);
+  list.build({rdem::Vec3(-2e7, 0, 0), rdem::Vec3(2e7, 0, 0), rdem::Vec3(2e7, 0.006, 0)}, {0.005, 0.005, 0.005});
+  ASSERT_EQ(list.pairs().size(), 1u);
+  EXPECT_EQ(list.pairs()[0], std::make_pair(1, 2));
+  EXPECT_THROW(list.build({rdem::Vec3(0, 0, 0), rdem::Vec3(std::nan(""), 0, 0)}, {0.005, 0.005}), std::domain_error);
+}

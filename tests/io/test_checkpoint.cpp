@@ -231,3 +231,47 @@ TEST(Checkpoint, WallTimeOfTheEarlierLegsSurvives) {
   EXPECT_EQ(r.wallSeconds, 1234.5);
 }
 
+
+// A checkpoint whose checksum is right but whose content does not fit the case (a contact
+// naming a grain or a feature that does not exist, a time step that is not a number) is
+// refused on restore, before anything is dereferenced.
+TEST(Checkpoint, RestoreRefusesIndicesAndValuesThatDoNotFit) {
+  Simulation sim;
+  setUpSimulation(pour(), sim);
+  sim.initialize();
+  while (sim.grainContacts().size() == 0 || sim.boundaryContacts().size() == 0) sim.step();
+  const RestartState good = sim.restartState();
+  CaseDescription bare = pour();
+  bare.insertions.clear();
+  const auto refused = [&](RestartState s, const std::string& why) {
+    Simulation other;
+    setUpSimulation(bare, other);
+    try {
+      other.restore(s);
+      ADD_FAILURE() << "restored: " << why;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  RestartState s = good;
+  s.grainContacts[0].j = 99999;
+  refused(s, "grain contact 0");
+  s = good;
+  s.grainContacts[0].geometry.featureJ = 1000;
+  refused(s, "grain contact 0");
+  s = good;
+  s.boundaryContacts[0].j = 7;
+  refused(s, "boundary contact 0");
+  s = good;
+  s.timeStep = std::nan("");
+  refused(s, "time step");
+  s = good;
+  s.grains.orientation[3].coeffs() *= 2.0;
+  refused(s, "grain 3");
+  s = good;
+  s.grainContactGroups.back() += 1;
+  refused(s, "contact groups");
+  Simulation fine;
+  setUpSimulation(bare, fine);
+  EXPECT_NO_THROW(fine.restore(good));
+}

@@ -74,3 +74,31 @@ TEST(Validation, ListsBuiltFromStalePosesAreCaught) {
 
 }  // namespace
 }  // namespace rdem
+
+namespace rdem {
+namespace {
+
+// fuzz/regressions/checkpoint/spin_that_overflows_the_orientation.bin: a grain spinning so
+// fast that its rotation in one step is not a number. The state check of the step names the
+// grain (its orientation was not checked, so the step went on with it).
+TEST(Validation, AnOrientationThatIsNotANumberStopsTheStep) {
+  CaseDescription c;
+  ShapeSpec spec;
+  spec.kind = "hexapod";
+  spec.alpha = 2.0;
+  spec.diameter = 1.0;
+  c.shapes.push_back(makePreparedShape(spec));
+  c.grains.push_back(GrainPlacement{0, Vec3(0, 0, 0), Quat::Identity(), Vec3::Zero(), Vec3(1e308, 1e308, 0)});
+  Simulation sim;
+  setUpSimulation(c, sim);
+  sim.initialize();
+  try {
+    sim.step();
+    FAIL() << "the step went on";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("grain 0"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rdem

@@ -16,7 +16,6 @@ namespace rdem {
 namespace {
 
 // Where a keyword is expected, Rockable's kwParser skips the rest of the line after these.
-bool isComment(const std::string& t) { return t[0] == '#' || t[0] == '/' || t[0] == '!'; }
 
 // Keys that must keep their neutral value: rdem has no equivalent of anything else.
 struct NeutralNumber {
@@ -92,7 +91,7 @@ class ConfParser {
     conf_.date = value(first, "the format date (e.g. 21-08-2022)").text;
     while (!atEnd()) {
       const TextToken& key = tokens_[pos_++];
-      if (isComment(key.text)) {
+      if (isRockableComment(key.text)) {
         skipRestOfLine(key.line);
         continue;
       }

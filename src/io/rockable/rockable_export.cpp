@@ -25,9 +25,7 @@ constexpr int kConfsPerRun = 10;
 // Half side of the wall plates over the farthest grain surface from the grains' centroid.
 constexpr double kPlateExtentFactor = 10.0;
 
-std::string num(double x) { return shortestNumber(x); }
-std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
-std::string quat(const Quat& q) { return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z()); }
+std::string quat(const Quat& q) { return shortestNumber(q.w()) + " " + shortestNumber(q.x()) + " " + shortestNumber(q.y()) + " " + shortestNumber(q.z()); }
 
 void checkParticleName(const std::string& name, const CaseDescription& original) {
   const bool comment = !name.empty() && (name[0] == '#' || name[0] == '!');
@@ -117,9 +115,9 @@ RockableExport makeRockableExport(const Simulation& sim, const CaseDescription& 
 
   if (sim.hasPressureSphere()) {
     const PressureSphere& p = sim.pressureSphere();
-    out.dropped.push_back("rdem's pressure-controlled sphere (centre " + vec(p.center) + ", radius " + num(p.radius) +
-                          ", R' " + num(p.radialVelocity) + ", mass " + num(p.mass) + ", pressure " + num(p.pressure) +
-                          ", terminal speed " + num(p.terminalSpeed) +
+    out.dropped.push_back("rdem's pressure-controlled sphere (centre " + shortestNumbers(p.center) + ", radius " + shortestNumber(p.radius) +
+                          ", R' " + shortestNumber(p.radialVelocity) + ", mass " + shortestNumber(p.mass) + ", pressure " + shortestNumber(p.pressure) +
+                          ", terminal speed " + shortestNumber(p.terminalSpeed) +
                           "): Rockable has no pressure-controlled boundary; the grains are written without it");
   }
 
@@ -128,11 +126,11 @@ RockableExport makeRockableExport(const Simulation& sim, const CaseDescription& 
   std::ostringstream o;
   o << "Rockable " << kFormatDate << "\n";
   o << "# Written by rdem from " << (original.sourceFile.empty() ? "a case" : original.sourceFile) << ": its state at step "
-    << sim.stepCount() << ", t = " << num(sim.time()) << ".\n";
+    << sim.stepCount() << ", t = " << shortestNumber(sim.time()) << ".\n";
   o << "# Grains are group 0. ";
   if (!walls.empty())
     o << "rdem's walls are the first nDriven particles: square plates '" << plateName << "' of side "
-      << num(2.0 * halfSide) << "\n# whose surface lies on the wall's plane (Rockable's plates are finite, rdem's walls "
+      << shortestNumber(2.0 * halfSide) << "\n# whose surface lies on the wall's plane (Rockable's plates are finite, rdem's walls "
       << "infinite);\n# moving walls translate as " << kRockableDrivingSystemName << " says.\n";
   else
     o << "No walls.\n";
@@ -141,16 +139,16 @@ RockableExport makeRockableExport(const Simulation& sim, const CaseDescription& 
        "# in rdem, mu times its elastic part kn |dn| in Rockable) and the tangential spring (kept in the tangent plane\n"
        "# by rdem, not by Rockable unless built with FT_CORR). Contact histories are not exported (Interactions 0).\n"
        "# interVerlet, interConf, DVerlet and dVerlet are rdem's choices (rdem has no such settings): neighbour\n"
-    << "# lists every " << kVerletPeriodSteps << " steps with rdem's skin " << num(skin) << ", a conf every "
+    << "# lists every " << kVerletPeriodSteps << " steps with rdem's skin " << shortestNumber(skin) << ", a conf every "
     << kConfsPerRun << "th of the duration.\n";
   o << "forceLaw Default\nIntegrator velocityVerlet\n";
-  o << "t " << num(sim.time()) << "\ntmax " << num(sim.time() + original.duration) << "\ndt " << num(dt) << "\n";
-  o << "interVerlet " << num(kVerletPeriodSteps * dt) << "\ninterConf "
-    << num(original.duration > 0.0 ? original.duration / kConfsPerRun : dt) << "\n";
-  o << "DVerlet " << num(2.0 * skin) << "\ndVerlet " << num(skin) << "\n";
-  o << "density 0 " << num(sim.density()) << "\ngravity " << vec(sim.gravity()) << "\n";
-  o << "knContact 0 0 " << num(law->normalStiffness) << "\nen2Contact 0 0 " << num(law->restitution * law->restitution)
-    << "\nktContact 0 0 " << num(law->tangentialStiffness) << "\nmuContact 0 0 " << num(law->friction) << "\n";
+  o << "t " << shortestNumber(sim.time()) << "\ntmax " << shortestNumber(sim.time() + original.duration) << "\ndt " << shortestNumber(dt) << "\n";
+  o << "interVerlet " << shortestNumber(kVerletPeriodSteps * dt) << "\ninterConf "
+    << shortestNumber(original.duration > 0.0 ? original.duration / kConfsPerRun : dt) << "\n";
+  o << "DVerlet " << shortestNumber(2.0 * skin) << "\ndVerlet " << shortestNumber(skin) << "\n";
+  o << "density 0 " << shortestNumber(sim.density()) << "\ngravity " << shortestNumbers(sim.gravity()) << "\n";
+  o << "knContact 0 0 " << shortestNumber(law->normalStiffness) << "\nen2Contact 0 0 " << shortestNumber(law->restitution * law->restitution)
+    << "\nktContact 0 0 " << shortestNumber(law->tangentialStiffness) << "\nmuContact 0 0 " << shortestNumber(law->friction) << "\n";
   o << "iconf 0\nnDriven " << walls.size() << "\nshapeFile " << kRockableLibraryName << "\nprecision 16\n";
   o << "Particles " << walls.size() + static_cast<size_t>(g.size()) << "\n";
   o << "#name group cluster homothety pos.x pos.y pos.z vel.x vel.y vel.z acc.x acc.y acc.z Q.w Q.x Q.y Q.z vrot.x "
@@ -162,14 +160,14 @@ RockableExport makeRockableExport(const Simulation& sim, const CaseDescription& 
     const Vec3 onPlane = centroid - (centroid - wall.point).dot(wall.normal) * wall.normal;
     const Vec3 position = onPlane - plateRadius * wall.normal;
     const Quat q = rotationFromZ(wall.normal);
-    o << plateName << " 0 0 1 " << vec(position) << " " << vec(wall.velocity) << " 0 0 0 " << quat(q)
+    o << plateName << " 0 0 1 " << shortestNumbers(position) << " " << shortestNumbers(wall.velocity) << " 0 0 0 " << quat(q)
       << " 0 0 0 0 0 0\n";
     if (wall.velocity != Vec3::Zero()) moving.emplace_back(static_cast<int>(w), wall.velocity);
   }
   for (int k = 0; k < g.size(); ++k)
-    o << sim.shapes()[g.shape[k]].name << " 0 0 1 " << vec(g.position[k]) << " " << vec(g.velocity[k]) << " "
-      << vec(g.force[k] / g.mass[k]) << " " << quat(g.orientation[k]) << " " << vec(g.angularVelocity[k]) << " "
-      << vec(angularAcceleration(g, k)) << "\n";
+    o << sim.shapes()[g.shape[k]].name << " 0 0 1 " << shortestNumbers(g.position[k]) << " " << shortestNumbers(g.velocity[k]) << " "
+      << shortestNumbers(g.force[k] / g.mass[k]) << " " << quat(g.orientation[k]) << " " << shortestNumbers(g.angularVelocity[k]) << " "
+      << shortestNumbers(angularAcceleration(g, k)) << "\n";
   o << "Interactions 0\nInterfaces 0\n";
   out.conf = o.str();
   out.drivingSystem = formatRockableDrivingSystem(moving);

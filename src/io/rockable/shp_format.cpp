@@ -33,11 +33,9 @@ std::string keywordList() {
 }
 
 // Rockable's kwParser treats these as the start of a comment where a keyword is expected.
-bool isComment(const std::string& t) { return t[0] == '#' || t[0] == '/' || t[0] == '!'; }
 
 using Token = TextToken;
 
-std::string num(double x) { return shortestNumber(x); }
 
 /// One block as the file gives it, with the lines needed to point at its parts.
 struct Block {
@@ -69,7 +67,7 @@ class LibraryParser {
     std::map<std::string, int> nameLines;
     while (!atEnd()) {
       const Token& t = tokens_[pos_++];
-      if (isComment(t.text)) {
+      if (isRockableComment(t.text)) {
         skipRestOfLine(t.line);
         continue;
       }
@@ -144,7 +142,7 @@ class LibraryParser {
       if (key.text == "<")
         fail(openLine, ">",
              "the block opened on this line is not closed by '>' before the '<' on line " + std::to_string(key.line));
-      if (isComment(key.text)) {
+      if (isRockableComment(key.text)) {
         skipRestOfLine(key.line);
         continue;
       }
@@ -163,7 +161,7 @@ class LibraryParser {
       b.name = value(key, [] { return std::string("the shape's name"); }).text;
     } else if (k == "radius") {
       b.radius = number(key, [] { return std::string("the radius"); });
-      if (!(b.radius > 0.0)) fail(key.line, k, "the radius must be > 0, got " + num(b.radius));
+      if (!(b.radius > 0.0)) fail(key.line, k, "the radius must be > 0, got " + shortestNumber(b.radius));
     } else if (k == "preCompDone") {
       const Token& t = value(key, [] { return std::string("y or n"); });
       if (t.text != "y" && t.text != "n") fail(t.line, k, "expected y or n, got '" + t.text + "'");
@@ -247,7 +245,7 @@ class LibraryParser {
       // preCompDone y means "trust the mass data": it has to be there and make sense.
       if (!b.keyLines.count("volume")) fail(b.line, "volume", "preCompDone y but shape '" + b.name + "' has no volume");
       if (!b.keyLines.count("I/m")) fail(b.line, "I/m", "preCompDone y but shape '" + b.name + "' has no I/m");
-      if (!(b.volume > 0.0)) fail(b.keyLines.at("volume"), "volume", "the volume must be > 0, got " + num(b.volume));
+      if (!(b.volume > 0.0)) fail(b.keyLines.at("volume"), "volume", "the volume must be > 0, got " + shortestNumber(b.volume));
       if (!(b.inertiaPerMass.minCoeff() > 0.0)) fail(b.keyLines.at("I/m"), "I/m", "the three moments must be > 0");
     }
   }
@@ -317,7 +315,6 @@ void checkWritable(const std::vector<Shape>& shapes, const std::string& file) {
   }
 }
 
-std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 
 }  // namespace
 
@@ -359,14 +356,14 @@ void writeShapeLibrary(std::ostream& out, const std::vector<Shape>& shapes, cons
       lo = lo.cwiseMin(v);
       hi = hi.cwiseMax(v);
     }
-    out << "<\nname " << s.name << "\nradius " << num(s.radius) << "\npreCompDone y\nvolume " << num(s.volume)
-        << "\nI/m " << vec(s.inertiaPerMass) << "\nobb.extent " << vec(0.5 * (hi - lo) + Vec3::Constant(s.radius))
-        << "\nobb.center " << vec(0.5 * (lo + hi)) << "\nobb.e1 1 0 0\nobb.e2 0 1 0\nobb.e3 0 0 1\n";
+    out << "<\nname " << s.name << "\nradius " << shortestNumber(s.radius) << "\npreCompDone y\nvolume " << shortestNumber(s.volume)
+        << "\nI/m " << shortestNumbers(s.inertiaPerMass) << "\nobb.extent " << shortestNumbers(0.5 * (hi - lo) + Vec3::Constant(s.radius))
+        << "\nobb.center " << shortestNumbers(0.5 * (lo + hi)) << "\nobb.e1 1 0 0\nobb.e2 0 1 0\nobb.e3 0 0 1\n";
     // Rockable counts a point inside a face set by ray crossing unless isSurface is given,
     // so every face set that is not a closed solid says isSurface.
     if (!s.solid && !s.faces.empty()) out << "isSurface\n";
     out << "nv " << s.vertices.size() << "\n";
-    for (const Vec3& v : s.vertices) out << vec(v) << "\n";
+    for (const Vec3& v : s.vertices) out << shortestNumbers(v) << "\n";
     out << "ne " << s.edges.size() << "\n";
     for (const auto& e : s.edges) out << e[0] << " " << e[1] << "\n";
     out << "nf " << s.faces.size() << "\n";

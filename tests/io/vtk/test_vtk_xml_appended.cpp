@@ -81,11 +81,16 @@ TEST(VtkXmlAppended, ArraysDecodeToTheirBytesAtTheirOffsetsRawAndCompressed) {
     for (size_t k = 0; k < ints.size(); ++k) {
       const std::string decoded = decode(bytes, offsetOf(elements[k]), compressed);
       ASSERT_EQ(decoded.size(), ints[k].size() * sizeof(std::int32_t)) << "array " << k;
-      EXPECT_EQ(std::memcmp(decoded.data(), ints[k].data(), decoded.size()), 0) << "array " << k;
+      // (an empty array has no data pointer, which memcmp may not be given)
+      if (!decoded.empty()) {
+        EXPECT_EQ(std::memcmp(decoded.data(), ints[k].data(), decoded.size()), 0) << "array " << k;
+      }
     }
     const std::string decoded = decode(bytes, offsetOf(elements.back()), compressed);
     ASSERT_EQ(decoded.size(), floats.size() * sizeof(float));
-    EXPECT_EQ(std::memcmp(decoded.data(), floats.data(), decoded.size()), 0);
+    if (!decoded.empty()) {
+      EXPECT_EQ(std::memcmp(decoded.data(), floats.data(), decoded.size()), 0);
+    }
     EXPECT_EQ(data.fileAttributes().find("compressor") != std::string::npos, compressed);
   }
 }
