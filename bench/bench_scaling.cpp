@@ -1,7 +1,7 @@
 // Cost of one time step against the number of grains: jammed hexapods (alpha = 3) from
 // the cached 1 000-grain packing tiled 1, 8, 64 and 250 times, plus the directly prepared
-// 8 385-grain packing (the paper's Np; prepared on first use, which takes minutes). Reports grain-steps per second and the resident
-// memory per grain (peak RSS of the process / N: run one size per process for it).
+// 8 385-grain packing (the paper's Np; prepared on first use, which takes minutes). Reports grain-steps per second and
+// the resident memory per grain (peak RSS of the process / N: run one size per process for it).
 //   for n in 1000 8000 8385 64000 250000; do
 //     ./build/bench_scaling --benchmark_filter="/$n/" --benchmark_counters_tabular=true; done
 #include <benchmark/benchmark.h>

@@ -34,5 +34,9 @@ void BM_JammedHexapodStep(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_JammedHexapodStep)->ArgsProduct({{1000, 10000}, {0, 1}})->ArgNames({"N", "space_order"})->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_JammedHexapodStep)
+    ->ArgsProduct({{1000, 10000}, {0, 1}})
+    ->ArgNames({"N", "space_order"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 BENCHMARK_MAIN();

@@ -80,8 +80,8 @@ inline std::string jammedHexapods(int count, const std::string& cacheDirectory) 
     }
     sim.step();
     if (n % 5000 == 0)
-      std::fprintf(stderr, "preparing %d hexapods: step %ld, wall speed %.3g, E_kin/E_el %.3g, contacts %zu\n", count, n,
-                   fastest, sim.kineticEnergy() / std::max(1e-300, sim.elasticEnergy()), sim.grainContacts().size());
+      std::fprintf(stderr, "preparing %d hexapods: step %ld, wall speed %.3g, E_kin/E_el %.3g, contacts %zu\n", count,
+                   n, fastest, sim.kineticEnergy() / std::max(1e-300, sim.elasticEnergy()), sim.grainContacts().size());
     (void)fastest;
     if (n > 1000 && sim.grainContacts().size() >= 4.5 * count && sim.kineticEnergy() < 0.2 * sim.elasticEnergy()) break;
   }

@@ -7,7 +7,6 @@
 #include "io/input_error.hpp"
 #include "io/rockable/rockable_import.hpp"
 
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   using namespace rdem;
   if (size > rdem::fuzz::kMaxInput) return 0;

@@ -17,8 +17,8 @@ namespace rdem::fuzz {
 /// Writes the input to this process's scratch file (same name every call) and returns it.
 inline std::string asFile(const std::uint8_t* data, size_t size, const std::string& extension) {
   const std::string path = "/tmp/rdem_fuzz_" + std::to_string(::getpid()) + extension;
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                               static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }
 

@@ -35,8 +35,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string current;       // the input being run
-std::string crashPath;     // where it goes if the process dies
+std::string current;    // the input being run
+std::string crashPath;  // where it goes if the process dies
 bool saving = false;
 
 void saveCurrent() {
@@ -103,15 +103,46 @@ class Mutator {
   size_t below(size_t n) { return n == 0 ? 0 : std::uniform_int_distribution<size_t>(0, n - 1)(rng_); }
 
   void edit(std::string& s) {
-    static const std::vector<std::string> numbers = {
-        "0", "-0", "1", "-1", "2", "1e309", "-1e309", "1e308", "1e-308", "5e-324", "1e300", "nan", "inf", "-inf",
-        "2147483647", "2147483648", "-2147483649", "4294967295", "4294967296", "4294967300",
-        "9223372036854775807", "9223372036854775808", "-9223372036854775808", "18446744073709551616",
-        "0.5", "1e-300", "3e38", "1e8", "100000000", "65536", "0x7fffffff", "1.7976931348623157e308"};
+    static const std::vector<std::string> numbers = {"0",
+                                                     "-0",
+                                                     "1",
+                                                     "-1",
+                                                     "2",
+                                                     "1e309",
+                                                     "-1e309",
+                                                     "1e308",
+                                                     "1e-308",
+                                                     "5e-324",
+                                                     "1e300",
+                                                     "nan",
+                                                     "inf",
+                                                     "-inf",
+                                                     "2147483647",
+                                                     "2147483648",
+                                                     "-2147483649",
+                                                     "4294967295",
+                                                     "4294967296",
+                                                     "4294967300",
+                                                     "9223372036854775807",
+                                                     "9223372036854775808",
+                                                     "-9223372036854775808",
+                                                     "18446744073709551616",
+                                                     "0.5",
+                                                     "1e-300",
+                                                     "3e38",
+                                                     "1e8",
+                                                     "100000000",
+                                                     "65536",
+                                                     "0x7fffffff",
+                                                     "1.7976931348623157e308"};
     static const std::vector<std::string> tokens = {
-        "[", "]", "{", "}", "[[", "]]", "=", "\"", "'", ",", "\n", "#", ".", "\\", "\0", "<", ">", " ", "\t",
-        "\r\n", "\"\"\"", "[[shape]]\n", "[[grain]]\n", "[[insert]]\n", "[[wall]]\n", "[sphere]\n", "f ", "v ", "l ",
-        "nv ", "ne ", "nf ", "Particles ", "nDriven ", "shapeFile ", "Interactions ", "name ", "radius "};
+        "[",          "]",          "{",          "}",           "[[",          "]]",
+        "=",          "\"",         "'",          ",",           "\n",          "#",
+        ".",          "\\",         "\0",         "<",           ">",           " ",
+        "\t",         "\r\n",       "\"\"\"",     "[[shape]]\n", "[[grain]]\n", "[[insert]]\n",
+        "[[wall]]\n", "[sphere]\n", "f ",         "v ",          "l ",          "nv ",
+        "ne ",        "nf ",        "Particles ", "nDriven ",    "shapeFile ",  "Interactions ",
+        "name ",      "radius "};
     if (s.empty()) {
       s = numbers[below(numbers.size())];
       return;
@@ -161,15 +192,15 @@ class Mutator {
       default: {  // replace a number by one that overflows conversions
         std::vector<size_t> starts;
         for (size_t k = 0; k < s.size(); ++k)
-          if ((s[k] >= '0' && s[k] <= '9') && (k == 0 || !(s[k - 1] >= '0' && s[k - 1] <= '9') )) starts.push_back(k);
+          if ((s[k] >= '0' && s[k] <= '9') && (k == 0 || !(s[k - 1] >= '0' && s[k - 1] <= '9'))) starts.push_back(k);
         if (starts.empty()) {
           s.insert(below(s.size() + 1), numbers[below(numbers.size())]);
           break;
         }
         const size_t at = starts[below(starts.size())];
         size_t end = at;
-        while (end < s.size() && (std::isalnum(static_cast<unsigned char>(s[end])) || s[end] == '.' || s[end] == '-' ||
-                                  s[end] == '+'))
+        while (end < s.size() &&
+               (std::isalnum(static_cast<unsigned char>(s[end])) || s[end] == '.' || s[end] == '-' || s[end] == '+'))
           ++end;
         s.replace(at, end - at, numbers[below(numbers.size())]);
         break;
@@ -198,12 +229,18 @@ int main(int argc, char** argv) {
       }
       return argv[++k];
     };
-    if (a == "--seconds") seconds = std::atof(value().c_str());
-    else if (a == "--runs") runs = std::atol(value().c_str());
-    else if (a == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
-    else if (a == "--crash-dir") crashDirectory = value();
-    else if (a == "--write-run") writeRun = std::atol(value().c_str());
-    else inputs.emplace_back(a);
+    if (a == "--seconds")
+      seconds = std::atof(value().c_str());
+    else if (a == "--runs")
+      runs = std::atol(value().c_str());
+    else if (a == "--seed")
+      seed = std::strtoull(value().c_str(), nullptr, 10);
+    else if (a == "--crash-dir")
+      crashDirectory = value();
+    else if (a == "--write-run")
+      writeRun = std::atol(value().c_str());
+    else
+      inputs.emplace_back(a);
   }
   std::vector<std::string> corpus;
   for (const fs::path& p : inputs) {

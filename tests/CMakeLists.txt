@@ -122,4 +122,10 @@ if(Python3_FOUND)
   add_test(NAME Layers.EverySourceFileIsListedInTheBuild
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sources.py ${CMAKE_SOURCE_DIR})
   set_tests_properties(Layers.NoFolderIncludesALaterOne Layers.EverySourceFileIsListedInTheBuild PROPERTIES LABELS unit)
+  find_program(RDEM_CLANG_FORMAT NAMES clang-format-14 clang-format)
+  if(RDEM_CLANG_FORMAT)
+    add_test(NAME Format.EveryFileFollowsClangFormat
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_format.py ${CMAKE_SOURCE_DIR} ${RDEM_CLANG_FORMAT})
+    set_tests_properties(Format.EveryFileFollowsClangFormat PROPERTIES LABELS unit)
+  endif()
 endif()

@@ -23,11 +23,15 @@ Feature featureOnI(const ContactGeometry& c) {
   switch (c.type) {
     case ContactType::VertexVertex:
     case ContactType::VertexEdge:
-    case ContactType::VertexFace: return {FeatureKind::Vertex, c.featureI};
+    case ContactType::VertexFace:
+      return {FeatureKind::Vertex, c.featureI};
     case ContactType::EdgeVertex:
-    case ContactType::EdgeEdge: return {FeatureKind::Edge, c.featureI};
-    case ContactType::FaceVertex: return {FeatureKind::Face, c.featureI};
-    default: return {FeatureKind::Vertex, -1};  // boundary contacts belong to no region
+    case ContactType::EdgeEdge:
+      return {FeatureKind::Edge, c.featureI};
+    case ContactType::FaceVertex:
+      return {FeatureKind::Face, c.featureI};
+    default:
+      return {FeatureKind::Vertex, -1};  // boundary contacts belong to no region
   }
 }
 
@@ -35,11 +39,15 @@ Feature featureOnJ(const ContactGeometry& c) {
   switch (c.type) {
     case ContactType::VertexVertex:
     case ContactType::EdgeVertex:
-    case ContactType::FaceVertex: return {FeatureKind::Vertex, c.featureJ};
+    case ContactType::FaceVertex:
+      return {FeatureKind::Vertex, c.featureJ};
     case ContactType::VertexEdge:
-    case ContactType::EdgeEdge: return {FeatureKind::Edge, c.featureJ};
-    case ContactType::VertexFace: return {FeatureKind::Face, c.featureJ};
-    default: return {FeatureKind::Vertex, -1};
+    case ContactType::EdgeEdge:
+      return {FeatureKind::Edge, c.featureJ};
+    case ContactType::VertexFace:
+      return {FeatureKind::Face, c.featureJ};
+    default:
+      return {FeatureKind::Vertex, -1};
   }
 }
 
@@ -109,9 +117,9 @@ std::vector<Vec2> clipConvex(std::vector<Vec2> subject, const std::vector<Vec2>&
 struct PairFrame {
   const PosedShape& a;
   const PosedShape& b;
-  double gapBound;    ///< R_i + R_j + gapFraction · min(R_i, R_j)
+  double gapBound;  ///< R_i + R_j + gapFraction · min(R_i, R_j)
   double cosAngle, sinAngle;
-  double lengthFloor; ///< kRoundingGuard · grain size
+  double lengthFloor;  ///< kRoundingGuard · grain size
 };
 
 /// The admissible normal of face f of s within `angle` of `toward`, if there is one.
@@ -124,8 +132,7 @@ bool facingNormal(const PosedShape& s, int f, const Vec3& toward, double cosAngl
 /// Face fa of i against face fb of j; n is the region's contact normal (from j to i).
 bool isFaceFace(const PairFrame& p, const Vec3& n, int fa, int fb) {
   Vec3 sA, sB;  // sA from i towards j, sB from j towards i
-  if (!facingNormal(p.a, fa, -n, p.cosAngle, sA) || !facingNormal(p.b, fb, n, p.cosAngle, sB))
-    return false;
+  if (!facingNormal(p.a, fa, -n, p.cosAngle, sA) || !facingNormal(p.b, fb, n, p.cosAngle, sB)) return false;
   if (sA.dot(sB) > -p.cosAngle) return false;
   const Vec3 m = (sB - sA).normalized();  // common plane's normal, from j to i
   const Vec3 u = m.unitOrthogonal(), w = m.cross(u);

@@ -143,7 +143,8 @@ Coordination measureCoordination(const Simulation& sim, const Vec3& center, doub
   result.Zc = core ? static_cast<double>(zcSum) / core : 0.0;
   if (n > 0) {
     result.ZAllGrains = 2.0 * static_cast<double>(pairs.size()) / n;
-    result.ZcAllGrains = 2.0 * static_cast<double>(result.simple + 2 * result.doubles + 3 * result.triples) / n;  // eq. 8
+    result.ZcAllGrains =
+        2.0 * static_cast<double>(result.simple + 2 * result.doubles + 3 * result.triples) / n;  // eq. 8
   }
   return result;
 }

@@ -29,8 +29,8 @@ namespace rdem {
 int frictionlessDegreesOfFreedom(const Shape& shape);
 
 struct Coordination {
-  double Z = 0.0, Zc = 0.0;                 ///< core, non-rattlers
-  long coreGrains = 0;                      ///< grains the core means are taken over
+  double Z = 0.0, Zc = 0.0;                    ///< core, non-rattlers
+  long coreGrains = 0;                         ///< grains the core means are taken over
   double ZAllGrains = 0.0, ZcAllGrains = 0.0;  ///< 2 N_pairs / N_p and eq. 8 over all grains
   long simple = 0, doubles = 0, triples = 0;   ///< N_s, N_d, N_t between grains (all grains)
   /// Isostaticity: (sum of eq. 8 weights of the non-rattlers' grain contacts + their

@@ -14,8 +14,8 @@ struct PackingFraction {
   double global = 0.0;
   double core = 0.0;
   double coreRadius = 0.0;
-  long corePoints = 0;       ///< lattice points inside the core ball
-  double coreError = 0.0;    ///< sqrt(core (1 - core) / corePoints), an order of magnitude
+  long corePoints = 0;     ///< lattice points inside the core ball
+  double coreError = 0.0;  ///< sqrt(core (1 - core) / corePoints), an order of magnitude
 };
 
 /// Needs a pressure sphere. pointsAcrossCore: lattice points along the core's diameter.

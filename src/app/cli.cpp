@@ -16,7 +16,7 @@ int runCommandLine(int argc, char** argv) {
   if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);
   CLI::App app{"rdem: discrete element simulation of rigid R-shape grains (sphero-polyhedra)"};
   app.require_subcommand(1);
-  const std::vector<Command> commands = {addRunCommand(app), addShapeInfoCommand(app), addCompactCommand(app),
+  const std::vector<Command> commands = {addRunCommand(app),   addShapeInfoCommand(app),      addCompactCommand(app),
                                          addSweepCommand(app), addExportRockableCommand(app), addRenderCommand(app)};
   try {
     app.parse(argc, argv);

@@ -3,18 +3,18 @@
 // Every option is checked before any work is done. `--resume DIR` continues the run saved
 // in DIR/checkpoint.bin with the options saved there; only the cadences of output, the
 // step limit and the thread count may change.
+#include <omp.h>
 #include <iostream>
 #include <memory>
-#include <omp.h>
 
 #include "app/commands.hpp"
-#include "simulation/setup.hpp"
 #include "app/compaction_options.hpp"
-#include "run/compaction_run.hpp"
 #include "app/resume_options.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
+#include "run/compaction_run.hpp"
 #include "run/interrupt.hpp"
+#include "simulation/setup.hpp"
 #include "simulation/simulation.hpp"
 
 namespace rdem {
@@ -48,8 +48,9 @@ Command addCompactCommand(CLI::App& app) {
   auto options = std::make_shared<CompactionOptions>();
   auto resume = std::make_shared<std::string>();
   options->addTo(*c, /*withAlphaList=*/false);
-  c->add_option("--resume", *resume,
-                "continue the run saved in DIR/checkpoint.bin (written with --checkpoint-every) and write its results in DIR");
+  c->add_option(
+      "--resume", *resume,
+      "continue the run saved in DIR/checkpoint.bin (written with --checkpoint-every) and write its results in DIR");
   return {c, [c, options, resume]() {
             CompactionRun run;
             Checkpoint checkpoint;

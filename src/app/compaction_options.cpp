@@ -23,7 +23,8 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
         ->delimiter(',')
         ->capture_default_str();
   } else {
-    c.add_option("--alpha", alpha, "aspect ratio (L+d)/d >= 1 (hexapod, pentagon, spherocylinder)")->capture_default_str();
+    c.add_option("--alpha", alpha, "aspect ratio (L+d)/d >= 1 (hexapod, pentagon, spherocylinder)")
+        ->capture_default_str();
     c.add_option("--seed", seed, "random seed (placement, orientations, initial velocities)")->capture_default_str();
   }
   c.add_option("--np", np, "number of grains Np")->capture_default_str();
@@ -32,14 +33,17 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
   c.add_option("--pressure", pressure, "confining pressure p (grain density is 1)")->capture_default_str();
   c.add_option("--stiffness-level", stiffnessLevel, "k_n / (p d); >= 1e3 keeps grains effectively rigid")
       ->capture_default_str();
-  c.add_option("--threads", threads, "OpenMP threads for every stage of the step (the result does not depend on it)")->capture_default_str();
-  c.add_option("--max-steps", maxSteps, "stop after this many steps if the energy criterion has not")->capture_default_str();
+  c.add_option("--threads", threads, "OpenMP threads for every stage of the step (the result does not depend on it)")
+      ->capture_default_str();
+  c.add_option("--max-steps", maxSteps, "stop after this many steps if the energy criterion has not")
+      ->capture_default_str();
   c.add_flag("--quiet", quiet, "no progress line and no summary on stdout");
   c.add_option("--out", outDirectory, "output directory")->capture_default_str();
   c.add_option("--initial-packing-fraction", initialPackingFraction,
                "packing fraction of the initial random state (0: min(0.3, 0.6 x the shape's bounding-sphere filling))")
       ->capture_default_str();
-  c.add_option("--membrane-mass", membraneMassRatio, "fictitious mass M of eq. 6 / total grain mass (0: automatic, see README)")
+  c.add_option("--membrane-mass", membraneMassRatio,
+               "fictitious mass M of eq. 6 / total grain mass (0: automatic, see README)")
       ->capture_default_str();
   c.add_option("--membrane-speed-limit", membraneSpeedLimit,
                "terminal speed of the membrane's optional damping / (d sqrt(k_n/m)); 0: eq. 6 undamped")
@@ -51,7 +55,8 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
                "Verlet skin / R: the lists are rebuilt when the two largest displacements exceed it "
                "(0: automatic, see README); results do not depend on it")
       ->capture_default_str();
-  c.add_option("--initial-speed", initialSpeed, "largest initial grain speed / sqrt(p / density)")->capture_default_str();
+  c.add_option("--initial-speed", initialSpeed, "largest initial grain speed / sqrt(p / density)")
+      ->capture_default_str();
   c.add_option("--dt-fraction", timeStepFraction,
                "time step / shortest collision time; 0: 0.08 for shapes without faces, 0.04 with faces")
       ->capture_default_str();
@@ -59,7 +64,8 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
   c.add_option("--elastic-tolerance", elasticTolerance, "... and E_el varied less than this (relative) ...")
       ->capture_default_str();
   c.add_option("--window", window, "... over this many steps")->capture_default_str();
-  c.add_option("--sample-every", sampleEvery, "steps between energy samples and time-series rows")->capture_default_str();
+  c.add_option("--sample-every", sampleEvery, "steps between energy samples and time-series rows")
+      ->capture_default_str();
   c.add_option("--checkpoint-every", checkpointEvery,
                "steps between two checkpoints in DIR/checkpoint.bin (0: none); one is also written at the end")
       ->capture_default_str();
@@ -87,13 +93,22 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
     std::replace(key.begin(), key.end(), '-', '_');
     throw InputError(source, 0, key, why + " (in the options saved there)");
   };
-  for (const auto& [option, value] :
-       {std::pair<const char*, double>{"--alpha", alphaValue}, {"--pressure", pressure}, {"--mu", mu}, {"--en", en},
-        {"--stiffness-level", stiffnessLevel}, {"--initial-packing-fraction", initialPackingFraction},
-        {"--membrane-mass", membraneMassRatio}, {"--membrane-speed-limit", membraneSpeedLimit}, {"--skin", skinRatio},
-        {"--viscous-damping", viscousDamping}, {"--initial-speed", initialSpeed}, {"--dt-fraction", timeStepFraction},
-        {"--ke-ratio", kineticRatio}, {"--elastic-tolerance", elasticTolerance}, {"--core-margin", coreMargin},
-        {"--progress-interval", progressInterval}})
+  for (const auto& [option, value] : {std::pair<const char*, double>{"--alpha", alphaValue},
+                                      {"--pressure", pressure},
+                                      {"--mu", mu},
+                                      {"--en", en},
+                                      {"--stiffness-level", stiffnessLevel},
+                                      {"--initial-packing-fraction", initialPackingFraction},
+                                      {"--membrane-mass", membraneMassRatio},
+                                      {"--membrane-speed-limit", membraneSpeedLimit},
+                                      {"--skin", skinRatio},
+                                      {"--viscous-damping", viscousDamping},
+                                      {"--initial-speed", initialSpeed},
+                                      {"--dt-fraction", timeStepFraction},
+                                      {"--ke-ratio", kineticRatio},
+                                      {"--elastic-tolerance", elasticTolerance},
+                                      {"--core-margin", coreMargin},
+                                      {"--progress-interval", progressInterval}})
     if (!std::isfinite(value)) bad(option, "must be a finite number");
   const bool elongatedKind = shape.shapeFile.empty() &&
                              (shape.kind == "hexapod" || shape.kind == "pentagon" || shape.kind == "spherocylinder");
@@ -107,13 +122,15 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (!(stiffnessLevel > 0.0)) bad("--stiffness-level", "must be > 0");
   if (threads < 1 || threads > kMaxThreads) bad("--threads", "must be in [1, " + std::to_string(kMaxThreads) + "]");
   if (maxSteps < 0) bad("--max-steps", "must be >= 0 (0: no limit)");
-  if (!(initialPackingFraction >= 0.0 && initialPackingFraction < 0.5)) bad("--initial-packing-fraction", "must be in [0, 0.5)");
+  if (!(initialPackingFraction >= 0.0 && initialPackingFraction < 0.5))
+    bad("--initial-packing-fraction", "must be in [0, 0.5)");
   if (!(membraneMassRatio >= 0.0)) bad("--membrane-mass", "must be >= 0 (0: automatic)");
   if (!(membraneSpeedLimit >= 0.0)) bad("--membrane-speed-limit", "must be >= 0 (0: no damping)");
   if (!(skinRatio >= 0.0 && skinRatio <= 10.0)) bad("--skin", "must be 0 (automatic) or in (0, 10]");
   if (!(viscousDamping >= 0.0)) bad("--viscous-damping", "must be >= 0 (0: none)");
   if (!(initialSpeed >= 0.0)) bad("--initial-speed", "must be >= 0");
-  if (!(timeStepFraction >= 0.0 && timeStepFraction <= 0.2)) bad("--dt-fraction", "must be 0 (automatic) or in (0, 0.2]");
+  if (!(timeStepFraction >= 0.0 && timeStepFraction <= 0.2))
+    bad("--dt-fraction", "must be 0 (automatic) or in (0, 0.2]");
   if (!(kineticRatio > 0.0)) bad("--ke-ratio", "must be > 0");
   if (!(elasticTolerance > 0.0)) bad("--elastic-tolerance", "must be > 0");
   if (window < 1) bad("--window", "must be >= 1");
@@ -123,8 +140,8 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (!(progressInterval > 0.0)) bad("--progress-interval", "must be > 0");
   if (vtkEvery < 0) bad("--vtk-every", "must be >= 0 (0: no VTK frames)");
   if (vtkResolution < kMinimumMeshResolution || vtkResolution > kMaximumMeshResolution)
-    bad("--vtk-resolution", "must be in [" + std::to_string(kMinimumMeshResolution) + ", " +
-                                std::to_string(kMaximumMeshResolution) + "]");
+    bad("--vtk-resolution",
+        "must be in [" + std::to_string(kMinimumMeshResolution) + ", " + std::to_string(kMaximumMeshResolution) + "]");
 
   ShapeOptions s = shape;
   if (s.kind.empty() && s.shapeFile.empty()) s.kind = "sphere";
@@ -134,7 +151,8 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   run.settings.shape = s.build();
   run.shapeLabel = shapeLabel();
   // alpha is reported for the elongated generators; other shapes are the alpha = 1 point.
-  const bool elongated = s.shapeFile.empty() && (s.kind == "hexapod" || s.kind == "pentagon" || s.kind == "spherocylinder");
+  const bool elongated =
+      s.shapeFile.empty() && (s.kind == "hexapod" || s.kind == "pentagon" || s.kind == "spherocylinder");
   if (elongated && s.length > 0.0) alphaValue = 1.0 + s.length / (s.diameter > 0 ? s.diameter : 2.0 * s.radius);
   run.alpha = elongated ? alphaValue : 1.0;
   run.settings.count = np;

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "run/compaction_run.hpp"
 #include "app/shape_options.hpp"
+#include "run/compaction_run.hpp"
 
 namespace rdem {
 
@@ -19,8 +19,8 @@ struct CompactionOptions {
   /// Where the options come from, for messages: the command line, or the checkpoint whose
   /// saved options they are (fromJson).
   std::string source = "<command line>";
-  std::vector<double> alphas;                 // sweep
-  std::vector<std::uint64_t> seeds{1};        // sweep
+  std::vector<double> alphas;           // sweep
+  std::vector<std::uint64_t> seeds{1};  // sweep
   int np = 500;
   double mu = 0.0, en = 0.1, pressure = 1.0, stiffnessLevel = 1e3;
   std::uint64_t seed = 1;

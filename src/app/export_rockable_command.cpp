@@ -51,8 +51,8 @@ int exportRockable(const ExportOptions& options) {
 }  // namespace
 
 Command addExportRockableCommand(CLI::App& app) {
-  auto* c = app.add_subcommand("export-rockable",
-                               "write the state of a case (e.g. a state.toml rdem wrote) as a Rockable conf0 + shapes.shp");
+  auto* c = app.add_subcommand(
+      "export-rockable", "write the state of a case (e.g. a state.toml rdem wrote) as a Rockable conf0 + shapes.shp");
   auto options = std::make_shared<ExportOptions>();
   c->add_option("case", options->caseFile, "the case or state file (TOML, or a Rockable conf)")->required();
   c->add_option("--out", options->outDirectory, "the folder to write conf0, shapes.shp and drivingSystem.txt into")

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <sstream>
 
-
 namespace rdem {
 
 bool onPath(const std::string& program) {

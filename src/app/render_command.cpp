@@ -9,20 +9,19 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <cstring>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.hpp"
-#include "app/tool_path.hpp"
 #include "app/pvpython.hpp"
+#include "app/tool_path.hpp"
 #include "io/case_reader.hpp"
 #include "io/input_error.hpp"
 #include "io/vtk/vtk_frame_content.hpp"
 #include "simulation/setup.hpp"
-
 
 namespace rdem {
 namespace {
@@ -37,8 +36,8 @@ struct RenderOptions {
 
 /// The grain fields render.py can colour by: the point arrays of grainSurfaces().
 const std::vector<std::string>& colourFields() {
-  static const std::vector<std::string> names = {"speed", "contacts", "shape_id", "grain_id", "velocity",
-                                                 "angular_velocity"};
+  static const std::vector<std::string> names = {"speed",    "contacts", "shape_id",
+                                                 "grain_id", "velocity", "angular_velocity"};
   return names;
 }
 
@@ -54,7 +53,8 @@ struct TemporaryFolder {
 std::vector<int> grainsNearCentralPlane(const Simulation& sim, Vec3& centre) {
   const GrainSet& g = sim.grains();
   centre = Vec3::Zero();
-  if (sim.hasPressureSphere()) centre = sim.pressureSphere().center;
+  if (sim.hasPressureSphere())
+    centre = sim.pressureSphere().center;
   else if (g.size() > 0) {
     for (int k = 0; k < g.size(); ++k) centre += g.position[k];
     centre /= g.size();
@@ -80,7 +80,8 @@ std::string unwritablePicture(const std::string& path) {
   if (!fs::is_directory(folder, ec)) return "its folder " + folder.string() + " does not exist";
   const fs::file_status status = fs::symlink_status(p, ec);
   if (ec || status.type() == fs::file_type::not_found) return "";
-  if (status.type() != fs::file_type::regular) return "exists and is not a regular file; rdem render writes only pictures";
+  if (status.type() != fs::file_type::regular)
+    return "exists and is not a regular file; rdem render writes only pictures";
   char signature[8] = {};
   std::ifstream(path, std::ios::binary).read(signature, 8);
   if (std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0)
@@ -139,8 +140,8 @@ int render(const RenderOptions& o) {
     for (const Shape& s : sim.shapes()) meshes.push_back(meshRShape(s, o.resolution));
     writeVtkPolyData((scratch.path / "grains.vtp").string(), grainSurfaces(sim, meshes, allGrains(sim)),
                      VtkCompression::ZLib);
-    writeVtkPolyData((scratch.path / "cut.vtp").string(), grainSurfaces(sim, meshes, grainsNearCentralPlane(sim, centre)),
-                     VtkCompression::ZLib);
+    writeVtkPolyData((scratch.path / "cut.vtp").string(),
+                     grainSurfaces(sim, meshes, grainsNearCentralPlane(sim, centre)), VtkCompression::ZLib);
   } catch (const std::exception& e) {
     return bad("cannot write the frames to render in " + scratch.path.string() + ": " + e.what());
   }
@@ -149,11 +150,10 @@ int render(const RenderOptions& o) {
       (fs::path(png).parent_path() / (".rdem_render." + std::to_string(::getpid()) + ".png")).string();
   const std::string log = (scratch.path / "pvpython.log").string();
   const std::string command =
-      *pvpython + " " + shellQuoted(renderScript) + " --grains " +
-      shellQuoted((scratch.path / "grains.vtp").string()) + " --cut " + shellQuoted((scratch.path / "cut.vtp").string()) +
-      " --field " + o.field + " --centre " + std::to_string(centre.x()) + " " + std::to_string(centre.y()) + " " +
-      std::to_string(centre.z()) + " --width " + std::to_string(o.width) + " --out " + shellQuoted(temporaryPng) +
-      " > " + shellQuoted(log) + " 2>&1";
+      *pvpython + " " + shellQuoted(renderScript) + " --grains " + shellQuoted((scratch.path / "grains.vtp").string()) +
+      " --cut " + shellQuoted((scratch.path / "cut.vtp").string()) + " --field " + o.field + " --centre " +
+      std::to_string(centre.x()) + " " + std::to_string(centre.y()) + " " + std::to_string(centre.z()) + " --width " +
+      std::to_string(o.width) + " --out " + shellQuoted(temporaryPng) + " > " + shellQuoted(log) + " 2>&1";
   std::error_code exists;
   if (std::system(command.c_str()) != 0 || !fs::exists(temporaryPng, exists)) {
     std::cerr << "rdem render: pvpython failed (" << command << "):\n";
@@ -164,18 +164,21 @@ int render(const RenderOptions& o) {
   std::error_code ec;
   fs::rename(temporaryPng, png, ec);
   if (ec) return bad("cannot rename " + temporaryPng + " to " + png + ": " + ec.message());
-  std::cout << "rdem render: wrote " << png << " (" << sim.grains().size() << " grains coloured by " << o.field << ")\n";
+  std::cout << "rdem render: wrote " << png << " (" << sim.grains().size() << " grains coloured by " << o.field
+            << ")\n";
   return kExitSuccess;
 }
 
 }  // namespace
 
 Command addRenderCommand(CLI::App& app) {
-  auto* c = app.add_subcommand("render", "picture of a final state (DIR/state.toml or final_state.toml) through pvpython");
+  auto* c =
+      app.add_subcommand("render", "picture of a final state (DIR/state.toml or final_state.toml) through pvpython");
   auto options = std::make_shared<RenderOptions>();
   c->add_option("directory", options->directory, "output directory of rdem compact (holding state.toml)")->required();
-  c->add_option("--field", options->field, "grain field to colour by: speed, contacts, shape_id, grain_id, velocity, "
-                                           "angular_velocity (vectors by magnitude)")
+  c->add_option("--field", options->field,
+                "grain field to colour by: speed, contacts, shape_id, grain_id, velocity, "
+                "angular_velocity (vectors by magnitude)")
       ->capture_default_str();
   c->add_option("--out", options->out, "the PNG to write (default: DIR/render.png)");
   c->add_option("--resolution", options->resolution, "segments around a grain's spheres and cylinders")

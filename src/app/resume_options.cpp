@@ -7,8 +7,9 @@
 namespace rdem {
 
 const std::vector<std::string>& optionsChangeableOnResume() {
-  static const std::vector<std::string> names = {"resume", "max-steps", "threads", "quiet", "checkpoint-every",
-                                                 "progress-interval", "vtk-every", "vtk-resolution"};
+  static const std::vector<std::string> names = {"resume",    "max-steps",        "threads",
+                                                 "quiet",     "checkpoint-every", "progress-interval",
+                                                 "vtk-every", "vtk-resolution"};
   return names;
 }
 
@@ -21,8 +22,7 @@ void refuseOptionsFixedByTheCheckpoint(const CLI::App& command, const std::strin
     if (!positional && std::find(changeable.begin(), changeable.end(), name) != changeable.end()) continue;
     throw InputError("<command line>", 0, positional ? name : "--" + name,
                      "cannot be given with --resume: the run goes on with the case and options saved in " +
-                         checkpointFile +
-                         " (only --max-steps, --threads, --quiet and the output cadences may change)");
+                         checkpointFile + " (only --max-steps, --threads, --quiet and the output cadences may change)");
   }
 }
 

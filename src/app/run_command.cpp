@@ -91,11 +91,9 @@ void checkTimeStep(CaseDescription& c, const Simulation& sim, const std::string&
   const double steps = c.duration / dt;
   if (!(steps >= 1.0 - 1e-9 && steps <= static_cast<double>(kMaxSteps)))
     throw InputError(c.sourceFile, 0, "simulation.duration",
-                     "the duration " + std::to_string(c.duration) + " is " + std::to_string(steps) +
-                         " time steps of " + std::to_string(dt) + "; a run takes from 1 to " +
-                         std::to_string(kMaxSteps) + " steps");
+                     "the duration " + std::to_string(c.duration) + " is " + std::to_string(steps) + " time steps of " +
+                         std::to_string(dt) + "; a run takes from 1 to " + std::to_string(kMaxSteps) + " steps");
 }
-
 
 struct Prepared {
   CaseDescription c;
@@ -127,15 +125,18 @@ Prepared prepare(const CLI::App& command, RunOptions& o, Simulation& sim) {
   const std::string file = checkpointPath(o.resumeDirectory);
   const Checkpoint checkpoint = readCheckpoint(file);
   if (checkpoint.command != "run")
-    throw InputError(file, 0, "command", "this checkpoint belongs to `rdem " + checkpoint.command + "`; resume it with that command");
+    throw InputError(file, 0, "command",
+                     "this checkpoint belongs to `rdem " + checkpoint.command + "`; resume it with that command");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(checkpoint.options);
     p.caseText = j.at("case").get<std::string>();
     o.caseFile = j.at("case_file").get<std::string>();
     // --max-steps is not inherited: a resumed run goes on to the case's duration unless told.
-    if (command.get_option("--checkpoint-every")->count() == 0) o.checkpointEvery = j.at("checkpoint_every").get<long>();
-    if (command.get_option("--progress-interval")->count() == 0) o.progressInterval = j.at("progress_interval").get<double>();
+    if (command.get_option("--checkpoint-every")->count() == 0)
+      o.checkpointEvery = j.at("checkpoint_every").get<long>();
+    if (command.get_option("--progress-interval")->count() == 0)
+      o.progressInterval = j.at("progress_interval").get<double>();
     if (command.get_option("--threads")->count() == 0) o.threads = j.at("threads").get<int>();
     o.rockable = j.at("rockable").get<bool>();
   } catch (const nlohmann::json::exception& e) {
@@ -187,11 +188,13 @@ int runCase(const CLI::App& command, RunOptions options) {
     std::cerr << "rdem: error: " << InputError(options.caseFile, e.line, e.key, e.what()).what() << std::endl;
     return kExitBadInput;
   } catch (const SimulationError& e) {
-    std::cerr << "rdem: error: " << options.caseFile << ": the initial state is not admissible: " << e.what() << std::endl;
+    std::cerr << "rdem: error: " << options.caseFile << ": the initial state is not admissible: " << e.what()
+              << std::endl;
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "rdem: error: " << (options.resumeDirectory.empty() ? "" : checkpointPath(options.resumeDirectory) + ": ")
-              << e.what() << std::endl;
+    std::cerr << "rdem: error: "
+              << (options.resumeDirectory.empty() ? "" : checkpointPath(options.resumeDirectory) + ": ") << e.what()
+              << std::endl;
     return kExitBadInput;
   }
   if (options.threads > 0) omp_set_num_threads(options.threads);
@@ -205,8 +208,8 @@ int runCase(const CLI::App& command, RunOptions options) {
   if (!options.quiet)
     std::cerr << "rdem: " << sim.grains().size() << " grains, " << sim.shapes().size() << " shape(s), time step "
               << sim.timeStep() << " (shortest collision time " << sim.shortestCollisionTime() << "), steps "
-              << sim.stepCount() << " to " << lastStep << (resumed ? ", resumed from " + checkpointPath(p.directory) : "")
-              << "\n";
+              << sim.stepCount() << " to " << lastStep
+              << (resumed ? ", resumed from " + checkpointPath(p.directory) : "") << "\n";
   double grainVolume = 0.0;
   for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
   const std::string optionsJson = savedOptions(p.caseText, options);
@@ -225,7 +228,8 @@ int runCase(const CLI::App& command, RunOptions options) {
                                std::ostringstream line;
                                line.precision(4);
                                line << "step " << step << "  t " << sim.time();
-                               if (sim.hasPressureSphere()) line << "  phi " << grainVolume / sim.pressureSphere().volume();
+                               if (sim.hasPressureSphere())
+                                 line << "  phi " << grainVolume / sim.pressureSphere().volume();
                                line << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts "
                                     << sim.grainContacts().size() << "  " << rate << " steps/s  "
                                     << formatDuration((loop.lastStep() - step) / rate) << " left";
@@ -283,13 +287,17 @@ Command addRunCommand(CLI::App& app) {
   c->add_flag("--quiet", options->quiet, "print nothing but errors");
   c->add_flag("--allow-large-time-step", options->allowLargeTimeStep,
               "run a time step above a fifth of the shortest collision time (refused otherwise)");
-  c->add_option("--threads", options->threads, "OpenMP threads (default 1, or OMP_NUM_THREADS); results do not depend on it");
-  c->add_option("--max-steps", options->maxSteps, "stop after this many steps from the case's start (0: its duration decides)");
+  c->add_option("--threads", options->threads,
+                "OpenMP threads (default 1, or OMP_NUM_THREADS); results do not depend on it");
+  c->add_option("--max-steps", options->maxSteps,
+                "stop after this many steps from the case's start (0: its duration decides)");
   c->add_option("--checkpoint-every", options->checkpointEvery,
                 "steps between two checkpoints in DIR/checkpoint.bin (0: none); one is also written at the end");
-  c->add_option("--progress-interval", options->progressInterval, "seconds between two progress lines in a log or a pipe")
+  c->add_option("--progress-interval", options->progressInterval,
+                "seconds between two progress lines in a log or a pipe")
       ->capture_default_str();
-  c->add_option("--vtk-every", options->vtkEvery, "steps between VTK frames in DIR/vtk (default: [output] vtk_every; 0: none)");
+  c->add_option("--vtk-every", options->vtkEvery,
+                "steps between VTK frames in DIR/vtk (default: [output] vtk_every; 0: none)");
   c->add_option("--vtk-resolution", options->vtkResolution,
                 "segments around a grain's spheres and cylinders in VTK frames (default: [output] vtk_resolution)");
   c->add_option("--resume", options->resumeDirectory,

@@ -41,7 +41,8 @@ void ShapeOptions::refuseOptionsOfOtherShapes() const {
 
 Shape ShapeOptions::build(Vec3* centerOfMass, Mat3* principalAxes) const {
   if (!shapeFile.empty()) {
-    if (!kind.empty()) throw InputError("<command line>", 0, "--shape", "give either --shape or --shape-file, not both");
+    if (!kind.empty())
+      throw InputError("<command line>", 0, "--shape", "give either --shape or --shape-file, not both");
     if (libraryName.empty()) throw InputError("<command line>", 0, "--name", "--shape-file needs --name NAME");
     std::ifstream in(shapeFile);
     if (!in) throw InputError(shapeFile, 0, "--shape-file", "no such file or not readable");
@@ -53,7 +54,8 @@ Shape ShapeOptions::build(Vec3* centerOfMass, Mat3* principalAxes) const {
       }
     return readShapeFromLibrary(shapeFile, libraryName);  // throws, listing the names it has
   }
-  if (kind.empty()) throw InputError("<command line>", 0, "--shape", "a shape is needed: --shape NAME or --shape-file F --name N");
+  if (kind.empty())
+    throw InputError("<command line>", 0, "--shape", "a shape is needed: --shape NAME or --shape-file F --name N");
   refuseOptionsOfOtherShapes();
   try {
     Shape s;
@@ -78,7 +80,9 @@ Shape ShapeOptions::build(Vec3* centerOfMass, Mat3* principalAxes) const {
     if (principalAxes) *principalAxes = mp.principalAxes;
     return s;
   } catch (const ShapeError& e) {
-    throw InputError("<command line>", 0, "--" + (e.parameter.empty() || e.parameter == "kind" ? std::string("shape") : e.parameter), e.what());
+    throw InputError("<command line>", 0,
+                     "--" + (e.parameter.empty() || e.parameter == "kind" ? std::string("shape") : e.parameter),
+                     e.what());
   }
 }
 

@@ -2,25 +2,24 @@
 // skipping the points whose summary.json already exists (so an interrupted sweep resumes),
 // then DIR/sweep.csv (one row per point) and DIR/figure4.png (tools/figure4.py: Phi, Z and
 // Zc against eta = 1 - 1/alpha with the fit of eq. 7).
+#include <omp.h>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <omp.h>
 #include <sstream>
 
 #include "app/commands.hpp"
-#include "simulation/setup.hpp"
+#include "app/compaction_options.hpp"
 #include "app/pvpython.hpp"
 #include "app/tool_path.hpp"
-#include "app/compaction_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
 #include "run/interrupt.hpp"
+#include "simulation/setup.hpp"
 #include "simulation/simulation.hpp"
-
 
 namespace rdem {
 namespace {
@@ -99,8 +98,8 @@ int runSweep(const CompactionOptions& options) {
     std::cerr << "rdem sweep: wrote " << csvPath << " but not the figure: " << e.what() << "\n";
     return kExitSimulationFailed;
   }
-  const std::string command = "/usr/bin/python3 " + shellQuoted(script) + " --out " + shellQuoted(png) + " " +
-                              shellQuoted(csvPath);
+  const std::string command =
+      "/usr/bin/python3 " + shellQuoted(script) + " --out " + shellQuoted(png) + " " + shellQuoted(csvPath);
   if (std::system(command.c_str()) != 0) {
     std::cerr << "rdem sweep: wrote " << csvPath << " but the figure failed (" << command << ")\n";
     return kExitSimulationFailed;

@@ -23,7 +23,8 @@ std::string toolPath(const std::string& name) {
     if (fs::is_regular_file(candidate, ec)) return candidate.string();
     searched += (searched.empty() ? "" : ", ") + folder.string();
   }
-  throw std::runtime_error("cannot find the tool " + name + " (looked in " + (searched.empty() ? "no folder" : searched) +
+  throw std::runtime_error("cannot find the tool " + name + " (looked in " +
+                           (searched.empty() ? "no folder" : searched) +
                            "; set RDEM_TOOLS_DIR to the folder that holds it)");
 }
 

@@ -41,18 +41,18 @@ struct BoundaryArchiveProbe {
 
 template <class B>
 concept BoundaryLike = std::default_initializable<B> && std::copyable<B> &&
-    requires(B& b, const B& cb, const PosedShape& grain, double range, std::vector<ContactGeometry>& out,
-             const Vec3& x, double dt, const BoundaryLoad& load, BoundaryArchiveProbe& archive, int id) {
-  { B::name } -> std::convertible_to<std::string_view>;  ///< its name in checkpoints
-  { B::takesLoad } -> std::convertible_to<bool>;         ///< whether takeLoad() drives it (else not called)
+    requires(B& b, const B& cb, const PosedShape& grain, double range, std::vector<ContactGeometry>& out, const Vec3& x,
+             double dt, const BoundaryLoad& load, BoundaryArchiveProbe& archive, int id) {
+  { B::name } -> std::convertible_to<std::string_view>;         ///< its name in checkpoints
+  { B::takesLoad } -> std::convertible_to<bool>;                ///< whether takeLoad() drives it (else not called)
   { cb.findContacts(grain, range, out) } -> std::same_as<int>;  ///< append contacts with overlap < range
   { cb.velocityAt(x) } -> std::same_as<Vec3>;                   ///< velocity of its surface at world point x
   b.halfKick(dt);    ///< stages 1 and 7: its own velocity, if it has dynamics
   b.drift(dt);       ///< stage 2: its own position
   b.takeLoad(load);  ///< end of stage 6: the grains' push of this step
   { cb.failure() } -> std::same_as<std::optional<std::string>>;  ///< a state that cannot go on, said
-  { cb.deepOverlapHint() } -> std::same_as<std::string>;  ///< likely cause of a too deep contact, or ""
-  { cb.label(id) } -> std::same_as<std::string>;          ///< "wall 2": how messages name it
+  { cb.deepOverlapHint() } -> std::same_as<std::string>;         ///< likely cause of a too deep contact, or ""
+  { cb.label(id) } -> std::same_as<std::string>;                 ///< "wall 2": how messages name it
   b.archive(archive);
 };
 
@@ -77,7 +77,8 @@ inline bool boundaryNamed(std::string_view name, Boundary& out) {
           ? (out = std::variant_alternative_t<I, Boundary>{}, found = true)
           : false),
      ...);
-  }(std::make_index_sequence<std::variant_size_v<Boundary>>{});
+  }
+  (std::make_index_sequence<std::variant_size_v<Boundary>>{});
   return found;
 }
 

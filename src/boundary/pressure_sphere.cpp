@@ -50,7 +50,8 @@ void PressureSphere::halfKick(double dt) {
   const double pushed = pressure * area();
   const double terminalDamping = terminalSpeed > 0.0 ? pushed / terminalSpeed : 0.0;
   const double rest = outwardForce + contactDamping * velocityAtForces;
-  radialVelocity = (radialVelocity + h / mass * (rest - pushed)) / (1.0 + h / mass * (contactDamping + terminalDamping));
+  radialVelocity =
+      (radialVelocity + h / mass * (rest - pushed)) / (1.0 + h / mass * (contactDamping + terminalDamping));
 }
 
 void PressureSphere::takeLoad(const BoundaryLoad& load) {
@@ -67,7 +68,8 @@ std::optional<std::string> PressureSphere::failure() const {
     return "the pressure sphere's mass, pressure, centre or terminal speed is not valid";
   if (std::isfinite(radius) && radius > 0.0 && std::isfinite(radialVelocity)) return std::nullopt;
   std::ostringstream what;
-  what << "the pressure sphere's radius became " << radius << " (its fictitious mass may be too small for the pressure)";
+  what << "the pressure sphere's radius became " << radius
+       << " (its fictitious mass may be too small for the pressure)";
   return what.str();
 }
 

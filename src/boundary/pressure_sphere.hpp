@@ -37,12 +37,12 @@ struct PressureSphere {
   static constexpr const char* name = "pressure_sphere";
   static constexpr bool takesLoad = true;  ///< F_out drives R (eq. 6)
   Vec3 center = Vec3::Zero();
-  double radius = 1.0;         ///< R
-  double radialVelocity = 0.0; ///< R', > 0 when expanding
-  double mass = 1.0;           ///< fictitious mass M
-  double pressure = 0.0;       ///< p >= 0, pushes inward
-  double terminalSpeed = 0.0;  ///< v* of the optional damping; 0: none
-  double outwardForce = 0.0;   ///< F_out from the grains at the last force evaluation
+  double radius = 1.0;          ///< R
+  double radialVelocity = 0.0;  ///< R', > 0 when expanding
+  double mass = 1.0;            ///< fictitious mass M
+  double pressure = 0.0;        ///< p >= 0, pushes inward
+  double terminalSpeed = 0.0;   ///< v* of the optional damping; 0: none
+  double outwardForce = 0.0;    ///< F_out from the grains at the last force evaluation
   /// C = -dF_out/dR' at the last force evaluation: the dashpots of the membrane contacts
   /// whose force is not clamped at zero.
   double contactDamping = 0.0;

@@ -21,9 +21,9 @@ struct BoundaryLoad;
 struct Wall {
   static constexpr const char* name = "wall";
   static constexpr bool takesLoad = false;  ///< its motion is prescribed: the load does not drive it
-  Vec3 point = Vec3::Zero();     ///< a point of the plane (it moves with the wall)
-  Vec3 normal = Vec3::UnitZ();   ///< unit, towards the grains
-  Vec3 velocity = Vec3::Zero();  ///< prescribed translation velocity
+  Vec3 point = Vec3::Zero();                ///< a point of the plane (it moves with the wall)
+  Vec3 normal = Vec3::UnitZ();              ///< unit, towards the grains
+  Vec3 velocity = Vec3::Zero();             ///< prescribed translation velocity
 
   /// Append the vertex-wall contacts of a posed grain with overlap below `range`.
   int findContacts(const PosedShape& grain, double range, std::vector<ContactGeometry>& out) const;

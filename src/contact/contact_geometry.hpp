@@ -18,7 +18,15 @@ namespace rdem {
 /// on vertex of j; likewise for faces. VertexBoundary: a vertex of grain i on a boundary
 /// (boundary/boundary.hpp); j is then the boundary's id and featureJ its own feature (0 for
 /// a plane or a sphere).
-enum class ContactType : std::uint8_t { VertexVertex, VertexEdge, EdgeVertex, VertexFace, FaceVertex, EdgeEdge, VertexBoundary };
+enum class ContactType : std::uint8_t {
+  VertexVertex,
+  VertexEdge,
+  EdgeVertex,
+  VertexFace,
+  FaceVertex,
+  EdgeEdge,
+  VertexBoundary
+};
 
 /// The paper's four elementary kinds, merging the two orders of a mixed pair; Wall stands
 /// for any grain-boundary contact.
@@ -27,32 +35,42 @@ inline constexpr int kContactKindCount = 5;
 
 inline ContactKind kindOf(ContactType t) {
   switch (t) {
-    case ContactType::VertexVertex: return ContactKind::VertexVertex;
+    case ContactType::VertexVertex:
+      return ContactKind::VertexVertex;
     case ContactType::VertexEdge:
-    case ContactType::EdgeVertex: return ContactKind::VertexEdge;
+    case ContactType::EdgeVertex:
+      return ContactKind::VertexEdge;
     case ContactType::VertexFace:
-    case ContactType::FaceVertex: return ContactKind::VertexFace;
-    case ContactType::EdgeEdge: return ContactKind::EdgeEdge;
-    case ContactType::VertexBoundary: break;
+    case ContactType::FaceVertex:
+      return ContactKind::VertexFace;
+    case ContactType::EdgeEdge:
+      return ContactKind::EdgeEdge;
+    case ContactType::VertexBoundary:
+      break;
   }
   return ContactKind::Wall;
 }
 
 inline std::string_view kindName(ContactKind k) {
   switch (k) {
-    case ContactKind::VertexVertex: return "vertex_vertex";
-    case ContactKind::VertexEdge: return "vertex_edge";
-    case ContactKind::VertexFace: return "vertex_face";
-    case ContactKind::EdgeEdge: return "edge_edge";
-    case ContactKind::Wall: return "wall";
+    case ContactKind::VertexVertex:
+      return "vertex_vertex";
+    case ContactKind::VertexEdge:
+      return "vertex_edge";
+    case ContactKind::VertexFace:
+      return "vertex_face";
+    case ContactKind::EdgeEdge:
+      return "edge_edge";
+    case ContactKind::Wall:
+      return "wall";
   }
   return "?";
 }
 
 struct ContactGeometry {
   ContactType type = ContactType::VertexVertex;
-  int featureI = -1;  ///< vertex, edge or face id in grain i's shape (per `type`)
-  int featureJ = -1;  ///< vertex, edge or face id in grain j's shape (or the boundary's own feature)
+  int featureI = -1;    ///< vertex, edge or face id in grain i's shape (per `type`)
+  int featureJ = -1;    ///< vertex, edge or face id in grain j's shape (or the boundary's own feature)
   float weight = 1.0f;  ///< handover blend weight (fills the padding before `normal`)
   Vec3 normal = Vec3::UnitZ();
   Vec3 point = Vec3::Zero();

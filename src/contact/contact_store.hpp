@@ -93,8 +93,10 @@ void ContactStore::fill(int groups, FindGroup find, WorkBefore workBefore) {
       long lo = 0, hi = groups;
       while (lo < hi) {
         const long mid = lo + (hi - lo) / 2;
-        if (static_cast<double>(workBefore(mid)) >= target) hi = mid;
-        else lo = mid + 1;
+        if (static_cast<double>(workBefore(mid)) >= target)
+          hi = mid;
+        else
+          lo = mid + 1;
       }
       sliceStart_[t] = lo;
     }

@@ -195,9 +195,15 @@ ContactWeight contactWeight(const PosedShape& a, const PosedShape& b, const Cont
       if (blendedVertexEdge(*b.shape, c.featureJ, *a.shape, c.featureI))
         vertexEdgeWeight(b, c.featureJ, a, c.featureI, width, false, &out);
       break;
-    case ContactType::VertexVertex: vertexVertexWeight(a, c.featureI, b, c.featureJ, width, &out); break;
-    case ContactType::VertexFace: vertexFaceWeight(a, c.featureI, b, c.featureJ, width, true, &out); break;
-    case ContactType::FaceVertex: vertexFaceWeight(b, c.featureJ, a, c.featureI, width, false, &out); break;
+    case ContactType::VertexVertex:
+      vertexVertexWeight(a, c.featureI, b, c.featureJ, width, &out);
+      break;
+    case ContactType::VertexFace:
+      vertexFaceWeight(a, c.featureI, b, c.featureJ, width, true, &out);
+      break;
+    case ContactType::FaceVertex:
+      vertexFaceWeight(b, c.featureJ, a, c.featureI, width, false, &out);
+      break;
     case ContactType::EdgeEdge: {
       const auto& edgeA = a.shape->edges[c.featureI];
       const auto& edgeB = b.shape->edges[c.featureJ];
@@ -209,7 +215,8 @@ ContactWeight contactWeight(const PosedShape& a, const PosedShape& b, const Cont
       edgeEdgeWeight(a, c.featureI, b, c.featureJ, s, t, sine2, width, &out);
       break;
     }
-    case ContactType::VertexBoundary: break;
+    case ContactType::VertexBoundary:
+      break;
   }
   return out;
 }

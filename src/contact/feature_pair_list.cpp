@@ -17,7 +17,8 @@ bool FeaturePairList::needsRebuild(const PosedShapeCache& posed) {
   parallelFor(n, [&](long g) {
     double d2 = (centers[g] - centersAtBuild_[g]).squaredNorm();
     const int end = g + 1 < n ? posed.vertexOffset(g + 1) : static_cast<int>(vertices.size());
-    for (int v = posed.vertexOffset(g); v < end; ++v) d2 = std::max(d2, (vertices[v] - verticesAtBuild_[v]).squaredNorm());
+    for (int v = posed.vertexOffset(g); v < end; ++v)
+      d2 = std::max(d2, (vertices[v] - verticesAtBuild_[v]).squaredNorm());
     displacement_[g] = d2;
   });
   return twoLargestDisplacements(n, [&](long g) { return displacement_[g]; }) >= skin_;

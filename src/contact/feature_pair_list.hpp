@@ -45,7 +45,9 @@ class FeaturePairList {
   bool mayTouch(size_t pair, int i, int j) const { return !skipping_ || travel_[i] + travel_[j] >= pairUntil_[pair]; }
   /// The skips of pair p for findContacts (when skipping()); after the call,
   /// recordSkips(p, skips) keeps what it learnt.
-  CandidateSkips skipsOf(size_t pair, int i, int j) { return {travel_[i] + travel_[j], until_.data() + begin_[pair], 0.0}; }
+  CandidateSkips skipsOf(size_t pair, int i, int j) {
+    return {travel_[i] + travel_[j], until_.data() + begin_[pair], 0.0};
+  }
   void recordSkips(size_t pair, const CandidateSkips& skips) { pairUntil_[pair] = skips.pairUntil; }
 
   const FeaturePair* begin(size_t pair) const { return candidates_.data() + begin_[pair]; }

@@ -154,7 +154,8 @@ bool vertexFace(const PosedShape& P, int v, const PosedShape& Q, int f, double r
     // Outside the polygon the closest point of the face is on its rim.
     distance2 = 1e300;
     for (int k = 0; k < count; ++k)
-      distance2 = std::min(distance2, pointSegmentDistanceSquared(x, corner(k), corner(k + 1 == count ? 0 : k + 1) - corner(k)));
+      distance2 = std::min(distance2,
+                           pointSegmentDistanceSquared(x, corner(k), corner(k + 1 == count ? 0 : k + 1) - corner(k)));
     return false;
   }
   distance2 = 0.0;
@@ -208,7 +209,8 @@ double vertexOnEdge(PairContext& ctx, int va, int eb) {
 double edgeOnVertex(PairContext& ctx, int ea, int vb) {
   Vec3 onEdge;
   double d2 = 0.0, weight = 1.0;
-  if (!vertexEdge(ctx.b, vb, ctx.a, ea, ctx.reach2, ctx.blendWidth, false, onEdge, d2, weight)) return ctx.clearance(d2);
+  if (!vertexEdge(ctx.b, vb, ctx.a, ea, ctx.reach2, ctx.blendWidth, false, onEdge, d2, weight))
+    return ctx.clearance(d2);
   const Vec3& y = ctx.b.vertices[vb];
   const double dist = std::sqrt(d2);
   ctx.emit(ContactType::EdgeVertex, ea, vb, y, dist > 0.0 ? Vec3((onEdge - y) / dist) : ctx.fallbackNormal(), dist,
@@ -282,10 +284,14 @@ double stickPair(PairContext& ctx, int ea, int eb) {
   const size_t before = ctx.out.size();
   const bool endA = s <= 0.0 || s >= 1.0, endB = t <= 0.0 || t >= 1.0;
   const int va = ctx.a.shape->edges[ea][s >= 1.0 ? 1 : 0], vb = ctx.b.shape->edges[eb][t >= 1.0 ? 1 : 0];
-  if (endA && endB) vertexVertex(ctx, va, vb);
-  else if (endA) vertexOnEdge(ctx, va, eb);
-  else if (endB) edgeOnVertex(ctx, ea, vb);
-  else edgeEdge(ctx, ea, eb);
+  if (endA && endB)
+    vertexVertex(ctx, va, vb);
+  else if (endA)
+    vertexOnEdge(ctx, va, eb);
+  else if (endB)
+    edgeOnVertex(ctx, ea, vb);
+  else
+    edgeEdge(ctx, ea, eb);
   if (ctx.out.size() == before && d2 < ctx.reach2 * (1.0 - 1e-9)) everySubPair(ctx, ea, eb);
   return 0.0;
 }
@@ -316,9 +322,9 @@ void examineCandidates(PairContext& ctx, const FeaturePair* first, const Feature
     // by edge pair, then go in the general order (by type, then features).
     examineRun(ctx, first, last, stickPair);
     if (out.size() - before > 1)
-      std::sort(out.begin() + static_cast<long>(before), out.end(), [](const ContactGeometry& x, const ContactGeometry& y) {
-        return reportingOrder(x) < reportingOrder(y);
-      });
+      std::sort(
+          out.begin() + static_cast<long>(before), out.end(),
+          [](const ContactGeometry& x, const ContactGeometry& y) { return reportingOrder(x) < reportingOrder(y); });
     return;
   }
   // The candidates come grouped by type (findFeaturePairs' order): each run of one type
@@ -328,13 +334,26 @@ void examineCandidates(PairContext& ctx, const FeaturePair* first, const Feature
     const FeaturePair* runEnd = p + 1;
     while (runEnd != last && runEnd->type == type) ++runEnd;
     switch (type) {
-      case ContactType::VertexVertex: examineRun(ctx, p, runEnd, vertexVertex); break;
-      case ContactType::VertexEdge: examineRun(ctx, p, runEnd, vertexOnEdge); break;
-      case ContactType::EdgeVertex: examineRun(ctx, p, runEnd, edgeOnVertex); break;
-      case ContactType::VertexFace: examineRun(ctx, p, runEnd, vertexOnFace); break;
-      case ContactType::FaceVertex: examineRun(ctx, p, runEnd, faceOnVertex); break;
-      case ContactType::EdgeEdge: examineRun(ctx, p, runEnd, edgeEdge); break;
-      case ContactType::VertexBoundary: break;
+      case ContactType::VertexVertex:
+        examineRun(ctx, p, runEnd, vertexVertex);
+        break;
+      case ContactType::VertexEdge:
+        examineRun(ctx, p, runEnd, vertexOnEdge);
+        break;
+      case ContactType::EdgeVertex:
+        examineRun(ctx, p, runEnd, edgeOnVertex);
+        break;
+      case ContactType::VertexFace:
+        examineRun(ctx, p, runEnd, vertexOnFace);
+        break;
+      case ContactType::FaceVertex:
+        examineRun(ctx, p, runEnd, faceOnVertex);
+        break;
+      case ContactType::EdgeEdge:
+        examineRun(ctx, p, runEnd, edgeEdge);
+        break;
+      case ContactType::VertexBoundary:
+        break;
     }
     p = runEnd;
   }
@@ -345,8 +364,14 @@ void examineCandidates(PairContext& ctx, const FeaturePair* first, const Feature
 int findContacts(const PosedShape& a, const PosedShape& b, double range, const FeaturePair* first,
                  const FeaturePair* last, std::vector<ContactGeometry>& out, CandidateSkips* skips) {
   const size_t before = out.size();
-  PairContext ctx{a, b, a.shape->radius, b.shape->radius, a.shape->radius + b.shape->radius + range, 0.0,
-                  handoverBlendWidth(a.shape->radius, b.shape->radius), out};
+  PairContext ctx{a,
+                  b,
+                  a.shape->radius,
+                  b.shape->radius,
+                  a.shape->radius + b.shape->radius + range,
+                  0.0,
+                  handoverBlendWidth(a.shape->radius, b.shape->radius),
+                  out};
   ctx.reach2 = ctx.reach * ctx.reach;
   if (skips) {
     ctx.skips = skips;

@@ -12,15 +12,15 @@ namespace rdem {
 
 bool NeighborList::needsRebuild(const std::vector<Vec3>& positions) const {
   if (positions.size() != positionsAtBuild_.size()) return true;
-  return twoLargestDisplacements(static_cast<long>(positions.size()), [&](long g) {
-           return (positions[g] - positionsAtBuild_[g]).squaredNorm();
-         }) >= skin_;
+  return twoLargestDisplacements(static_cast<long>(positions.size()),
+                                 [&](long g) { return (positions[g] - positionsAtBuild_[g]).squaredNorm(); }) >= skin_;
 }
 
 void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<double>& boundingRadii) {
   for (size_t g = 0; g < positions.size(); ++g)
     if (!positions[g].allFinite())
-      throw std::domain_error("grain " + std::to_string(g) + " has a non-finite position (the neighbour grid cannot hold it)");
+      throw std::domain_error("grain " + std::to_string(g) +
+                              " has a non-finite position (the neighbour grid cannot hold it)");
   ++rebuilds_;
   positionsAtBuild_ = positions;
   pairs_.clear();
@@ -57,7 +57,8 @@ void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<d
   cellStart_.assign(cells + 1, 0);
   for (int g = 0; g < n; ++g) {
     const Vec3& p = positions[g];
-    cellOfGrain_[g] = cellIndex(coordinate(p.x(), lo.x(), nx), coordinate(p.y(), lo.y(), ny), coordinate(p.z(), lo.z(), nz));
+    cellOfGrain_[g] =
+        cellIndex(coordinate(p.x(), lo.x(), nx), coordinate(p.y(), lo.y(), ny), coordinate(p.z(), lo.z(), nz));
     ++cellStart_[cellOfGrain_[g] + 1];
   }
   for (int c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
@@ -70,7 +71,8 @@ void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<d
 
   for (int i = 0; i < n; ++i) {
     const Vec3& p = positions[i];
-    const int cx = coordinate(p.x(), lo.x(), nx), cy = coordinate(p.y(), lo.y(), ny), cz = coordinate(p.z(), lo.z(), nz);
+    const int cx = coordinate(p.x(), lo.x(), nx), cy = coordinate(p.y(), lo.y(), ny),
+              cz = coordinate(p.z(), lo.z(), nz);
     candidates_.clear();
     for (int z = std::max(0, cz - 1); z <= std::min(nz - 1, cz + 1); ++z)
       for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y)

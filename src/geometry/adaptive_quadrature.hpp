@@ -112,7 +112,8 @@ Panel<N> evaluatePanel(const GaussKronrod<Half>& rule, const std::vector<Segment
       p.propagated[j] += half * rule.kronrod[m] * jacobians[k] * propagated[k][j];
     }
     double spread = 0.0;  // QUADPACK's resasc: ∫|f - mean|
-    for (int k = 0; k < points; ++k) spread += rule.kronrod[index[k]] * std::abs(jacobians[k] * values[k][j] - 0.5 * kronrod);
+    for (int k = 0; k < points; ++k)
+      spread += rule.kronrod[index[k]] * std::abs(jacobians[k] * values[k][j] - 0.5 * kronrod);
     p.value[j] = kronrod * half;
     spread *= half;
     absolute *= half;

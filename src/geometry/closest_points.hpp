@@ -15,8 +15,7 @@ inline constexpr double kParallelSine = 1e-6;
 
 /// Parameters (s on p0 + s*u, t on q0 + t*v) of the closest points of two infinite lines.
 /// Returns false when the lines are parallel (|u x v| <= kParallelSine |u||v|).
-inline bool closestLineParameters(const Vec3& p0, const Vec3& u, const Vec3& q0, const Vec3& v, double& s,
-                                  double& t) {
+inline bool closestLineParameters(const Vec3& p0, const Vec3& u, const Vec3& q0, const Vec3& v, double& s, double& t) {
   const Vec3 r = p0 - q0;
   const double a = u.squaredNorm(), e = v.squaredNorm(), b = u.dot(v);
   const double c = u.dot(r), f = v.dot(r);

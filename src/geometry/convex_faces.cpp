@@ -24,9 +24,12 @@ std::vector<std::vector<int>> convexHullFaces(const std::vector<Vec3>& points) {
         std::vector<int> onPlane;
         for (int k = 0; k < n; ++k) {
           const double h = normal.dot(points[k]) - offset;
-          if (h > tol) ++above;
-          else if (h < -tol) ++below;
-          else onPlane.push_back(k);
+          if (h > tol)
+            ++above;
+          else if (h < -tol)
+            ++below;
+          else
+            onPlane.push_back(k);
         }
         if (above && below) continue;
         if (above) normal = -normal;  // outward

@@ -114,7 +114,8 @@ Moments momentTolerances(const Moments& m, double tol, double radius) {
 class OuterIntegrand {
  public:
   OuterIntegrand(const ShapeColumns& columns, bool adaptive, const ColumnValues& innerTolerance)
-      : adaptive_(adaptive), innerTolerance_(innerTolerance),
+      : adaptive_(adaptive),
+        innerTolerance_(innerTolerance),
         slices_(std::max(1, omp_get_max_threads()), SliceIntegrator(columns)) {}
 
   void operator()(double x, Moments& value, Moments& propagated) {
@@ -162,8 +163,8 @@ Moments pilotMoments(const Shape& shape) {
   const ShapeColumns columns(shape);
   OuterIntegrand integrand(columns, false, {});
   const auto none = [](const Moments&) { return Moments{}; };
-  return quadrature::integrateAdaptively<10>(kOuterRule, outerSegments(columns), integrand, none, 0, ErrorEstimate::kRaw,
-                                             true)
+  return quadrature::integrateAdaptively<10>(kOuterRule, outerSegments(columns), integrand, none, 0,
+                                             ErrorEstimate::kRaw, true)
       .value;
 }
 
@@ -176,7 +177,8 @@ Moments pilotMoments(const Shape& shape) {
 void refuseCostlyShape(const Shape& shape) {
   if (shape.edgeCount() > kMaxMassEdges)
     throw ShapeError("shape '" + shape.name + "': " + std::to_string(shape.edgeCount()) + " edges, more than " +
-                         std::to_string(kMaxMassEdges) + ": the mass properties' cost grows as about edges^2.3 (7 s "
+                         std::to_string(kMaxMassEdges) +
+                         ": the mass properties' cost grows as about edges^2.3 (7 s "
                          "at 500 edges); merge coplanar faces or simplify the mesh",
                      "edges");
   double reach = 0.0;
@@ -238,8 +240,8 @@ MassProperties computeMassProperties(const Shape& shape, double relativeToleranc
   // Between breakpoints x ↦ inner integrals is analytic except where curves of structure
   // changes in the (x, y) plane fold; for a convex R-shape those are all breakpoints.
   const ErrorEstimate outerEstimate = columns.convex() ? ErrorEstimate::kAnalytic : ErrorEstimate::kRaw;
-  const Quadrature<10> result =
-      quadrature::integrateAdaptively<10>(kOuterRule, segments, integrand, tolerance, kMaxOuterPanels, outerEstimate, true);
+  const Quadrature<10> result = quadrature::integrateAdaptively<10>(kOuterRule, segments, integrand, tolerance,
+                                                                    kMaxOuterPanels, outerEstimate, true);
   if (!result.converged) {
     const Moments t = tolerance(result.value);
     double worst = 0.0;

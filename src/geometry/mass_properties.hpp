@@ -13,10 +13,10 @@ namespace rdem {
 
 struct MassProperties {
   double volume = 0.0;
-  Vec3 centerOfMass = Vec3::Zero();        ///< in the frame the shape is given in
-  Mat3 inertiaPerMass = Mat3::Zero();      ///< inertia tensor about the centre of mass / mass, same frame
+  Vec3 centerOfMass = Vec3::Zero();             ///< in the frame the shape is given in
+  Mat3 inertiaPerMass = Mat3::Zero();           ///< inertia tensor about the centre of mass / mass, same frame
   Vec3 principalInertiaPerMass = Vec3::Zero();  ///< eigenvalues of inertiaPerMass, ascending
-  Mat3 principalAxes = Mat3::Identity();   ///< columns: the matching unit eigenvectors; a rotation (det = +1)
+  Mat3 principalAxes = Mat3::Identity();        ///< columns: the matching unit eigenvectors; a rotation (det = +1)
 };
 
 /// The largest shapes computeMassProperties takes (see refuseCostlyShape in the .cpp for

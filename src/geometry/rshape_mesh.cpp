@@ -72,8 +72,8 @@ void appendUvSphere(const Vec3& center, double radius, int resolution, TriangleM
     const double theta = kPi * ring / bands;
     for (int k = 0; k < segments; ++k) {
       const double phi = 2.0 * kPi * k / segments;
-      mesh.points.push_back(center + radius * Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                                                   std::cos(theta)));
+      mesh.points.push_back(
+          center + radius * Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)));
     }
   }
   const int south = pointCount(mesh);
@@ -102,8 +102,7 @@ RShapeMesh meshRShape(const Shape& shape, int resolution) {
         {kind, feature, points, pointCount(mesh) - points, triangles, triangleCount(mesh) - triangles});
   };
   for (int v = 0; v < shape.vertexCount(); ++v)
-    piece(MeshPieceKind::VertexSphere, v,
-          [&] { appendUvSphere(shape.vertices[v], shape.radius, resolution, mesh); });
+    piece(MeshPieceKind::VertexSphere, v, [&] { appendUvSphere(shape.vertices[v], shape.radius, resolution, mesh); });
   for (int e = 0; e < shape.edgeCount(); ++e)
     piece(MeshPieceKind::EdgeCylinder, e, [&] {
       appendCappedCylinder(shape.vertices[shape.edges[e][0]], shape.vertices[shape.edges[e][1]], shape.radius,

@@ -15,9 +15,8 @@ std::array<int, 2> sortedEdge(int a, int b) { return a < b ? std::array{a, b} : 
 
 }  // namespace
 
-Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
-                   std::vector<std::array<int, 2>> edges, std::vector<std::vector<int>> faceLoops,
-                   bool surfaceOnly) {
+Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices, std::vector<std::array<int, 2>> edges,
+                   std::vector<std::vector<int>> faceLoops, bool surfaceOnly) {
   Shape s;
   s.name = std::move(name);
   if (!(radius >= kSmallestLength && radius <= kLargestLength)) {
@@ -55,7 +54,9 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
   auto addEdge = [&](int a, int b, const Origin& o) {
     checkId(a, o);
     checkId(b, o);
-    if (a == b) throw ShapeError(where(s.name) + o.what + " joins vertex " + std::to_string(a) + " to itself", o.parameter, o.index);
+    if (a == b)
+      throw ShapeError(where(s.name) + o.what + " joins vertex " + std::to_string(a) + " to itself", o.parameter,
+                       o.index);
     if ((s.vertices[a] - s.vertices[b]).norm() <= lengthTolerance)
       throw ShapeError(where(s.name) + o.what + " has zero length (vertices " + std::to_string(a) + " and " +
                            std::to_string(b) + " coincide)",
@@ -82,8 +83,8 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
     for (size_t k = 0; k < loop.size(); ++k) {
       const Vec3& p = s.vertices[loop[k]];
       const Vec3& q = s.vertices[loop[(k + 1) % loop.size()]];
-      normal += Vec3((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()),
-                     (p.x() - q.x()) * (p.y() + q.y()));
+      normal +=
+          Vec3((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()), (p.x() - q.x()) * (p.y() + q.y()));
       centroid += p;
     }
     centroid /= static_cast<double>(loop.size());
@@ -108,9 +109,9 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
       const Vec3& b = s.vertices[loop[(k + 1) % loop.size()]];
       const Vec3& c = s.vertices[loop[(k + 2) % loop.size()]];
       if ((b - a).cross(c - b).dot(normal) < -planarTolerance * scale)
-        throw ShapeError(where(s.name) + what + " is not convex (at vertex " +
-                             std::to_string(loop[(k + 1) % loop.size()]) + ")",
-                         "faces", index);
+        throw ShapeError(
+            where(s.name) + what + " is not convex (at vertex " + std::to_string(loop[(k + 1) % loop.size()]) + ")",
+            "faces", index);
     }
     s.faces.push_back(std::move(face));
     for (size_t k = 0; k < loop.size(); ++k)
@@ -126,8 +127,8 @@ Shape Shape::build(std::string name, double radius, std::vector<Vec3> vertices,
     for (const Face& face : s.faces)
       for (size_t k = 0; k < face.loop.size(); ++k)
         ++faceCountPerEdge[sortedEdge(face.loop[k], face.loop[(k + 1) % face.loop.size()])];
-    s.solid = std::all_of(faceCountPerEdge.begin(), faceCountPerEdge.end(),
-                          [](const auto& kv) { return kv.second == 2; });
+    s.solid =
+        std::all_of(faceCountPerEdge.begin(), faceCountPerEdge.end(), [](const auto& kv) { return kv.second == 2; });
   }
   s.updateBounds();
   return s;
@@ -152,8 +153,9 @@ void Shape::buildAdjacency() {
       edgeFaces[e].push_back({f, edges[e][0] == from ? 1.0 : -1.0});
     }
   }
-  sticksOnly = faces.empty() && !edges.empty() &&
-               std::all_of(vertexEdges.begin(), vertexEdges.end(), [](const std::vector<int>& e) { return e.size() == 1; });
+  sticksOnly =
+      faces.empty() && !edges.empty() &&
+      std::all_of(vertexEdges.begin(), vertexEdges.end(), [](const std::vector<int>& e) { return e.size() == 1; });
 }
 
 void Shape::updateBounds() {

@@ -47,8 +47,8 @@ struct Face {
 class Shape {
  public:
   std::string name;
-  double radius = 0.0;                 ///< sweeping radius R (> 0)
-  std::vector<Vec3> vertices;          ///< skeleton vertices, shape frame
+  double radius = 0.0;         ///< sweeping radius R (> 0)
+  std::vector<Vec3> vertices;  ///< skeleton vertices, shape frame
   std::vector<std::array<int, 2>> edges;
   std::vector<Face> faces;
 
@@ -79,8 +79,7 @@ class Shape {
   /// Validate and complete a skeleton: adds the faces' boundary edges that are missing,
   /// merges duplicate edges, orients face loops, computes normals and adjacency, and
   /// decides `solid` (every face edge shared by exactly two faces) unless `surfaceOnly`.
-  static Shape build(std::string name, double radius, std::vector<Vec3> vertices,
-                     std::vector<std::array<int, 2>> edges,
+  static Shape build(std::string name, double radius, std::vector<Vec3> vertices, std::vector<std::array<int, 2>> edges,
                      std::vector<std::vector<int>> faceLoops, bool surfaceOnly = false);
 
   /// Rigidly move the skeleton: x -> rotation * (x - origin). Keeps radius and topology.

@@ -11,7 +11,9 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Piece ids: a primitive's ordinal in the high bits, the piece of its surface below.
 constexpr int kPieceBits = 24;
-std::int64_t pieceId(int ordinal, std::int64_t piece) { return (static_cast<std::int64_t>(ordinal) << kPieceBits) | piece; }
+std::int64_t pieceId(int ordinal, std::int64_t piece) {
+  return (static_cast<std::int64_t>(ordinal) << kPieceBits) | piece;
+}
 
 std::uint64_t hashCombine(std::uint64_t hash, std::int64_t value) {  // FNV-1a style
   return (hash ^ static_cast<std::uint64_t>(value)) * 1099511628211ULL;
@@ -58,7 +60,8 @@ ColumnMoments hullMoments(std::vector<ZInterval>& intervals) {
   m.length = length;
   m.first = 0.5 * length * (a + b);
   m.second = length * (a * a + a * b + b * b) / 3.0;
-  m.structure = hashCombine(hashCombine(14695981039346656037ULL, intervals[loOwner].loPiece), intervals[hiOwner].hiPiece);
+  m.structure =
+      hashCombine(hashCombine(14695981039346656037ULL, intervals[loOwner].loPiece), intervals[hiOwner].hiPiece);
   return m;
 }
 
@@ -182,7 +185,7 @@ ShapeColumns::ShapeColumns(const Shape& shape) : radius_(shape.radius) {
   for (int e = 0; e < shape.edgeCount(); ++e) {
     const Capsule& c = capsules_[e];
     const Vec3 toward = Vec3::UnitX() - c.axis.x() * c.axis;  // in the rim's plane
-    if (!(toward.norm() > 1e-12)) continue;                      // edge along x: its rims are not folds
+    if (!(toward.norm() > 1e-12)) continue;                   // edge along x: its rims are not folds
     const Vec3& v0 = shape.vertices[shape.edges[e][0]];
     const Vec3& v1 = shape.vertices[shape.edges[e][1]];
     for (double side : {1.0, -1.0}) {
@@ -320,7 +323,8 @@ void ShapeColumns::appendInteriorIntervals(ShapeSlice& s, double y, int source) 
     throw ShapeError("mass properties: odd number of ray crossings with a closed surface (internal error)");
   std::sort(s.crossings.begin(), s.crossings.end());
   for (size_t k = 0; k < s.crossings.size(); k += 2)
-    s.intervals.push_back({s.crossings[k].first, s.crossings[k + 1].first, pieceId(interiorOrdinal_, s.crossings[k].second),
+    s.intervals.push_back({s.crossings[k].first, s.crossings[k + 1].first,
+                           pieceId(interiorOrdinal_, s.crossings[k].second),
                            pieceId(interiorOrdinal_, s.crossings[k + 1].second), 0.0, 0.0, source});
 }
 
@@ -347,8 +351,10 @@ ColumnMoments ShapeColumns::columnMoments(ShapeSlice& s, double y) const {
         ordinal = static_cast<int>(balls_.size() + capsules_.size()) + a.index;
         break;
       case Kind::Interior:
-        if (hasConvexInterior_) hit = polytopeLineInterval(convexInterior_, s.x, y, interval);
-        else appendInteriorIntervals(s, y, source);
+        if (hasConvexInterior_)
+          hit = polytopeLineInterval(convexInterior_, s.x, y, interval);
+        else
+          appendInteriorIntervals(s, y, source);
         ordinal = interiorOrdinal_;
         break;
     }

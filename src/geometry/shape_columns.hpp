@@ -44,11 +44,11 @@ struct ShapeSlice {
   };
   double x = 0.0;
   std::vector<Active> active;
-  std::vector<Active> interiorFaces;  ///< non-convex interior: faces with their shadows
+  std::vector<Active> interiorFaces;              ///< non-convex interior: faces with their shadows
   std::vector<std::array<double, 2>> components;  ///< covered y-intervals, sorted, disjoint
   std::vector<double> candidates;                 ///< shadow ends inside the components, sorted
-  std::vector<double> breakpoints;  ///< scratch
-  std::vector<ZInterval> intervals;  ///< of the last line evaluated (sorted by lower end unless convex)
+  std::vector<double> breakpoints;                ///< scratch
+  std::vector<ZInterval> intervals;               ///< of the last line evaluated (sorted by lower end unless convex)
   std::vector<std::pair<double, int>> crossings;  ///< (z, face) of the interior's faces
 };
 
@@ -87,7 +87,7 @@ class ShapeColumns {
 
   double radius_ = 0.0;
   int interiorOrdinal_ = 0;  // primitive ordinals: balls, capsules, slabs, then the interior
-  double scale_ = 0.0;  // skeleton size, for tolerances
+  double scale_ = 0.0;       // skeleton size, for tolerances
   double xMin_ = 0.0, xMax_ = 0.0;
   std::vector<Vec3> balls_;
   std::vector<Capsule> capsules_;

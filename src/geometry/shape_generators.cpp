@@ -15,7 +15,8 @@ std::string fmt(double x) {
 }
 
 [[noreturn]] void bad(const ShapeSpec& spec, const std::string& parameter, const std::string& msg) {
-  throw ShapeError("shape '" + (spec.name.empty() ? spec.kind : spec.name) + "' (" + spec.kind + "): " + msg, parameter);
+  throw ShapeError("shape '" + (spec.name.empty() ? spec.kind : spec.name) + "' (" + spec.kind + "): " + msg,
+                   parameter);
 }
 
 /// The sweeping radius of a spec: d/2, or `radius`; exactly one must be given.
@@ -24,7 +25,8 @@ double sweepRadius(const ShapeSpec& spec) {
   const double r = spec.diameter != 0.0 ? 0.5 * spec.diameter : spec.radius;
   if (!(r > 0.0)) {
     if (spec.diameter != 0.0) bad(spec, "d", "d must be > 0");
-    bad(spec, spec.radius != 0.0 ? "radius" : "d", spec.radius != 0.0 ? "radius must be > 0" : "needs d > 0 (or radius > 0)");
+    bad(spec, spec.radius != 0.0 ? "radius" : "d",
+        spec.radius != 0.0 ? "radius must be > 0" : "needs d > 0 (or radius > 0)");
   }
   return r;
 }
@@ -44,9 +46,9 @@ double skeletonLength(const ShapeSpec& spec, double radius) {
 }  // namespace
 
 const std::vector<std::string>& generatorNames() {
-  static const std::vector<std::string> names = {"sphere", "spherocylinder", "hexapod", "pentagon", "box",
-                                                 "tetrahedron", "cube", "octahedron", "dodecahedron",
-                                                 "icosahedron"};
+  static const std::vector<std::string> names = {"sphere",       "spherocylinder", "hexapod", "pentagon",
+                                                 "box",          "tetrahedron",    "cube",    "octahedron",
+                                                 "dodecahedron", "icosahedron"};
   return names;
 }
 

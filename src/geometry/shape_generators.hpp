@@ -14,16 +14,16 @@ namespace rdem {
 
 /// What a user asks for. Unset values are 0; the generator says which it needs.
 struct ShapeSpec {
-  std::string kind;        ///< one of generatorNames(), or "obj"
-  std::string name;        ///< label of the shape; defaults to kind
-  double alpha = 0.0;      ///< aspect ratio (L + d) / d, >= 1
-  double length = 0.0;     ///< L: arm length (hexapod), segment length (spherocylinder), circumscribed diameter (pentagon)
-  double diameter = 0.0;   ///< d = 2R
-  double radius = 0.0;     ///< rounding radius R (box, Platonic, obj); alternative to d
-  double edge = 0.0;       ///< edge length of a Platonic core
-  Vec3 size = Vec3::Zero();///< box core sides
-  std::string file;        ///< OBJ file
-  double scale = 1.0;      ///< OBJ scale factor
+  std::string kind;     ///< one of generatorNames(), or "obj"
+  std::string name;     ///< label of the shape; defaults to kind
+  double alpha = 0.0;   ///< aspect ratio (L + d) / d, >= 1
+  double length = 0.0;  ///< L: arm length (hexapod), segment length (spherocylinder), circumscribed diameter (pentagon)
+  double diameter = 0.0;     ///< d = 2R
+  double radius = 0.0;       ///< rounding radius R (box, Platonic, obj); alternative to d
+  double edge = 0.0;         ///< edge length of a Platonic core
+  Vec3 size = Vec3::Zero();  ///< box core sides
+  std::string file;          ///< OBJ file
+  double scale = 1.0;        ///< OBJ scale factor
 };
 
 /// The generator names accepted by --shape and by `kind` in TOML.

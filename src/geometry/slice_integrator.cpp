@@ -24,7 +24,7 @@ constexpr double kCandidateOffset = 1e-11;
 // from any shadow end).
 constexpr double kLocateWidth = 1e-7;
 constexpr double kJumpFraction = 1e-4;
-constexpr size_t kMaxChanges = 256;        // per component: noise, not structure, beyond
+constexpr size_t kMaxChanges = 256;         // per component: noise, not structure, beyond
 constexpr int kMaxCertificationDepth = 40;  // bisections of one segment
 // A structure change the certification cannot exclude on a range of width w moves an end
 // by at most the bound h: an integrand error <= h·w, accepted when h <= kBudgetShare of
@@ -108,12 +108,16 @@ quadrature::Quadrature<6> SliceIntegrator::integrate(double x, bool adaptive, co
     for (double change : changes) {
       // Changes closer than the resolution are kept apart: a steep ramp lies between them.
       if (change - start <= duplicate || to - change <= duplicate) continue;
-      if (certify) appendCertifiedSegments(start, change, resolution, 0);
-      else segments_.push_back({start, change});
+      if (certify)
+        appendCertifiedSegments(start, change, resolution, 0);
+      else
+        segments_.push_back({start, change});
       start = change;
     }
-    if (certify) appendCertifiedSegments(start, to, resolution, 0);
-    else segments_.push_back({start, to});
+    if (certify)
+      appendCertifiedSegments(start, to, resolution, 0);
+    else
+      segments_.push_back({start, to});
   }
   auto column = [this](double y, ColumnValues& v, ColumnValues& e) {
     const ColumnMoments m = columns_.columnMoments(slice_, y);
@@ -147,8 +151,10 @@ void SliceIntegrator::probeStructure(double from, double to, std::vector<double>
   for (size_t k = 0; k + 1 < probes_.size(); ++k) {
     const Probe &p = probes_[k], &q = probes_[k + 1];
     if (p.structure == q.structure) continue;
-    if (p.candidate < 0 && q.candidate == -p.candidate) changes_.push_back(*(firstCandidate + (q.candidate - 1)));
-    else locateChanges(p.y, q.y, p.structure, q.structure, kLocateWidth * width);
+    if (p.candidate < 0 && q.candidate == -p.candidate)
+      changes_.push_back(*(firstCandidate + (q.candidate - 1)));
+    else
+      locateChanges(p.y, q.y, p.structure, q.structure, kLocateWidth * width);
   }
 }
 
@@ -184,8 +190,10 @@ void SliceIntegrator::appendCertifiedSegments(double from, double to, double res
   std::vector<Point> points = {{from + guard, false}};
   const auto begin = std::upper_bound(slice_.candidates.begin(), slice_.candidates.end(), from + guard);
   for (auto c = begin; c != slice_.candidates.end() && *c < to - guard; ++c) {
-    if (*c - offset > points.back().y) points.push_back({*c - offset, true});
-    else points.back().gapFollows = true;
+    if (*c - offset > points.back().y)
+      points.push_back({*c - offset, true});
+    else
+      points.back().gapFollows = true;
     points.push_back({*c + offset, false});
   }
   points.push_back({to - guard, false});
@@ -243,8 +251,13 @@ double SliceIntegrator::possibleViolation(const LineState& a, const LineState& b
   auto trace = [&](int end) {
     const Ends &ea = a.ends[end / 2], &eb = b.ends[end / 2];
     const bool upper = end % 2 == 1;
-    return Trace{a.y, b.y, upper ? ea.hi : ea.lo, upper ? eb.hi : eb.lo, upper ? ea.hiSlope : ea.loSlope,
-                 upper ? eb.hiSlope : eb.loSlope, upper};
+    return Trace{a.y,
+                 b.y,
+                 upper ? ea.hi : ea.lo,
+                 upper ? eb.hi : eb.lo,
+                 upper ? ea.hiSlope : ea.loSlope,
+                 upper ? eb.hiSlope : eb.loSlope,
+                 upper};
   };
   // How far e - f could rise above 0 on [a, b] (e below f at both ends), from the bounds.
   auto rise = [&](int lowerEnd, int upperEnd) {

@@ -13,9 +13,9 @@
 //     is concave in y and its lower end convex, so values and slopes at the range's two
 //     ends bound them (chord and tangents) and bound how far such a pair could cross
 //     inside. A range where that could matter (a crossing height above a hundredth of the
-//     tolerance per unit width: an integrand error of h over at most the range) is bisected. Sampling alone misses short excursions (an arm poking
-//     out of a gap between two probes) which cost errors far above 1e-9. (A convex union
-//     has one interval per line, so no gaps; its probes have not been seen to miss.)
+//     tolerance per unit width: an integrand error of h over at most the range) is bisected. Sampling alone misses
+//     short excursions (an arm poking out of a gap between two probes) which cost errors far above 1e-9. (A convex
+//     union has one interval per line, so no gaps; its probes have not been seen to miss.)
 // One SliceIntegrator per thread; deterministic.
 #pragma once
 

@@ -43,7 +43,8 @@ void prepareOutputDirectory(const std::string& directory) {
   std::filesystem::create_directories(directory, ec);
   if (ec || !std::filesystem::is_directory(directory))
     throw std::runtime_error("cannot create the output directory " + directory + (ec ? ": " + ec.message() : ""));
-  if (::access(directory.c_str(), W_OK) != 0) throw std::runtime_error("the output directory " + directory + " is not writable");
+  if (::access(directory.c_str(), W_OK) != 0)
+    throw std::runtime_error("the output directory " + directory + " is not writable");
 }
 
 }  // namespace rdem

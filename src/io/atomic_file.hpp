@@ -33,5 +33,4 @@ void writeFileAtomically(const std::string& path, const std::string& content);
 /// throws std::runtime_error saying why not.
 void prepareOutputDirectory(const std::string& directory);
 
-
 }  // namespace rdem

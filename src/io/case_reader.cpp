@@ -14,8 +14,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void readSimulation(const TomlTable& t, CaseDescription& c) {
-  t.allowOnly({"duration", "time_step", "gravity", "seed", "neighbor_skin", "max_overlap", "viscous_damping", "start_time",
-              "start_step", "allow_large_time_step"});
+  t.allowOnly({"duration", "time_step", "gravity", "seed", "neighbor_skin", "max_overlap", "viscous_damping",
+               "start_time", "start_step", "allow_large_time_step"});
   if (!t.has("duration")) t.fail("duration", "is required (simulated time to run)");
   c.duration = t.number("duration", 0.0, 0.0, kInf, false);
   c.timeStep = t.number("time_step", 0.0, 0.0, kInf);
@@ -78,15 +78,16 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
     c.grains.push_back(g);
   }
   for (const TomlTable& t : root.tables("insert")) {
-    t.allowOnly({"shape", "count", "box_min", "box_max", "center", "radius", "max_speed", "max_angular_speed",
-                 "max_attempts"});
+    t.allowOnly(
+        {"shape", "count", "box_min", "box_max", "center", "radius", "max_speed", "max_angular_speed", "max_attempts"});
     RandomInsertion in;
     in.sourceLine = t.line();
     in.shape = shapeIndex(t, names);
     in.count = static_cast<int>(t.integer("count", 0, 1, std::numeric_limits<int>::max()));
     if (!t.has("count")) t.fail("count", "is required");
     if (t.has("radius")) {  // a ball
-      if (t.has("box_min") || t.has("box_max")) t.fail("radius", "give either a ball (center, radius) or a box, not both");
+      if (t.has("box_min") || t.has("box_max"))
+        t.fail("radius", "give either a ball (center, radius) or a box, not both");
       in.region.center = t.vector3("center", Vec3::Zero());
       in.region.radius = t.number("radius", 0.0, 0.0, kInf, false);
     } else {
@@ -124,15 +125,16 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
     p.terminalSpeed = t.number("terminal_speed", 0.0, 0.0, kInf);
     c.boundaries.push_back(p);
   }
-  if (c.grains.empty() && c.insertions.empty()) throw InputError(path, 0, "grain", "the case has no grains ([[grain]] or [[insert]])");
+  if (c.grains.empty() && c.insertions.empty())
+    throw InputError(path, 0, "grain", "the case has no grains ([[grain]] or [[insert]])");
 
   const TomlTable output = root.table("output");
   output.allowOnly({"directory", "every", "vtk_every", "vtk_resolution"});
   c.output.directory = output.string("directory", "out");
   c.output.every = output.integer("every", 100, 1, kMaxSteps);
   c.output.vtkEvery = output.integer("vtk_every", 0, 0, kMaxSteps);
-  c.output.vtkResolution =
-      static_cast<int>(output.integer("vtk_resolution", kDefaultMeshResolution, kMinimumMeshResolution, kMaximumMeshResolution));
+  c.output.vtkResolution = static_cast<int>(
+      output.integer("vtk_resolution", kDefaultMeshResolution, kMinimumMeshResolution, kMaximumMeshResolution));
   return c;
 }
 

@@ -1,13 +1,15 @@
 #include "io/compaction_summary.hpp"
 
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <iomanip>
 #include <limits>
-#include <type_traits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 
 #include "io/atomic_file.hpp"
 
@@ -36,6 +38,23 @@ Field field(const char* name, T CompactionSummary::*member) {
                 return;
               }
             }
+            // An integer field takes only an integer JSON number in its range (nlohmann casts
+            // a float such as 1e10 to int without a check: undefined; found by fuzzing).
+            if constexpr (std::is_integral_v<T>) {
+              bool fits = false;
+              if (j.is_number_unsigned()) {
+                fits = j.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+              } else if (j.is_number_integer()) {
+                const std::int64_t x = j.get<std::int64_t>();
+                if constexpr (std::is_signed_v<T>)
+                  fits = x >= std::numeric_limits<T>::min() && x <= std::numeric_limits<T>::max();
+                else
+                  fits = x >= 0;
+              }
+              if (!fits)
+                throw std::domain_error("must be an integer in [" + std::to_string(std::numeric_limits<T>::min()) +
+                                        ", " + std::to_string(std::numeric_limits<T>::max()) + "]");
+            }
             s.*member = j.get<T>();
           }};
 }
@@ -49,21 +68,35 @@ Field optionalField(const char* name, T CompactionSummary::*member) {
 
 const std::vector<Field>& fields() {
   static const std::vector<Field> f = {
-      field("shape", &CompactionSummary::shape), field("alpha", &CompactionSummary::alpha),
-      field("eta", &CompactionSummary::eta), field("d", &CompactionSummary::d), field("np", &CompactionSummary::np),
-      field("mu", &CompactionSummary::mu), field("en", &CompactionSummary::en),
-      field("pressure", &CompactionSummary::pressure), field("stiffness_level", &CompactionSummary::stiffnessLevel),
-      field("seed", &CompactionSummary::seed), field("threads", &CompactionSummary::threads),
+      field("shape", &CompactionSummary::shape),
+      field("alpha", &CompactionSummary::alpha),
+      field("eta", &CompactionSummary::eta),
+      field("d", &CompactionSummary::d),
+      field("np", &CompactionSummary::np),
+      field("mu", &CompactionSummary::mu),
+      field("en", &CompactionSummary::en),
+      field("pressure", &CompactionSummary::pressure),
+      field("stiffness_level", &CompactionSummary::stiffnessLevel),
+      field("seed", &CompactionSummary::seed),
+      field("threads", &CompactionSummary::threads),
       field("initial_packing_fraction", &CompactionSummary::initialPackingFraction),
       field("membrane_mass_ratio", &CompactionSummary::membraneMassRatio),
       optionalField("viscous_damping", &CompactionSummary::viscousDamping),
-      field("time_step", &CompactionSummary::timeStep), field("phi", &CompactionSummary::phi),
-      field("phi_core", &CompactionSummary::phiCore), field("phi_core_error", &CompactionSummary::phiCoreError),
-      field("core_radius", &CompactionSummary::coreRadius), field("sphere_radius", &CompactionSummary::sphereRadius),
-      field("Z", &CompactionSummary::Z), field("Zc", &CompactionSummary::Zc),
-      field("Z_all_grains", &CompactionSummary::ZAllGrains), field("Zc_all_grains", &CompactionSummary::ZcAllGrains),
-      field("core_grains", &CompactionSummary::coreGrains), field("isostaticity", &CompactionSummary::isostaticity), field("n_simple", &CompactionSummary::nSimple),
-      field("n_double", &CompactionSummary::nDouble), field("n_triple", &CompactionSummary::nTriple),
+      field("time_step", &CompactionSummary::timeStep),
+      field("phi", &CompactionSummary::phi),
+      field("phi_core", &CompactionSummary::phiCore),
+      field("phi_core_error", &CompactionSummary::phiCoreError),
+      field("core_radius", &CompactionSummary::coreRadius),
+      field("sphere_radius", &CompactionSummary::sphereRadius),
+      field("Z", &CompactionSummary::Z),
+      field("Zc", &CompactionSummary::Zc),
+      field("Z_all_grains", &CompactionSummary::ZAllGrains),
+      field("Zc_all_grains", &CompactionSummary::ZcAllGrains),
+      field("core_grains", &CompactionSummary::coreGrains),
+      field("isostaticity", &CompactionSummary::isostaticity),
+      field("n_simple", &CompactionSummary::nSimple),
+      field("n_double", &CompactionSummary::nDouble),
+      field("n_triple", &CompactionSummary::nTriple),
       {"contacts_by_type",
        [](const CompactionSummary& s) {
          nlohmann::ordered_json j;
@@ -82,7 +115,8 @@ const std::vector<Field>& fields() {
       field("max_overlap_over_d", &CompactionSummary::maxOverlapOverD),
       optionalField("mean_overlap_core_over_d", &CompactionSummary::meanOverlapCoreOverD),
       optionalField("max_overlap_core_over_d", &CompactionSummary::maxOverlapCoreOverD),
-      field("stopped_by", &CompactionSummary::stoppedBy), field("steps", &CompactionSummary::steps),
+      field("stopped_by", &CompactionSummary::stoppedBy),
+      field("steps", &CompactionSummary::steps),
       field("simulated_time", &CompactionSummary::simulatedTime),
       field("wall_seconds", &CompactionSummary::wallSeconds),
       field("grain_steps_per_second", &CompactionSummary::grainStepsPerSecond),
@@ -106,8 +140,14 @@ CompactionSummary readSummary(const std::string& path) {
   CompactionSummary s;
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
-    for (const Field& f : fields())
-      if (!f.optional || j.contains(f.name)) f.set(s, j.at(f.name));
+    for (const Field& f : fields()) {
+      if (f.optional && !j.contains(f.name)) continue;
+      try {
+        f.set(s, j.at(f.name));
+      } catch (const std::domain_error& e) {
+        throw std::runtime_error(path + ": field '" + f.name + "': " + e.what());
+      }
+    }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not a complete rdem summary: " + e.what());
   }
@@ -135,8 +175,10 @@ std::string sweepRow(const CompactionSummary& s) {
   auto put = [&](const nlohmann::ordered_json& v) {
     if (!first) row << ',';
     first = false;
-    if (v.is_string()) row << v.get<std::string>();
-    else row << v.dump();
+    if (v.is_string())
+      row << v.get<std::string>();
+    else
+      row << v.dump();
   };
   for (const Field& f : fields()) {
     const nlohmann::ordered_json v = f.get(s);

@@ -18,9 +18,9 @@ struct Results {
 };
 
 const Results& resultsOf(const std::string& command) {
-  static const Results run{{"timeseries.csv", "timeseries.csv.partial", "final_state.toml", "checkpoint.bin", "vtk",
-                            "rockable"},
-                           {"final_state.toml", "rockable"}};
+  static const Results run{
+      {"timeseries.csv", "timeseries.csv.partial", "final_state.toml", "checkpoint.bin", "vtk", "rockable"},
+      {"final_state.toml", "rockable"}};
   static const Results compact{
       {"timeseries.csv", "timeseries.csv.partial", "state.toml", "summary.json", "checkpoint.bin", "vtk"},
       {"state.toml", "summary.json"}};

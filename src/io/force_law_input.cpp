@@ -6,7 +6,8 @@ namespace rdem {
 namespace {
 
 template <size_t I = 0>
-bool readLawByName(const std::string& name, const TomlTable& t, const std::vector<std::string>& extraKeys, ForceLaw& out) {
+bool readLawByName(const std::string& name, const TomlTable& t, const std::vector<std::string>& extraKeys,
+                   ForceLaw& out) {
   if constexpr (I < std::variant_size_v<ForceLaw>) {
     using Law = std::variant_alternative_t<I, ForceLaw>;
     if (name != Law::name) return readLawByName<I + 1>(name, t, extraKeys, out);

@@ -18,8 +18,8 @@
 namespace rdem {
 namespace {
 
-const std::set<std::string> kIgnored = {"vn",     "vt",       "vp",    "g",       "o",        "s",
-                                        "usemtl", "mtllib",   "p",     "lod",     "maplib",   "usemap",
+const std::set<std::string> kIgnored = {"vn",     "vt",         "vp",        "g",     "o",        "s",
+                                        "usemtl", "mtllib",     "p",         "lod",   "maplib",   "usemap",
                                         "mg",     "shadow_obj", "trace_obj", "bevel", "c_interp", "d_interp"};
 
 /// A face or polyline of the file, vertex ids 0-based.
@@ -50,8 +50,8 @@ Plane planeOf(const std::vector<Vec3>& v, const std::vector<int>& loop) {
   for (size_t k = 0; k < loop.size(); ++k) {
     const Vec3& p = v[loop[k]];
     const Vec3& q = v[loop[(k + 1) % loop.size()]];
-    pl.newell += Vec3((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()),
-                      (p.x() - q.x()) * (p.y() + q.y()));
+    pl.newell +=
+        Vec3((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()), (p.x() - q.x()) * (p.y() + q.y()));
     centroid += p;
   }
   centroid /= static_cast<double>(loop.size());
@@ -299,7 +299,8 @@ Shape readObjShape(const std::string& path, double radius, double scale, const s
     while (words >> word) args.push_back(word);
 
     if (key == "v") {
-      if (args.size() < 3 || args.size() > 7) fail(line, key, "expected 'v x y z', got " + std::to_string(args.size()) + " numbers");
+      if (args.size() < 3 || args.size() > 7)
+        fail(line, key, "expected 'v x y z', got " + std::to_string(args.size()) + " numbers");
       Vec3 p;
       for (size_t k = 0; k < args.size(); ++k) {
         const auto x = toDouble(args[k]);
@@ -312,7 +313,8 @@ Shape readObjShape(const std::string& path, double radius, double scale, const s
     } else if (key == "f" || key == "l") {
       const size_t minimum = key == "f" ? 3 : 2;
       if (args.size() < minimum)
-        fail(line, key, "needs at least " + std::to_string(minimum) + " vertex indices, got " + std::to_string(args.size()));
+        fail(line, key,
+             "needs at least " + std::to_string(minimum) + " vertex indices, got " + std::to_string(args.size()));
       Element e{{}, line};
       for (const std::string& a : args) {
         const std::string first = a.substr(0, a.find('/'));  // a, a/t, a/t/n, a//n
@@ -337,16 +339,17 @@ Shape readObjShape(const std::string& path, double radius, double scale, const s
     for (const Element& e : *list)
       for (int id : e.ids)
         if (id >= nv)
-          fail(e.line, list == &faces ? "f" : "l",
-               "index " + std::to_string(id + 1) + " is out of range: the file has " + std::to_string(nv) + " vertices");
+          fail(
+              e.line, list == &faces ? "f" : "l",
+              "index " + std::to_string(id + 1) + " is out of range: the file has " + std::to_string(nv) + " vertices");
 
   // Weld identical vertices, so that faces meeting there share their edges.
   std::map<std::array<double, 3>, int> firstAt;
   std::vector<int> weld(nv);
   std::vector<Vec3> welded;
   for (int i = 0; i < nv; ++i) {
-    const auto [it, fresh] = firstAt.emplace(std::array{vertices[i].x(), vertices[i].y(), vertices[i].z()},
-                                             static_cast<int>(welded.size()));
+    const auto [it, fresh] =
+        firstAt.emplace(std::array{vertices[i].x(), vertices[i].y(), vertices[i].z()}, static_cast<int>(welded.size()));
     if (fresh) welded.push_back(vertices[i]);
     weld[i] = it->second;
   }

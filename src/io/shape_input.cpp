@@ -17,15 +17,29 @@ std::string resolve(const std::string& path, const std::string& base) {
 }  // namespace
 
 const std::vector<std::string>& shapeTableKeys() {
-  static const std::vector<std::string> keys = {"name", "kind", "alpha", "L", "d", "radius", "edge", "size", "file",
-                                                "scale", "library_name", "vertices", "edges", "faces", "surface",
-                                                "volume", "inertia_per_mass"};
+  static const std::vector<std::string> keys = {"name",
+                                                "kind",
+                                                "alpha",
+                                                "L",
+                                                "d",
+                                                "radius",
+                                                "edge",
+                                                "size",
+                                                "file",
+                                                "scale",
+                                                "library_name",
+                                                "vertices",
+                                                "edges",
+                                                "faces",
+                                                "surface",
+                                                "volume",
+                                                "inertia_per_mass"};
   return keys;
 }
 
 Shape makePreparedShape(const ShapeSpec& spec) {
-  Shape s = spec.kind == "obj" ? readObjShape(spec.file, spec.radius > 0 ? spec.radius : 0.5 * spec.diameter, spec.scale,
-                                              spec.name.empty() ? "obj" : spec.name)
+  Shape s = spec.kind == "obj" ? readObjShape(spec.file, spec.radius > 0 ? spec.radius : 0.5 * spec.diameter,
+                                              spec.scale, spec.name.empty() ? "obj" : spec.name)
                                : generateShape(spec);
   moveToPrincipalFrame(s);
   return s;

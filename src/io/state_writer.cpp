@@ -57,7 +57,8 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
     o << "]\n";
     if (!s.edges.empty()) {
       o << "edges = [";
-      for (int e = 0; e < s.edgeCount(); ++e) o << (e ? ", " : "") << '[' << s.edges[e][0] << ", " << s.edges[e][1] << ']';
+      for (int e = 0; e < s.edgeCount(); ++e)
+        o << (e ? ", " : "") << '[' << s.edges[e][0] << ", " << s.edges[e][1] << ']';
       o << "]\n";
     }
     if (!s.faces.empty()) {
@@ -75,8 +76,8 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
   }
   for (const Boundary& b : sim.boundaries())
     if (const Wall* w = std::get_if<Wall>(&b))
-      o << "\n[[wall]]\npoint = " << vec(w->point) << "\nnormal = " << vec(w->normal) << "\nvelocity = " << vec(w->velocity)
-        << "\n";
+      o << "\n[[wall]]\npoint = " << vec(w->point) << "\nnormal = " << vec(w->normal)
+        << "\nvelocity = " << vec(w->velocity) << "\n";
   for (const Boundary& b : sim.boundaries())
     if (const PressureSphere* p = std::get_if<PressureSphere>(&b))
       o << "\n[sphere]\ncenter = " << vec(p->center) << "\nradius = " << p->radius
@@ -86,8 +87,8 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
   for (int k = 0; k < g.size(); ++k) {
     const Quat& q = g.orientation[k];
     o << "\n[[grain]]\nshape = " << quoted(sim.shapes()[g.shape[k]].name) << "\nposition = " << vec(g.position[k])
-      << "\norientation = [" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z() << "]\nvelocity = "
-      << vec(g.velocity[k]) << "\nangular_velocity = " << vec(g.angularVelocity[k]) << "\n";
+      << "\norientation = [" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z()
+      << "]\nvelocity = " << vec(g.velocity[k]) << "\nangular_velocity = " << vec(g.angularVelocity[k]) << "\n";
   }
   o << "\n[output]\ndirectory = " << quoted(original.output.directory) << "\nevery = " << original.output.every << "\n";
   if (original.output.vtkEvery > 0)

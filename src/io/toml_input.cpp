@@ -1,9 +1,9 @@
 #include "io/toml_input.hpp"
 
 #include <cmath>
-#include <limits>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -89,7 +89,8 @@ double TomlTable::number(const std::string& key, double defaultValue, double lo,
   const bool aboveLo = loIncluded ? x >= lo : x > lo;
   const bool belowHi = hiIncluded ? x <= hi : x < hi;
   if (!aboveLo || !belowHi) {
-    std::string range = std::string(loIncluded ? "[" : "(") + describe(lo) + ", " + describe(hi) + (hiIncluded ? "]" : ")");
+    std::string range =
+        std::string(loIncluded ? "[" : "(") + describe(lo) + ", " + describe(hi) + (hiIncluded ? "]" : ")");
     if (std::isinf(hi)) range = std::string(loIncluded ? ">= " : "> ") + describe(lo);
     fail(key, "must be in " + range + " (got " + describe(x) + ")");
   }
@@ -144,7 +145,8 @@ std::vector<std::vector<long>> TomlTable::integerRows(const std::string& key) co
   std::vector<std::vector<long>> rows;
   for (const toml::value& row : v.as_array()) {
     if (!row.is_array())
-      throw InputError(file_, static_cast<int>(row.location().line()), keyPath(key), "each entry must be an array of integers");
+      throw InputError(file_, static_cast<int>(row.location().line()), keyPath(key),
+                       "each entry must be an array of integers");
     std::vector<long> r;
     for (const toml::value& x : row.as_array()) {
       if (!x.is_integer())
@@ -214,7 +216,7 @@ constexpr int kMaxTomlNesting = 32;
 int tooDeeplyNested(const std::string& text) {
   int line = 1, brackets = 0, dots = 0;
   bool inComment = false, inKey = true;  // inKey: before the '=' of a key, or in a [header]
-  char quote = 0;                         // strings are taken to end with their line
+  char quote = 0;                        // strings are taken to end with their line
   for (size_t k = 0; k < text.size(); ++k) {
     const char c = text[k];
     if (c == '\n') {
@@ -227,16 +229,24 @@ int tooDeeplyNested(const std::string& text) {
     }
     if (inComment) continue;
     if (quote != 0) {
-      if (c == '\\' && quote == '"') ++k;
-      else if (c == quote) quote = 0;
+      if (c == '\\' && quote == '"')
+        ++k;
+      else if (c == quote)
+        quote = 0;
       continue;
     }
-    if (c == '#') inComment = true;
-    else if (c == '"' || c == '\'') quote = c;
-    else if (c == '=') inKey = false;
-    else if (c == '.' && inKey) ++dots;
-    else if ((c == '[' || c == '{') && !(inKey && brackets == 0)) ++brackets;  // a header's [ is not a level
-    else if ((c == ']' || c == '}') && brackets > 0 && !inKey) --brackets;
+    if (c == '#')
+      inComment = true;
+    else if (c == '"' || c == '\'')
+      quote = c;
+    else if (c == '=')
+      inKey = false;
+    else if (c == '.' && inKey)
+      ++dots;
+    else if ((c == '[' || c == '{') && !(inKey && brackets == 0))
+      ++brackets;  // a header's [ is not a level
+    else if ((c == ']' || c == '}') && brackets > 0 && !inKey)
+      --brackets;
     if (brackets > kMaxTomlNesting || dots > kMaxTomlNesting) return line;
   }
   return 0;

@@ -9,12 +9,11 @@
 
 #include "contact/contact_store.hpp"
 #include "contact/contact_weight.hpp"
-#include "support/parallel.hpp"
 #include "physics/force_laws.hpp"
 #include "physics/grain_set.hpp"
+#include "support/parallel.hpp"
 
 namespace rdem {
-
 
 /// Kinematics of the grain contact c between grains c.i and c.j.
 inline ContactKinematics grainContactKinematics(const Contact& c, const GrainSet& grains, double dt) {
@@ -35,8 +34,8 @@ inline ContactKinematics grainContactKinematics(const Contact& c, const GrainSet
 }
 
 /// Kinematics of grain c.i against a partner of infinite mass moving at `partnerVelocity`.
-inline ContactKinematics boundaryContactKinematics(const Contact& c, const GrainSet& grains, const Vec3& partnerVelocity,
-                                                   double dt) {
+inline ContactKinematics boundaryContactKinematics(const Contact& c, const GrainSet& grains,
+                                                   const Vec3& partnerVelocity, double dt) {
   const ContactGeometry& g = c.geometry;
   const Vec3 ri = g.point - grains.position[c.i];
   const Vec3 relative = grains.velocity[c.i] + grains.angularVelocity[c.i].cross(ri) - partnerVelocity;

@@ -21,8 +21,8 @@ struct ContactKinematics {
 };
 
 struct ContactForce {
-  double normal = 0.0;               ///< f_n >= 0
-  Vec3 tangential = Vec3::Zero();    ///< f_t, in the tangent plane
+  double normal = 0.0;             ///< f_n >= 0
+  Vec3 tangential = Vec3::Zero();  ///< f_t, in the tangent plane
 };
 
 /// Parameters of a force law that contradict each other: the key to blame and why.
@@ -39,7 +39,7 @@ struct LawParameter {
   const char* unit;
   const char* meaning;
   double defaultValue;
-  double minimum;       ///< allowed range [minimum, maximum] (or open, see the flags)
+  double minimum;  ///< allowed range [minimum, maximum] (or open, see the flags)
   double maximum;
   bool minimumIncluded;
   bool maximumIncluded;

@@ -5,7 +5,8 @@
 namespace rdem {
 
 double translationalKineticEnergy(const GrainSet& grains) {
-  return deterministicSum(grains.size(), [&](long g) { return 0.5 * grains.mass[g] * grains.velocity[g].squaredNorm(); });
+  return deterministicSum(grains.size(),
+                          [&](long g) { return 0.5 * grains.mass[g] * grains.velocity[g].squaredNorm(); });
 }
 
 double rotationalKineticEnergy(const GrainSet& grains) {

@@ -19,16 +19,16 @@ namespace rdem {
 template <class L>
 concept ForceLawLike = std::default_initializable<L> && std::copyable<L> &&
     requires(const L& law, L& mutableLaw, const ContactKinematics& k, Vec3& spring, double x) {
-  { L::name } -> std::convertible_to<std::string_view>;  ///< `law = "..."` in [material]
+  { L::name } -> std::convertible_to<std::string_view>;                      ///< `law = "..."` in [material]
   { L::parameters() } -> std::same_as<const std::vector<LawParameter<L>>&>;  ///< keys, units, ranges
-  mutableLaw.completeDefaults([](const char*) { return true; });  ///< defaults that depend on others
-  { law.inconsistency() } -> std::same_as<std::optional<LawProblem>>;  ///< parameters that contradict
-  { law.evaluate(k, spring) } -> std::same_as<ContactForce>;   ///< the force; updates the history
-  { law.elasticEnergy(x, spring) } -> std::same_as<double>;    ///< the potential of the elastic part
-  { law.collisionTime(x) } -> std::same_as<double>;            ///< of a binary collision of effective mass x
-  { law.normalDamping(x) } -> std::same_as<double>;            ///< -df_n/d(normal velocity), unclamped
-  { law.keepsHistory() } -> std::same_as<bool>;                ///< whether springs carry over steps
-  { L::example() } -> std::same_as<L>;  ///< an instance with every term active, for the contract tests
+  mutableLaw.completeDefaults([](const char*) { return true; });             ///< defaults that depend on others
+  { law.inconsistency() } -> std::same_as<std::optional<LawProblem>>;        ///< parameters that contradict
+  { law.evaluate(k, spring) } -> std::same_as<ContactForce>;                 ///< the force; updates the history
+  { law.elasticEnergy(x, spring) } -> std::same_as<double>;                  ///< the potential of the elastic part
+  { law.collisionTime(x) } -> std::same_as<double>;  ///< of a binary collision of effective mass x
+  { law.normalDamping(x) } -> std::same_as<double>;  ///< -df_n/d(normal velocity), unclamped
+  { law.keepsHistory() } -> std::same_as<bool>;      ///< whether springs carry over steps
+  { L::example() } -> std::same_as<L>;               ///< an instance with every term active, for the contract tests
 };
 
 using ForceLaw = std::variant<LinearSpringDashpot>;

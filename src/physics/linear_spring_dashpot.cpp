@@ -11,9 +11,12 @@ namespace rdem {
 const std::vector<LawParameter<LinearSpringDashpot>>& LinearSpringDashpot::parameters() {
   constexpr double inf = std::numeric_limits<double>::infinity();
   static const std::vector<LawParameter<LinearSpringDashpot>> list = {
-      {"kn", "force/length", "normal stiffness k_n", 1e4, 0.0, inf, false, false, &LinearSpringDashpot::normalStiffness},
-      {"en", "-", "normal restitution coefficient e_n (eq. 2)", 0.5, 0.0, 1.0, false, true, &LinearSpringDashpot::restitution},
-      {"kt", "force/length", "tangential stiffness k_t (default 2/7 k_n)", 0.0, 0.0, inf, true, false, &LinearSpringDashpot::tangentialStiffness},
+      {"kn", "force/length", "normal stiffness k_n", 1e4, 0.0, inf, false, false,
+       &LinearSpringDashpot::normalStiffness},
+      {"en", "-", "normal restitution coefficient e_n (eq. 2)", 0.5, 0.0, 1.0, false, true,
+       &LinearSpringDashpot::restitution},
+      {"kt", "force/length", "tangential stiffness k_t (default 2/7 k_n)", 0.0, 0.0, inf, true, false,
+       &LinearSpringDashpot::tangentialStiffness},
       {"mu", "-", "Coulomb friction coefficient", 0.0, 0.0, inf, true, false, &LinearSpringDashpot::friction},
   };
   return list;
@@ -21,8 +24,9 @@ const std::vector<LawParameter<LinearSpringDashpot>>& LinearSpringDashpot::param
 
 std::optional<LawProblem> LinearSpringDashpot::inconsistency() const {
   if (friction > 0.0 && tangentialStiffness <= 0.0)
-    return LawProblem{"kt", "is 0 while mu > 0: the tangential spring carries the friction force (eq. 3), so there "
-                            "would be no friction; give kt > 0 (its default is 2/7 kn) or mu = 0"};
+    return LawProblem{"kt",
+                      "is 0 while mu > 0: the tangential spring carries the friction force (eq. 3), so there "
+                      "would be no friction; give kt > 0 (its default is 2/7 kn) or mu = 0"};
   return std::nullopt;
 }
 

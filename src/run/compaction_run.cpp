@@ -70,8 +70,10 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   const double placing = seconds(start, Clock::now());
   if (!run.quiet) {
     std::cerr << "rdem compact: " << s.count << " " << run.shapeLabel << " (alpha " << run.alpha << ") ";
-    if (run.resume) std::cerr << "resumed at step " << sim.stepCount() << " from " << checkpointPath(run.outDirectory);
-    else std::cerr << "placed in " << placing << " s inside R = " << sim.pressureSphere().radius;
+    if (run.resume)
+      std::cerr << "resumed at step " << sim.stepCount() << " from " << checkpointPath(run.outDirectory);
+    else
+      std::cerr << "placed in " << placing << " s inside R = " << sim.pressureSphere().radius;
     std::cerr << "; dt = " << sim.timeStep() << ", k_n/(p d) = " << s.stiffnessLevel << "\n";
   }
 
@@ -88,13 +90,15 @@ CompactionSummary runCompaction(const CompactionRun& run) {
       [&](const Simulation& sim, const RunControl& loop) {
         const double rate = (sim.stepCount() - loop.firstStep()) / loop.elapsedSeconds();
         double left = sampled.stepsLeft();
-        if (run.stop.maxSteps > 0) left = std::min(left < 0 ? 1e300 : left, double(run.stop.maxSteps - sim.stepCount()));
+        if (run.stop.maxSteps > 0)
+          left = std::min(left < 0 ? 1e300 : left, double(run.stop.maxSteps - sim.stepCount()));
         const double kinetic = sampled.kinetic(), elastic = sampled.elastic();
         std::ostringstream line;
         line.precision(4);
-        line << "step " << sim.stepCount() << "  t " << sim.time() << "  phi " << grainVolume / sim.pressureSphere().volume()
-             << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts "
-             << sim.grainContacts().size() << "  " << rate << " steps/s  ~" << formatDuration(left / rate) << " left";
+        line << "step " << sim.stepCount() << "  t " << sim.time() << "  phi "
+             << grainVolume / sim.pressureSphere().volume() << "  Ekin/Eel "
+             << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts " << sim.grainContacts().size() << "  "
+             << rate << " steps/s  ~" << formatDuration(left / rate) << " left";
         return line.str();
       },
       /*atStop=*/true);

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "io/checkpoint.hpp"
 #include "geometry/rshape_mesh.hpp"
+#include "io/checkpoint.hpp"
 #include "io/compaction_summary.hpp"
 #include "simulation/compaction_case.hpp"
 #include "simulation/stop_criterion.hpp"
@@ -19,21 +19,21 @@ struct CompactionRun {
   std::string shapeLabel;  ///< "hexapod", "pentagon", "sphere", or the library name
   double alpha = 1.0;      ///< for the summary (eta = 1 - 1/alpha)
   std::string outDirectory = "compaction";
-  long sampleEvery = 100;  ///< steps between two energy samples / time-series rows
-  double coreMargin = 2.0; ///< core ball radius = R - coreMargin * (bounding diameter of the grain)
+  long sampleEvery = 100;   ///< steps between two energy samples / time-series rows
+  double coreMargin = 2.0;  ///< core ball radius = R - coreMargin * (bounding diameter of the grain)
   int threads = 1;
   bool quiet = false;
-  double progressInterval = 5.0;  ///< seconds between two progress lines in a log or a pipe
-  long checkpointEvery = 0;       ///< steps between two checkpoints (0: none); the end writes one too
-  std::string optionsJson;        ///< the command's options, saved in each checkpoint for --resume
+  double progressInterval = 5.0;       ///< seconds between two progress lines in a log or a pipe
+  long checkpointEvery = 0;            ///< steps between two checkpoints (0: none); the end writes one too
+  std::string optionsJson;             ///< the command's options, saved in each checkpoint for --resume
   const Checkpoint* resume = nullptr;  ///< continue this checkpoint's run instead of starting one
-  long vtkEvery = 0;  ///< steps between VTK frames in DIR/vtk (0: none); also step 0 and the end
+  long vtkEvery = 0;                   ///< steps between VTK frames in DIR/vtk (0: none); also step 0 and the end
   int vtkResolution = kDefaultMeshResolution;
 };
 
 /// Runs it (or, with `resume`, continues it: the results are then bitwise those of the run
-/// straight through at the same thread count); returns the summary (also written). Throws SimulationError when the run blows
-/// up (the partial time series is kept) and std::runtime_error on I/O failure.
+/// straight through at the same thread count); returns the summary (also written). Throws SimulationError when the run
+/// blows up (the partial time series is kept) and std::runtime_error on I/O failure.
 CompactionSummary runCompaction(const CompactionRun& run);
 
 }  // namespace rdem

@@ -36,7 +36,8 @@ void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunContro
   out.stiffnessLevel = s.stiffnessLevel;
   out.seed = s.seed;
   out.threads = run_.threads;
-  out.initialPackingFraction = s.initialPackingFraction > 0 ? s.initialPackingFraction : initialPackingFractionFor(s.shape);
+  out.initialPackingFraction =
+      s.initialPackingFraction > 0 ? s.initialPackingFraction : initialPackingFractionFor(s.shape);
   out.membraneMassRatio = sphere.mass / (grainVolume * case_.density);
   out.viscousDamping = s.viscousDamping;
   out.timeStep = sim.timeStep();

@@ -10,7 +10,10 @@
 namespace rdem {
 
 ProgressLine::ProgressLine(bool quiet, double logInterval)
-    : quiet_(quiet), terminal_(isatty(fileno(stderr)) != 0), interval_(terminal_ ? 0.5 : logInterval), last_(Clock::now()) {}
+    : quiet_(quiet),
+      terminal_(isatty(fileno(stderr)) != 0),
+      interval_(terminal_ ? 0.5 : logInterval),
+      last_(Clock::now()) {}
 
 bool ProgressLine::due(Clock::time_point now) const {
   return !quiet_ && std::chrono::duration<double>(now - last_).count() >= interval_;
@@ -20,8 +23,10 @@ void ProgressLine::show(Clock::time_point now, const std::string& line) {
   if (quiet_) return;
   last_ = now;
   shown_ = true;
-  if (terminal_) std::cerr << "\r\033[K" << line << std::flush;
-  else std::cerr << line << std::endl;
+  if (terminal_)
+    std::cerr << "\r\033[K" << line << std::flush;
+  else
+    std::cerr << line << std::endl;
 }
 
 void ProgressLine::end() const {

@@ -23,8 +23,10 @@ class TimeSeriesObserver final : public Observer {
   void observe(const Simulation& sim, RunControl&) override { writer_.write(sim); }
   void flush() override { writer_.flush(); }
   void end(const Simulation&, RunEnd how, RunControl&) override {
-    if (how == RunEnd::Interrupted) writer_.flush();
-    else writer_.finish();
+    if (how == RunEnd::Interrupted)
+      writer_.flush();
+    else
+      writer_.finish();
   }
 
  private:

@@ -33,8 +33,12 @@ bool Trigger::fires(long step, double elapsedSeconds) {
   bool any = false;
   for (Part& p : parts_) {
     switch (p.kind) {
-      case Kind::Period: any |= step > p.origin && (step - p.origin) % p.period == 0; break;
-      case Kind::Step: any |= step == p.origin; break;
+      case Kind::Period:
+        any |= step > p.origin && (step - p.origin) % p.period == 0;
+        break;
+      case Kind::Step:
+        any |= step == p.origin;
+        break;
       case Kind::Seconds:
         if (elapsedSeconds - p.lastFired >= p.seconds) {
           p.lastFired = elapsedSeconds;

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "boundary/boundary.hpp"
-#include "simulation/random_insertion.hpp"
 #include "geometry/rshape_mesh.hpp"
 #include "geometry/shape.hpp"
 #include "physics/force_laws.hpp"
+#include "simulation/random_insertion.hpp"
 
 namespace rdem {
 
@@ -39,8 +39,8 @@ struct RandomInsertion {
 
 struct OutputSettings {
   std::string directory = "out";
-  long every = 100;  ///< steps between two rows of the time series
-  long vtkEvery = 0;  ///< steps between two VTK frames (io/vtk/vtk_frame_writer); 0: none
+  long every = 100;                            ///< steps between two rows of the time series
+  long vtkEvery = 0;                           ///< steps between two VTK frames (io/vtk/vtk_frame_writer); 0: none
   int vtkResolution = kDefaultMeshResolution;  ///< segments around a grain's spheres and cylinders
 };
 

@@ -19,7 +19,7 @@ struct RestartState {
   long step = 0;
   double timeStep = 0.0;
   double neighborSkin = 0.0;
-  GrainSet grains;  ///< with the forces and torques of the current step (the next half-kick uses them)
+  GrainSet grains;                   ///< with the forces and torques of the current step (the next half-kick uses them)
   std::vector<Boundary> boundaries;  ///< in the simulation's order (their ids)
   std::vector<Contact> grainContacts, boundaryContacts;
   std::vector<size_t> grainContactGroups, boundaryContactGroups;  ///< ContactStore::groupBegin()

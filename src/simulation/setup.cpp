@@ -28,9 +28,10 @@ void refuseWhatWouldNotFitInMemory(const CaseDescription& c) {
   for (const RandomInsertion& in : c.insertions) grains += in.count;
   const std::optional<std::string> shortfall = memoryShortfall(grains);
   if (!shortfall) return;
-  const int biggest = static_cast<int>(std::max_element(c.insertions.begin(), c.insertions.end(),
-                                                        [](const auto& a, const auto& b) { return a.count < b.count; }) -
-                                       c.insertions.begin());
+  const int biggest =
+      static_cast<int>(std::max_element(c.insertions.begin(), c.insertions.end(),
+                                        [](const auto& a, const auto& b) { return a.count < b.count; }) -
+                       c.insertions.begin());
   throw CaseSetUpError(c.insertions.empty() ? "grain" : "insert[" + std::to_string(biggest) + "].count",
                        c.insertions.empty() ? 0 : c.insertions[biggest].sourceLine, *shortfall);
 }
@@ -60,7 +61,8 @@ void setUpSimulation(const CaseDescription& c, Simulation& sim) {
   for (size_t k = 0; k < c.insertions.size(); ++k) {
     const RandomInsertion& in = c.insertions[k];
     const size_t before = placed.size();
-    const int done = insertRandomly(c.shapes, in.shape, in.count, in.region, c.boundaries, in.maxAttemptsPerGrain, rng, placed);
+    const int done =
+        insertRandomly(c.shapes, in.shape, in.count, in.region, c.boundaries, in.maxAttemptsPerGrain, rng, placed);
     if (done < in.count) {
       std::ostringstream msg;
       msg << "placed only " << done << " of " << in.count << " grains of shape '" << c.shapes[in.shape].name

@@ -13,7 +13,8 @@ namespace rdem {
 /// A case that cannot be set up as given, blamed on a key of one of its tables
 /// ("insert[0].count") at the line where the case gives that table (0 when not known).
 struct CaseSetUpError : SimulationError {
-  CaseSetUpError(std::string key, int line, const std::string& why) : SimulationError(why), key(std::move(key)), line(line) {}
+  CaseSetUpError(std::string key, int line, const std::string& why)
+      : SimulationError(why), key(std::move(key)), line(line) {}
   std::string key;
   int line;
 };

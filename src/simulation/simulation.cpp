@@ -9,11 +9,11 @@
 #include "contact/contact_weight.hpp"
 #include "contact/narrow_phase.hpp"
 #include "physics/contact_forces.hpp"
-#include "support/assert.hpp"
-#include "support/parallel.hpp"
 #include "physics/energy.hpp"
 #include "physics/integrator.hpp"
 #include "physics/viscous_damping.hpp"
+#include "support/assert.hpp"
+#include "support/parallel.hpp"
 
 namespace rdem {
 namespace {
@@ -138,8 +138,9 @@ void Simulation::restore(const RestartState& s) {
     const Vec3 inertia = mass * shape.inertiaPerMass;
     if (!close(s.grains.mass[g], mass) || !close(s.grains.principalInertia[g].x(), inertia.x()) ||
         !close(s.grains.principalInertia[g].y(), inertia.y()) || !close(s.grains.principalInertia[g].z(), inertia.z()))
-      throw std::invalid_argument("restart state: the mass of grain " + std::to_string(g) + " is not that of its shape '" +
-                                  shape.name + "' (the shape or the density changed since it was saved)");
+      throw std::invalid_argument("restart state: the mass of grain " + std::to_string(g) +
+                                  " is not that of its shape '" + shape.name +
+                                  "' (the shape or the density changed since it was saved)");
   }
   if (const std::optional<std::string> problem = restartStateProblem(s))
     throw std::invalid_argument("restart state: " + *problem);
@@ -224,30 +225,34 @@ void Simulation::detectContacts() {
         out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
     });
   } else {
-    grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
-      thread_local std::vector<ContactGeometry> found;
-      found.clear();
-      const auto [i, j] = pairs[p];
-      // The partner's vertices are the one random access of the loop: fetch them ahead.
-      constexpr int kAhead = 4;
-      if (p + kAhead < static_cast<int>(pairs.size())) {
-        const auto [iAhead, jAhead] = pairs[p + kAhead];
-        if (features_.mayTouch(p + kAhead, iAhead, jAhead)) posed_.prefetch(jAhead);
-      }
-      if (!features_.mayTouch(p, i, j)) return;  // every candidate is still out of reach
-      if (!features_.skipping()) {
-        findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found);
-      } else {
-        CandidateSkips skips = features_.skipsOf(p, i, j);
-        findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found, &skips);
-        features_.recordSkips(p, skips);
-      }
-      for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
-    }, [&](long p) {
-      // Work of the pairs before p: their candidates, and a fixed cost per pair. Slices of
-      // equal work keep both threads busy to the end (dense and dilute regions differ).
-      return static_cast<size_t>(features_.begin(static_cast<size_t>(p)) - features_.begin(0)) + 2 * static_cast<size_t>(p);
-    });
+    grainContacts_.fill(
+        static_cast<int>(pairs.size()),
+        [&](int p, std::vector<Contact>& out) {
+          thread_local std::vector<ContactGeometry> found;
+          found.clear();
+          const auto [i, j] = pairs[p];
+          // The partner's vertices are the one random access of the loop: fetch them ahead.
+          constexpr int kAhead = 4;
+          if (p + kAhead < static_cast<int>(pairs.size())) {
+            const auto [iAhead, jAhead] = pairs[p + kAhead];
+            if (features_.mayTouch(p + kAhead, iAhead, jAhead)) posed_.prefetch(jAhead);
+          }
+          if (!features_.mayTouch(p, i, j)) return;  // every candidate is still out of reach
+          if (!features_.skipping()) {
+            findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found);
+          } else {
+            CandidateSkips skips = features_.skipsOf(p, i, j);
+            findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found, &skips);
+            features_.recordSkips(p, skips);
+          }
+          for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+        },
+        [&](long p) {
+          // Work of the pairs before p: their candidates, and a fixed cost per pair. Slices of
+          // equal work keep both threads busy to the end (dense and dilute regions differ).
+          return static_cast<size_t>(features_.begin(static_cast<size_t>(p)) - features_.begin(0)) +
+                 2 * static_cast<size_t>(p);
+        });
   }
   // A law without tangential history (frictionless) leaves every spring at zero: nothing
   // to carry over.
@@ -273,9 +278,8 @@ void Simulation::computeForces() {
   evaluateBoundaryContactForces(law_, boundaryContacts_.contacts(), grains_, dt_, [&](const Contact& c) {
     return std::visit([&](const auto& boundary) { return boundary.velocityAt(c.geometry.point); }, boundaries_[c.j]);
   });
-  gatherContactForces(grains_, gravity_, grainWrenches_, grainContacts_.groupBegin(),
-                      neighbors_.pairsOfGrainBegin(), neighbors_.pairsOfGrain(), boundaryContacts_.contacts(),
-                      boundaryContacts_.groupBegin());
+  gatherContactForces(grains_, gravity_, grainWrenches_, grainContacts_.groupBegin(), neighbors_.pairsOfGrainBegin(),
+                      neighbors_.pairsOfGrain(), boundaryContacts_.contacts(), boundaryContacts_.groupBegin());
   applyViscousDamping(grains_, viscousDamping_);
   takeBoundaryLoads();
   checkState();
@@ -321,7 +325,8 @@ bool Simulation::stateLooksSane() const {
   parallelSlices(ng + nb + grains_.size(), [&](int t, int slices) {
     char found = 0;
     for (long k = sliceBegin(ng, t, slices); k < sliceBegin(ng, t + 1, slices); ++k)
-      found |= tooDeep(grain[k], std::min(shapes_[grains_.shape[grain[k].i]].radius, shapes_[grains_.shape[grain[k].j]].radius));
+      found |= tooDeep(grain[k],
+                       std::min(shapes_[grains_.shape[grain[k].i]].radius, shapes_[grains_.shape[grain[k].j]].radius));
     for (long k = sliceBegin(nb, t, slices); k < sliceBegin(nb, t + 1, slices); ++k)
       found |= tooDeep(boundary[k], shapes_[grains_.shape[boundary[k].i]].radius);
     const long n = grains_.size();
@@ -366,10 +371,11 @@ void Simulation::checkState() const {
     const double r = boundary ? ri : std::min(ri, shapes_[grains_.shape[c.j]].radius);
     if (-c.geometry.overlap > maxOverlapFraction_ * r) {
       std::ostringstream what;
-      what << "grain " << c.i << " and " << (boundary ? boundaryLabel(boundaries_[c.j], c.j) : "grain " + std::to_string(c.j))
-           << " overlap by " << -c.geometry.overlap << ", more than " << maxOverlapFraction_ << " of the sweeping radius "
-           << r;
-      if (boundary && initialized_) what << std::visit([](const auto& b) { return b.deepOverlapHint(); }, boundaries_[c.j]);
+      what << "grain " << c.i << " and "
+           << (boundary ? boundaryLabel(boundaries_[c.j], c.j) : "grain " + std::to_string(c.j)) << " overlap by "
+           << -c.geometry.overlap << ", more than " << maxOverlapFraction_ << " of the sweeping radius " << r;
+      if (boundary && initialized_)
+        what << std::visit([](const auto& b) { return b.deepOverlapHint(); }, boundaries_[c.j]);
       fail(what.str());
     }
   };
@@ -411,10 +417,13 @@ void Simulation::step() {
   }
 }
 
-double Simulation::kineticEnergy() const { return translationalKineticEnergy(grains_) + rotationalKineticEnergy(grains_); }
+double Simulation::kineticEnergy() const {
+  return translationalKineticEnergy(grains_) + rotationalKineticEnergy(grains_);
+}
 
 double Simulation::elasticEnergy() const {
-  return contactElasticEnergy(law_, grainContacts_.contacts()) + contactElasticEnergy(law_, boundaryContacts_.contacts());
+  return contactElasticEnergy(law_, grainContacts_.contacts()) +
+         contactElasticEnergy(law_, boundaryContacts_.contacts());
 }
 
 double Simulation::potentialEnergy() const { return gravitationalPotentialEnergy(grains_, gravity_); }

@@ -24,13 +24,20 @@ bool hasFeature(const Shape& s, int kind, int id) {
 /// The feature kinds of grain i and grain j in a contact of type t (-1: j is a boundary).
 std::pair<int, int> featureKinds(ContactType t) {
   switch (t) {
-    case ContactType::VertexVertex: return {0, 0};
-    case ContactType::VertexEdge: return {0, 1};
-    case ContactType::EdgeVertex: return {1, 0};
-    case ContactType::VertexFace: return {0, 2};
-    case ContactType::FaceVertex: return {2, 0};
-    case ContactType::EdgeEdge: return {1, 1};
-    case ContactType::VertexBoundary: break;
+    case ContactType::VertexVertex:
+      return {0, 0};
+    case ContactType::VertexEdge:
+      return {0, 1};
+    case ContactType::EdgeVertex:
+      return {1, 0};
+    case ContactType::VertexFace:
+      return {0, 2};
+    case ContactType::FaceVertex:
+      return {2, 0};
+    case ContactType::EdgeEdge:
+      return {1, 1};
+    case ContactType::VertexBoundary:
+      break;
   }
   return {0, -1};
 }
@@ -42,10 +49,12 @@ bool finite(const ContactGeometry& g) {
 }  // namespace
 
 std::optional<std::string> Simulation::restartStateProblem(const RestartState& s) const {
-  if (!(std::isfinite(s.timeStep) && s.timeStep > 0.0)) return "its time step " + std::to_string(s.timeStep) + " is not > 0";
+  if (!(std::isfinite(s.timeStep) && s.timeStep > 0.0))
+    return "its time step " + std::to_string(s.timeStep) + " is not > 0";
   if (!(std::isfinite(s.neighborSkin) && s.neighborSkin > 0.0))
     return "its Verlet skin " + std::to_string(s.neighborSkin) + " is not > 0";
-  if (!std::isfinite(s.time) || s.step < 0 || s.listBuilds < 0) return "its time, step or list-build count is not valid";
+  if (!std::isfinite(s.time) || s.step < 0 || s.listBuilds < 0)
+    return "its time, step or list-build count is not valid";
   const int n = s.grains.size();
   for (int g = 0; g < n; ++g) {
     const std::string grain = "grain " + std::to_string(g);
@@ -62,7 +71,8 @@ std::optional<std::string> Simulation::restartStateProblem(const RestartState& s
   for (size_t k = 0; k < s.grainContacts.size(); ++k) {
     const Contact& c = s.grainContacts[k];
     const auto [kindI, kindJ] = featureKinds(c.geometry.type);
-    if (!(c.i >= 0 && c.i < c.j && c.j < n) || kindJ < 0 || !hasFeature(shapes_[s.grains.shape[c.i]], kindI, c.geometry.featureI) ||
+    if (!(c.i >= 0 && c.i < c.j && c.j < n) || kindJ < 0 ||
+        !hasFeature(shapes_[s.grains.shape[c.i]], kindI, c.geometry.featureI) ||
         !hasFeature(shapes_[s.grains.shape[c.j]], kindJ, c.geometry.featureJ) || !finite(c.geometry) ||
         !c.tangentialSpring.allFinite())
       return "grain contact " + std::to_string(k) + " names grains or features that do not exist, or is not finite";
@@ -70,9 +80,11 @@ std::optional<std::string> Simulation::restartStateProblem(const RestartState& s
   for (size_t k = 0; k < s.boundaryContacts.size(); ++k) {
     const Contact& c = s.boundaryContacts[k];
     if (!(c.i >= 0 && c.i < n && c.j >= 0 && c.j < static_cast<int>(s.boundaries.size())) ||
-        c.geometry.type != ContactType::VertexBoundary || !hasFeature(shapes_[s.grains.shape[c.i]], 0, c.geometry.featureI) ||
-        c.geometry.featureJ < 0 || !finite(c.geometry) || !c.tangentialSpring.allFinite())
-      return "boundary contact " + std::to_string(k) + " names a grain, boundary or vertex that does not exist, or is not finite";
+        c.geometry.type != ContactType::VertexBoundary ||
+        !hasFeature(shapes_[s.grains.shape[c.i]], 0, c.geometry.featureI) || c.geometry.featureJ < 0 ||
+        !finite(c.geometry) || !c.tangentialSpring.allFinite())
+      return "boundary contact " + std::to_string(k) +
+             " names a grain, boundary or vertex that does not exist, or is not finite";
   }
   const auto monotone = [](const std::vector<size_t>& groups, size_t size) {
     if (groups.empty() || groups.front() != 0 || groups.back() != size) return false;

@@ -18,7 +18,8 @@ inline constexpr bool kValidate = true;
 inline constexpr bool kValidate = false;
 #endif
 
-[[noreturn]] inline void assertionFailed(const char* condition, const char* file, int line, const std::string& message) {
+[[noreturn]] inline void assertionFailed(const char* condition, const char* file, int line,
+                                         const std::string& message) {
   std::fprintf(stderr, "rdem: internal error: %s:%d: assertion '%s' failed: %s\n", file, line, condition,
                message.c_str());
   std::abort();

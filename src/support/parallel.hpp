@@ -63,8 +63,10 @@ inline long sliceBegin(long n, int t, int slices) { return n * t / slices; }
 /// The additive zero of a sum's type: 0 for numbers, Zero() for Eigen vectors.
 template <class T>
 T zeroOf() {
-  if constexpr (std::is_arithmetic_v<T>) return T(0);
-  else return T::Zero();
+  if constexpr (std::is_arithmetic_v<T>)
+    return T(0);
+  else
+    return T::Zero();
 }
 
 /// term(k) returns a double, or a small fixed-size Eigen vector to sum several quantities

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "analysis/contact_classification.hpp"
-#include "support/posed_grain.hpp"
 #include "contact/narrow_phase.hpp"
 #include "geometry/shape_generators.hpp"
+#include "support/posed_grain.hpp"
 
 using namespace rdem;
 
@@ -238,7 +238,8 @@ TEST(ContactClassification, PlateEdgeLiftedBeyondTheGapBoundIsSimple) {
   const Shape plate = makePentagon(4.0, 0.5);
   const Posed b = pose(plate, Quat::Identity(), Vec3::Zero());
   for (double slope : {0.003, 0.01}) {
-    const Quat q = rotation(slope, Vec3::UnitX()) * rotation(kPi / 2.0, Vec3::UnitY()) * rotation(kPi / 5.0, Vec3::UnitZ());
+    const Quat q =
+        rotation(slope, Vec3::UnitX()) * rotation(kPi / 2.0, Vec3::UnitY()) * rotation(kPi / 5.0, Vec3::UnitZ());
     const Posed a = poseLowestAt(plate, q, 0.0, 0.0, 1.0 - kOverlap);
     const Outcome o = classify(a, b);
     ASSERT_EQ(o.elementary.size(), 1u) << "slope " << slope;
@@ -281,9 +282,9 @@ TEST(ContactClassification, ShortEdgeOverlapIsHeldToTheAngleTolerance) {
 // within the gap bound but touches nowhere. The two flat regions share no vertex of the
 // grain: two patches, of which only the touching one counts.
 TEST(ContactClassification, AFlatRegionThatTouchesNowhereIsNotAContact) {
-  std::vector<Vec3> v = {Vec3(-1.0, -0.3, 0.003), Vec3(-0.4, -0.3, 0.003), Vec3(-0.4, 0.3, 0.003), Vec3(-1.0, 0.3, 0.003),
-                         Vec3(0.4, -0.3, 0.0),    Vec3(1.0, -0.3, 0.0),    Vec3(1.0, 0.3, 0.0),    Vec3(0.4, 0.3, 0.0),
-                         Vec3(0.0, 0.0, 1.0)};
+  std::vector<Vec3> v = {Vec3(-1.0, -0.3, 0.003), Vec3(-0.4, -0.3, 0.003), Vec3(-0.4, 0.3, 0.003),
+                         Vec3(-1.0, 0.3, 0.003),  Vec3(0.4, -0.3, 0.0),    Vec3(1.0, -0.3, 0.0),
+                         Vec3(1.0, 0.3, 0.0),     Vec3(0.4, 0.3, 0.0),     Vec3(0.0, 0.0, 1.0)};
   const Shape steps = Shape::build("steps", 0.5, v, {{2, 8}, {8, 7}}, {{0, 1, 2, 3}, {4, 5, 6, 7}});
   const Shape plate = makePentagon(4.0, 0.5);
   const Posed b = pose(plate, Quat::Identity(), Vec3::Zero());
@@ -315,8 +316,8 @@ TEST(ContactClassification, CoplanarFacesOfAMeshAreOnePatch) {
 // wire's, but the face region is judged along its own contacts: one triple, one simple.
 TEST(ContactClassification, EachRegionIsJudgedAlongItsOwnContacts) {
   const double wireX = -kInradius - (1.0 - 5e-3);
-  std::vector<Vec3> v = {Vec3(-0.5, -0.5, 0), Vec3(0.5, -0.5, 0), Vec3(0.5, 0.5, 0), Vec3(-0.5, 0.5, 0),
-                         Vec3(wireX, 0, 0.5), Vec3(wireX, 0, -1.5)};
+  std::vector<Vec3> v = {Vec3(-0.5, -0.5, 0), Vec3(0.5, -0.5, 0),  Vec3(0.5, 0.5, 0),
+                         Vec3(-0.5, 0.5, 0),  Vec3(wireX, 0, 0.5), Vec3(wireX, 0, -1.5)};
   const Shape grain = Shape::build("face_and_wire", 0.5, v, {{4, 5}}, {{0, 1, 2, 3}});
   const Shape plate = makePentagon(4.0, 0.5);
   const Posed b = pose(plate, Quat::Identity(), Vec3::Zero());

@@ -2,8 +2,8 @@
 // code 2, a message naming the file, the line and the key, and nothing written.
 #include <gtest/gtest.h>
 
-#include "support/run_rdem.hpp"
 #include <sys/wait.h>
+#include "support/run_rdem.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -96,22 +96,30 @@ TEST_F(BadInput, MissingFile) {
 }
 
 TEST_F(BadInput, TomlSyntaxError) { expectRefused(variant("en = 0.5", "en = [0.5"), 0, ""); }
-TEST_F(BadInput, UnknownKey) { expectRefused(variant("mu = 0.3", "mu = 0.3\nfriction = 0.3"), 10, "material.friction"); }
+TEST_F(BadInput, UnknownKey) {
+  expectRefused(variant("mu = 0.3", "mu = 0.3\nfriction = 0.3"), 10, "material.friction");
+}
 TEST_F(BadInput, WrongType) { expectRefused(variant("kn = 1e4", "kn = \"stiff\""), 7, "material.kn"); }
 TEST_F(BadInput, RestitutionOutOfRange) { expectRefused(variant("en = 0.5", "en = 1.5"), 8, "material.en"); }
 TEST_F(BadInput, ZeroRestitution) { expectRefused(variant("en = 0.5", "en = 0.0"), 8, "material.en"); }
 TEST_F(BadInput, NegativeFriction) { expectRefused(variant("mu = 0.3", "mu = -0.1"), 9, "material.mu"); }
 TEST_F(BadInput, NegativeRadius) { expectRefused(variant("d = 0.01", "d = -0.01"), 14, "shape[0].d"); }
 TEST_F(BadInput, AlphaBelowOne) {
-  expectRefused(variant("kind = \"sphere\"\nd = 0.01", "kind = \"hexapod\"\nalpha = 0.5\nd = 0.01"), 14, "shape[0].alpha");
+  expectRefused(variant("kind = \"sphere\"\nd = 0.01", "kind = \"hexapod\"\nalpha = 0.5\nd = 0.01"), 14,
+                "shape[0].alpha");
 }
-TEST_F(BadInput, UnknownShapeName) { expectRefused(variant("kind = \"sphere\"", "kind = \"dodecapod\""), 13, "shape[0].kind"); }
-TEST_F(BadInput, UnknownShapeReference) { expectRefused(variant("shape = \"ball\"", "shape = \"cube\""), 17, "grain[0].shape"); }
+TEST_F(BadInput, UnknownShapeName) {
+  expectRefused(variant("kind = \"sphere\"", "kind = \"dodecapod\""), 13, "shape[0].kind");
+}
+TEST_F(BadInput, UnknownShapeReference) {
+  expectRefused(variant("shape = \"ball\"", "shape = \"cube\""), 17, "grain[0].shape");
+}
 TEST_F(BadInput, NonPlanarFace) {
-  expectRefused(variant("kind = \"sphere\"\nd = 0.01",
-                        "kind = \"explicit\"\nradius = 0.005\nvertices = [[0,0,0],[0.01,0,0],[0.01,0.01,0.003],[0,0.01,0]]\n"
-                        "faces = [[0,1,2,3]]"),
-                16, "shape[0].faces");
+  expectRefused(
+      variant("kind = \"sphere\"\nd = 0.01",
+              "kind = \"explicit\"\nradius = 0.005\nvertices = [[0,0,0],[0.01,0,0],[0.01,0.01,0.003],[0,0.01,0]]\n"
+              "faces = [[0,1,2,3]]"),
+      16, "shape[0].faces");
 }
 TEST_F(BadInput, ZeroLengthEdge) {
   expectRefused(variant("kind = \"sphere\"\nd = 0.01",
@@ -176,7 +184,9 @@ TEST_F(BadInput, ThreadsBeyondTheLimitAreRefused) {
 }
 
 // fuzz/regressions/case_toml/radius_1e-308.toml: a rounding radius whose volume underflows.
-TEST_F(BadInput, ARadiusBelowTheSmallestLengthIsRefused) { expectRefused(variant("d = 0.01", "d = 1e-308"), 14, "shape[0].d"); }
+TEST_F(BadInput, ARadiusBelowTheSmallestLengthIsRefused) {
+  expectRefused(variant("d = 0.01", "d = 1e-308"), 14, "shape[0].d");
+}
 
 // Found by fuzzing toml11 (which parses nesting by recursion): deep arrays, inline tables and
 // dotted headers are refused at their line before parsing, quickly.
@@ -199,4 +209,11 @@ TEST_F(BadInput, MoreGrainsThanTheMachineHoldsAreRefusedBeforeAnyAllocation) {
 TEST_F(BadInput, BytesThatAreNotUtf8AreRefusedAtTheirLine) {
   expectRefused(variant("name = \"ball\"", "name = 'b\xba'"), 12, "");
   expectRefused(variant("name = \"ball\"", "name = \"b\x01\""), 12, "");
+}
+// A hexapod of alpha = 1e6 reaches 1e6 radii from its centre: its mass properties would run
+// for seconds to minutes, so it is refused at once, with the reason.
+TEST_F(BadInput, ShapeInfoRefusesASkeletonTooLongForItsRadius) {
+  const Outcome o = runRdem("shape-info --shape hexapod --alpha 1e6 --d 1");
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_NE(o.stderrText.find("radii R"), std::string::npos) << o.stderrText;
 }

@@ -4,11 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include "app/compaction_options.hpp"
 #include "io/input_error.hpp"
 #include "support/run_rdem.hpp"
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -41,22 +41,20 @@ TEST_P(CompactBadOptions, RefusedBeforeAnyWork) {
 
 INSTANTIATE_TEST_SUITE_P(
     Options, CompactBadOptions,
-    ::testing::Values(BadOption{"compact --shape sphere --pressure -1", "--pressure"},
-                      BadOption{"compact --shape hexapod --alpha 0.5", "alpha"},
-                      BadOption{"compact --shape sphere --np 0", "--np"},
-                      BadOption{"compact --shape sphere --np -5", "--np"},
-                      BadOption{"compact --shape trapezoid", "trapezoid"},
-                      BadOption{"compact --shape sphere --en 1.5", "--en"},
-                      BadOption{"compact --shape sphere --mu -0.1", "--mu"},
-                      BadOption{"compact --shape sphere --viscous-damping -1", "--viscous-damping"},
-                      BadOption{"sweep --shape hexapod --alpha 1,0.5 --np 10", "alpha"},
-                      BadOption{"compact --shape-file /nonexistent.shp --name x", "/nonexistent.shp"},
-                      BadOption{"compact --shape sphere --pressure inf", "--pressure"},
-                      BadOption{"compact --shape sphere --alpha -1", "--alpha"},
-                      BadOption{"compact --shape sphere --edge 2", "--edge"},
-                      BadOption{"compact --shape hexapod --alpha 2 --size 1 1 1", "--size"},
-                      BadOption{"compact --shape sphere --threads 2147483647", "--threads"},
-                      BadOption{"compact --shape sphere --np 2000000000", "--np"}));
+    ::testing::Values(
+        BadOption{"compact --shape sphere --pressure -1", "--pressure"},
+        BadOption{"compact --shape hexapod --alpha 0.5", "alpha"}, BadOption{"compact --shape sphere --np 0", "--np"},
+        BadOption{"compact --shape sphere --np -5", "--np"}, BadOption{"compact --shape trapezoid", "trapezoid"},
+        BadOption{"compact --shape sphere --en 1.5", "--en"}, BadOption{"compact --shape sphere --mu -0.1", "--mu"},
+        BadOption{"compact --shape sphere --viscous-damping -1", "--viscous-damping"},
+        BadOption{"sweep --shape hexapod --alpha 1,0.5 --np 10", "alpha"},
+        BadOption{"compact --shape-file /nonexistent.shp --name x", "/nonexistent.shp"},
+        BadOption{"compact --shape sphere --pressure inf", "--pressure"},
+        BadOption{"compact --shape sphere --alpha -1", "--alpha"},
+        BadOption{"compact --shape sphere --edge 2", "--edge"},
+        BadOption{"compact --shape hexapod --alpha 2 --size 1 1 1", "--size"},
+        BadOption{"compact --shape sphere --threads 2147483647", "--threads"},
+        BadOption{"compact --shape sphere --np 2000000000", "--np"}));
 
 TEST(CompactBadOutput, UnwritableDirectoryIsRefused) {
   // A path below a regular file can never be created, even by root.

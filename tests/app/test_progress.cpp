@@ -39,7 +39,8 @@ TEST_F(Progress, InAPipePlainLinesWithEveryField) {
 
 TEST_F(Progress, OnATerminalOneLineRewrittenInPlace) {
   const std::string log = (dir_ / "terminal.txt").string();
-  const std::string command = "script -qec '" + std::string(RDEM_BINARY) + " " + compact("") + "' " + log + " > /dev/null";
+  const std::string command =
+      "script -qec '" + std::string(RDEM_BINARY) + " " + compact("") + "' " + log + " > /dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0);
   std::ifstream in(log);
   std::stringstream text;

@@ -99,7 +99,9 @@ TEST_F(Resume, RunStoppedAtACheckpointEndsAsTheRunStraightThrough) {
   const std::string caseFile = write(text, "case.toml");
   const fs::path straight = dir_ / "straight", split = dir_ / "split";
   ASSERT_EQ(runRdem("run " + caseFile + " --quiet --out " + straight.string()).exitCode, 0);
-  ASSERT_EQ(runRdem("run " + caseFile + " --quiet --max-steps 1500 --checkpoint-every 500 --out " + split.string()).exitCode, 0);
+  ASSERT_EQ(
+      runRdem("run " + caseFile + " --quiet --max-steps 1500 --checkpoint-every 500 --out " + split.string()).exitCode,
+      0);
   fs::remove(caseFile);  // the checkpoint holds the case
   const auto o = runRdem("run --resume " + split.string() + " --quiet --threads 2");
   ASSERT_EQ(o.exitCode, 0) << o.stderrText;
@@ -184,13 +186,18 @@ TEST_F(Resume, KilledWhileWritingLeavesThePreviousCheckpointAndStillEndsAsTheRun
 TEST_F(Resume, SweepResumesAnInterruptedPointFromItsCheckpoint) {
   const std::string shape = "--shape hexapod --np 40 ";
   const fs::path sweep = dir_ / "sweep", straight = dir_ / "straight";
-  ASSERT_EQ(runRdem("sweep " + shape + "--seeds 1 --quiet --alpha 2,3 --max-steps 600 --checkpoint-every 300 --out " + sweep.string()).exitCode, 0);
+  ASSERT_EQ(runRdem("sweep " + shape + "--seeds 1 --quiet --alpha 2,3 --max-steps 600 --checkpoint-every 300 --out " +
+                    sweep.string())
+                .exitCode,
+            0);
   fs::remove(sweep / "hexapod_a3_s1" / "summary.json");  // as if killed after its last checkpoint
   const auto o = runRdem("sweep " + shape + "--seeds 1 --alpha 2,3 --max-steps 1200 --out " + sweep.string());
   ASSERT_EQ(o.exitCode, 0) << o.stderrText;
   EXPECT_NE(o.stderrText.find("hexapod_a2_s1 already done"), std::string::npos) << o.stderrText;
   EXPECT_NE(o.stderrText.find("resuming " + (sweep / "hexapod_a3_s1").string()), std::string::npos) << o.stderrText;
-  ASSERT_EQ(runRdem("compact " + shape + "--seed 1 --quiet --alpha 3 --max-steps 1200 --out " + straight.string()).exitCode, 0);
+  ASSERT_EQ(
+      runRdem("compact " + shape + "--seed 1 --quiet --alpha 3 --max-steps 1200 --out " + straight.string()).exitCode,
+      0);
   expectSameResults(straight, sweep / "hexapod_a3_s1", {"state.toml", "timeseries.csv", "summary.json"});
 }
 
@@ -198,7 +205,9 @@ TEST_F(Resume, SweepResumesAnInterruptedPointFromItsCheckpoint) {
 // checkpoint, each step once, in order.
 TEST_F(Resume, VtkSeriesGoesOnAfterAResume) {
   const fs::path out = dir_ / "run";
-  ASSERT_EQ(runRdem(kCompaction + "--max-steps 1000 --checkpoint-every 500 --vtk-every 400 --out " + out.string()).exitCode, 0);
+  ASSERT_EQ(
+      runRdem(kCompaction + "--max-steps 1000 --checkpoint-every 500 --vtk-every 400 --out " + out.string()).exitCode,
+      0);
   ASSERT_EQ(runRdem("compact --resume " + out.string() + " --max-steps 2000 --quiet").exitCode, 0);
   std::istringstream pvd(slurp(out / "vtk" / "grains.pvd"));
   std::vector<long> steps;

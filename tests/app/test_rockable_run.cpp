@@ -149,7 +149,8 @@ class RockableRun : public rdem::support::ScratchDirectoryTest {
   }
   /// Run `file` (in the scratch folder) into `out`; returns the final state's text.
   std::string run(const std::string& file, const std::string& out, const std::string& extra = "") {
-    const Outcome o = runRdem("run " + (dir_ / file).string() + " --out " + (dir_ / out).string() + " --quiet " + extra);
+    const Outcome o =
+        runRdem("run " + (dir_ / file).string() + " --out " + (dir_ / out).string() + " --quiet " + extra);
     EXPECT_EQ(o.exitCode, 0) << o.stderrText;
     return readText(dir_ / out / "final_state.toml");
   }
@@ -215,9 +216,10 @@ TEST_F(RockableRun, ExportedCaseRunsInRdem) {
   const Outcome exported = runRdem("export-rockable " + (dir_ / "case.toml").string() + " --out " +
                                    (dir_ / "rockable").string() + " --quiet");
   ASSERT_EQ(exported.exitCode, 0) << exported.stderrText;
-  for (const char* name : {"conf0", "shapes.shp", "drivingSystem.txt"}) EXPECT_TRUE(fs::exists(dir_ / "rockable" / name));
-  const Outcome o = runRdem("run " + (dir_ / "rockable" / "conf0").string() + " --out " + (dir_ / "out").string() +
-                            " --quiet");
+  for (const char* name : {"conf0", "shapes.shp", "drivingSystem.txt"})
+    EXPECT_TRUE(fs::exists(dir_ / "rockable" / name));
+  const Outcome o =
+      runRdem("run " + (dir_ / "rockable" / "conf0").string() + " --out " + (dir_ / "out").string() + " --quiet");
   EXPECT_EQ(o.exitCode, 0) << o.stderrText;
   EXPECT_NE(o.stderrText.find("becomes an infinite wall"), std::string::npos) << o.stderrText;
 }
@@ -235,8 +237,8 @@ TEST_F(RockableRun, BadConfIsRefusedAndNothingIsWritten) {
 
 TEST_F(RockableRun, ExplicitFormatRefusesATomlFileAsAConf) {
   write(kCollisionToml, "case.toml");
-  const Outcome o = runRdem("run " + (dir_ / "case.toml").string() + " --format rockable --out " +
-                            (dir_ / "out").string());
+  const Outcome o =
+      runRdem("run " + (dir_ / "case.toml").string() + " --format rockable --out " + (dir_ / "out").string());
   EXPECT_EQ(o.exitCode, 2);
   EXPECT_NE(o.stderrText.find("case.toml:1"), std::string::npos) << o.stderrText;
   EXPECT_FALSE(fs::exists(dir_ / "out"));

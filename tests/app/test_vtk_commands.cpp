@@ -129,7 +129,8 @@ TEST_F(VtkCommands, BadValuesAreRefusedWithExitCode2NamingWhere) {
     EXPECT_FALSE(fs::exists(dir_ / "bad_run"));
   }
   for (const std::string option : {"--vtk-every -1", "--vtk-resolution 2"}) {
-    const Outcome o = runRdem(std::string(kSmallCompaction) + " " + option + " --out " + (dir_ / "bad_compact").string());
+    const Outcome o =
+        runRdem(std::string(kSmallCompaction) + " " + option + " --out " + (dir_ / "bad_compact").string());
     EXPECT_EQ(o.exitCode, 2) << option << ": " << o.stderrText;
     EXPECT_NE(o.stderrText.find(option.substr(0, option.find(' '))), std::string::npos) << o.stderrText;
     EXPECT_FALSE(fs::exists(dir_ / "bad_compact"));
@@ -147,7 +148,8 @@ TEST_F(VtkCommands, RenderDrawsTheStateOfACompactionToAPng) {
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   // Width 400, height 0.4 x 400: the IHDR chunk's big-endian sizes at bytes 16 and 20.
   const auto be32 = [&](size_t at) {
-    return (unsigned(static_cast<unsigned char>(png[at])) << 24) | (unsigned(static_cast<unsigned char>(png[at + 1])) << 16) |
+    return (unsigned(static_cast<unsigned char>(png[at])) << 24) |
+           (unsigned(static_cast<unsigned char>(png[at + 1])) << 16) |
            (unsigned(static_cast<unsigned char>(png[at + 2])) << 8) | unsigned(static_cast<unsigned char>(png[at + 3]));
   };
   EXPECT_EQ(be32(16), 400u);

@@ -24,8 +24,8 @@ struct Pose {
 
 /// Weight of contact c when grain i or j is moved by a translation dx or a small rotation
 /// (angle-axis vector) dw about its centre.
-double movedWeight(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, const ContactGeometry& c,
-                   bool moveI, const Vec3& dx, const Vec3& dw) {
+double movedWeight(const Shape& A, const Pose& pa, const Shape& B, const Pose& pb, const ContactGeometry& c, bool moveI,
+                   const Vec3& dx, const Vec3& dw) {
   Pose a = pa, b = pb;
   Pose& moved = moveI ? a : b;
   moved.x += dx;
@@ -57,13 +57,17 @@ void checkPair(const Shape& A, const Shape& B, int poses, int& blended) {
       for (int axis = 0; axis < 3; ++axis) {
         const Vec3 e = h * Vec3::Unit(axis);
         const double dxI = (movedWeight(A, pa, B, pb, c, true, e, Vec3::Zero()) -
-                            movedWeight(A, pa, B, pb, c, true, -e, Vec3::Zero())) / (2 * h);
+                            movedWeight(A, pa, B, pb, c, true, -e, Vec3::Zero())) /
+                           (2 * h);
         const double dwI = (movedWeight(A, pa, B, pb, c, true, Vec3::Zero(), e) -
-                            movedWeight(A, pa, B, pb, c, true, Vec3::Zero(), -e)) / (2 * h);
+                            movedWeight(A, pa, B, pb, c, true, Vec3::Zero(), -e)) /
+                           (2 * h);
         const double dxJ = (movedWeight(A, pa, B, pb, c, false, e, Vec3::Zero()) -
-                            movedWeight(A, pa, B, pb, c, false, -e, Vec3::Zero())) / (2 * h);
+                            movedWeight(A, pa, B, pb, c, false, -e, Vec3::Zero())) /
+                           (2 * h);
         const double dwJ = (movedWeight(A, pa, B, pb, c, false, Vec3::Zero(), e) -
-                            movedWeight(A, pa, B, pb, c, false, Vec3::Zero(), -e)) / (2 * h);
+                            movedWeight(A, pa, B, pb, c, false, Vec3::Zero(), -e)) /
+                           (2 * h);
         // The slopes are up to 1.5 / width; the smooth step's curvature (6 / width^2) bounds
         // the differences' error by about h / width^2.
         const double tolerance = 1e-4 / width;

@@ -64,19 +64,26 @@ std::pair<Vec3, Vec3> closestPoints(const ContactGeometry& c, double ri, double 
 /// Distance from a point to one feature of a posed skeleton.
 double featureDistance(const Vec3& p, const PosedSkeleton& s, char kind, int id) {
   if (kind == 'v') return (p - s.world(id)).norm();
-  if (kind == 'e') return rdem::support::pointSegmentDistance(p, s.world(s.shape->edges[id][0]), s.world(s.shape->edges[id][1]));
+  if (kind == 'e')
+    return rdem::support::pointSegmentDistance(p, s.world(s.shape->edges[id][0]), s.world(s.shape->edges[id][1]));
   const Face& f = s.shape->faces[id];
   return std::abs((p - s.world(f.loop[0])).dot(s.orientation * f.normal));
 }
 
 std::pair<char, char> featureKinds(ContactType t) {
   switch (t) {
-    case ContactType::VertexVertex: return {'v', 'v'};
-    case ContactType::VertexEdge: return {'v', 'e'};
-    case ContactType::EdgeVertex: return {'e', 'v'};
-    case ContactType::VertexFace: return {'v', 'f'};
-    case ContactType::FaceVertex: return {'f', 'v'};
-    default: return {'e', 'e'};
+    case ContactType::VertexVertex:
+      return {'v', 'v'};
+    case ContactType::VertexEdge:
+      return {'v', 'e'};
+    case ContactType::EdgeVertex:
+      return {'e', 'v'};
+    case ContactType::VertexFace:
+      return {'v', 'f'};
+    case ContactType::FaceVertex:
+      return {'f', 'v'};
+    default:
+      return {'e', 'e'};
   }
 }
 
@@ -129,8 +136,9 @@ TEST(NarrowPhase, DistanceMatchesBruteForceOnRandomPoses) {
         // No two contacts at the same place.
         for (size_t p = 0; p < contacts.size(); ++p)
           for (size_t q = p + 1; q < contacts.size(); ++q)
-            EXPECT_GT((contacts[p].point - contacts[q].point).norm() + std::abs(contacts[p].overlap - contacts[q].overlap),
-                      1e-9 * size)
+            EXPECT_GT(
+                (contacts[p].point - contacts[q].point).norm() + std::abs(contacts[p].overlap - contacts[q].overlap),
+                1e-9 * size)
                 << A.name << " vs " << B.name << ": two contacts coincide";
         // Touching skeletons (sampled distance below R_i + R_j) have at least one contact at range 0.
         std::vector<ContactGeometry> touchingContacts;
@@ -234,7 +242,8 @@ TEST(NarrowPhase, StackedPlatesGiveTheCornersOfTheOverlapPolygon) {
     for (const ContactGeometry& c : contacts) {
       EXPECT_NEAR(c.overlap, gap - 0.2, 1e-12);
       EXPECT_NEAR(c.normal.z(), 1.0, 1e-12);
-      EXPECT_TRUE(c.type == ContactType::VertexFace || c.type == ContactType::FaceVertex || c.type == ContactType::EdgeEdge);
+      EXPECT_TRUE(c.type == ContactType::VertexFace || c.type == ContactType::FaceVertex ||
+                  c.type == ContactType::EdgeEdge);
     }
   }
 }
@@ -396,7 +405,8 @@ TEST(NarrowPhase, SticksGiveTheContactsOfTheGeneralRulesBitForBit) {
         // A third of the poses: b turned from a by a tiny angle (1e-9 to 1e-2 rad), so that
         // edges are parallel or nearly so.
         if (k % 3 == 0)
-          qb = Quat(Eigen::AngleAxisd(std::pow(10.0, -9.0 + 7.0 * unit(rng)), rdem::support::randomUnitVector(rng))) * qa;
+          qb = Quat(Eigen::AngleAxisd(std::pow(10.0, -9.0 + 7.0 * unit(rng)), rdem::support::randomUnitVector(rng))) *
+               qa;
         const double reach = sticks[ia].boundingRadius + sticks[ib].boundingRadius;
         const Vec3 xb = (0.05 + 1.0 * unit(rng)) * reach * rdem::support::randomUnitVector(rng);
         Posed a = pose(sticks[ia], qa, Vec3::Zero()), b = pose(sticks[ib], qb, xb);

@@ -39,8 +39,8 @@ TEST(NeighborList, ContainsEveryTouchingPairUntilItAsksForARebuild) {
         }
   }
   EXPECT_GT(checks, 1000);
-  EXPECT_GT(list.rebuildCount(), 1);   // the motion did require rebuilds...
-  EXPECT_LT(list.rebuildCount(), 200); // ...but not at every step
+  EXPECT_GT(list.rebuildCount(), 1);    // the motion did require rebuilds...
+  EXPECT_LT(list.rebuildCount(), 200);  // ...but not at every step
 }
 
 TEST(NeighborList, RunFindsTheSameContactsAsAllPairs) {

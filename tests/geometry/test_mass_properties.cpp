@@ -57,9 +57,7 @@ struct Body {
     const Mat3 covariance = second / volume - c * c.transpose();
     return covariance.trace() * Mat3::Identity() - covariance;
   }
-  Vec3 principalMoments() const {
-    return Eigen::SelfAdjointEigenSolver<Mat3>(inertiaPerMass()).eigenvalues();
-  }
+  Vec3 principalMoments() const { return Eigen::SelfAdjointEigenSolver<Mat3>(inertiaPerMass()).eigenvalues(); }
 };
 
 /// Axis-aligned box [lo, hi]: ∫x_i² = V (h³ - l³) / (3 (h - l)), ∫x_i x_j = V m_i m_j.
@@ -70,8 +68,7 @@ Body box(const Vec3& lo, const Vec3& hi) {
   const Vec3 mid = 0.5 * (lo + hi);
   b.first = b.volume * mid;
   b.second = b.volume * mid * mid.transpose();
-  for (int i = 0; i < 3; ++i)
-    b.second(i, i) = b.volume * (hi[i] * hi[i] + hi[i] * lo[i] + lo[i] * lo[i]) / 3.0;
+  for (int i = 0; i < 3; ++i) b.second(i, i) = b.volume * (hi[i] * hi[i] + hi[i] * lo[i] + lo[i] * lo[i]) / 3.0;
   return b;
 }
 
@@ -82,8 +79,8 @@ Body quarterCylinder(double r, double l) {
   const double area = kPi * r * r / 4.0, my = r * r * r / 3.0;
   b.volume = l * area;
   b.first = Vec3(l * l / 2.0 * area, l * my, l * my);
-  b.second << l * l * l / 3.0 * area, l * l / 2.0 * my, l * l / 2.0 * my,  //
-      l * l / 2.0 * my, l * kPi * std::pow(r, 4) / 16.0, l * std::pow(r, 4) / 8.0,   //
+  b.second << l * l * l / 3.0 * area, l * l / 2.0 * my, l * l / 2.0 * my,           //
+      l * l / 2.0 * my, l * kPi * std::pow(r, 4) / 16.0, l * std::pow(r, 4) / 8.0,  //
       l * l / 2.0 * my, l * std::pow(r, 4) / 8.0, l * kPi * std::pow(r, 4) / 16.0;
   return b;
 }
@@ -214,7 +211,8 @@ Body roundedBox(const Vec3& size, double r) {
 /// or a vertex (ball wedge between the two edges' outward normals, angle 2π/5).
 Body pentagonPlate(double L, double r) {
   std::vector<Vec3> p;
-  for (int k = 0; k < 5; ++k) p.emplace_back(0.5 * L * std::cos(2 * kPi * k / 5), 0.5 * L * std::sin(2 * kPi * k / 5), 0);
+  for (int k = 0; k < 5; ++k)
+    p.emplace_back(0.5 * L * std::cos(2 * kPi * k / 5), 0.5 * L * std::sin(2 * kPi * k / 5), 0);
   Body body;
   // Prism: fan of triangles (0, p_k, p_k+1); ∫_T x xᵀ = (A/12)(p pᵀ + q qᵀ + (p+q)(p+q)ᵀ).
   for (int k = 0; k < 5; ++k) {
@@ -294,7 +292,8 @@ TEST(MassProperties, RoundedBoxMatchesSteinerAndExactDecomposition) {
   const double r = 0.3;
   // Steiner: V = abc + 2(ab + bc + ca) r + π(a + b + c) r² + 4/3 π r³ (checks the decomposition).
   const double a = size.x(), b = size.y(), c = size.z();
-  const double steiner = a * b * c + 2 * (a * b + b * c + c * a) * r + kPi * (a + b + c) * r * r + 4.0 / 3.0 * kPi * r * r * r;
+  const double steiner =
+      a * b * c + 2 * (a * b + b * c + c * a) * r + kPi * (a + b + c) * r * r + 4.0 / 3.0 * kPi * r * r * r;
   const Body ref = roundedBox(size, r);
   ASSERT_NEAR(ref.volume / steiner, 1.0, 1e-14);
   const MassProperties p = compute(makeBox(size, r));
@@ -392,7 +391,7 @@ TEST(MassProperties, HexapodWithLongArmsMatchesInclusionExclusion) {
   const double r = 0.5;
   const Body tri = tricylinder(r);
   ASSERT_NEAR(tri.volume / (8.0 * (2.0 - std::sqrt(2.0)) * r * r * r), 1.0, 1e-14);  // the section formula
-  for (double alpha : {2.0, 3.0, 11.0}) {  // L = (alpha - 1) d >= d
+  for (double alpha : {2.0, 3.0, 11.0}) {                                            // L = (alpha - 1) d >= d
     const double L = (alpha - 1.0) * 2.0 * r;
     const Body ref = hexapodByInclusionExclusion(L, r);
     const MassProperties p = compute(makeHexapod(L, r));
@@ -434,7 +433,8 @@ namespace {
 Body offsetL(double rho) {
   auto rect = [](double x0, double x1, double y0, double y1) { return box(Vec3(x0, y0, 0), Vec3(x1, y1, 1)); };
   auto quarterDisc = [rho](double cx, double cy, double sx, double sy) {
-    return quarterCylinder(rho, 1.0).placed(columns(Vec3::UnitZ(), sx * Vec3::UnitX(), sy * Vec3::UnitY()), Vec3(cx, cy, 0));
+    return quarterCylinder(rho, 1.0).placed(columns(Vec3::UnitZ(), sx * Vec3::UnitX(), sy * Vec3::UnitY()),
+                                            Vec3(cx, cy, 0));
   };
   Body b;
   b.add(rect(0, 2, 0, 1)).add(rect(0, 1, 1, 2));
@@ -512,9 +512,11 @@ TEST(MassProperties, RotatedAndMovedHexapodsMatchTheirReferences) {
     if (alpha >= 2.0) {
       ref = hexapodByInclusionExclusion(L, r);
     } else {
-      ref = starShaped([&](const Vec3& w) {
-        return std::max({capsuleExit(w, 0, h, r), capsuleExit(w, 1, h, r), capsuleExit(w, 2, h, r)});
-      }, 40);
+      ref = starShaped(
+          [&](const Vec3& w) {
+            return std::max({capsuleExit(w, 0, h, r), capsuleExit(w, 1, h, r), capsuleExit(w, 2, h, r)});
+          },
+          40);
     }
     Shape shape = makeHexapod(L, r);
     shape.transform(Vec3(3.0, -2.0, 5.0), rotation);
@@ -529,7 +531,8 @@ TEST(MassProperties, NonConvexLPrismMatchesSectionDecomposition) {
   // The closed form for the volume: section area 3 + 8ρ + (5π/4 - 1)ρ² (perimeter 8, five
   // right convex corners, one reflex), ∫ρ dz = π r²/4 and ∫ρ² dz = 2r³/3 per cap.
   const double r = 0.3;
-  const double volume = (3 + 8 * r + (5 * kPi / 4 - 1) * r * r) + 2 * (3 * r + 8 * kPi * r * r / 4 + (5 * kPi / 4 - 1) * 2 * r * r * r / 3);
+  const double volume = (3 + 8 * r + (5 * kPi / 4 - 1) * r * r) +
+                        2 * (3 * r + 8 * kPi * r * r / 4 + (5 * kPi / 4 - 1) * 2 * r * r * r / 3);
   const Body ref = roundedLPrism(r);
   ASSERT_NEAR(ref.volume / volume, 1.0, 1e-14);
   const Shape shape = lPrism(r);
@@ -580,7 +583,8 @@ PolarMoment sweptPolytope(const Shape& s) {
       const double tetra = a.dot(b.cross(c)) / 6.0, triangle = 0.5 * (b - a).cross(c - a).norm();
       const double sq = a.squaredNorm() + b.squaredNorm() + c.squaredNorm() + (a + b + c).squaredNorm();
       m.volume += tetra + triangle * R;
-      m.polar += tetra / 20.0 * sq + R * triangle / 12.0 * sq + R * R * f.offset * triangle + triangle * R * R * R / 3.0;
+      m.polar +=
+          tetra / 20.0 * sq + R * triangle / 12.0 * sq + R * R * f.offset * triangle + triangle * R * R * R / 3.0;
     }
   for (int e = 0; e < s.edgeCount(); ++e) {
     const Vec3 &P = s.vertices[s.edges[e][0]], &Q = s.vertices[s.edges[e][1]];
@@ -589,7 +593,8 @@ PolarMoment sweptPolytope(const Shape& s) {
     const Vec3 bisector = (n1 + n2).normalized();
     m.volume += l * theta * R * R / 2.0;
     m.polar += theta * R * R / 2.0 * l * (P.squaredNorm() + P.dot(Q) + Q.squaredNorm()) / 3.0 +
-               l * (P + Q).dot(bisector) * 2.0 * R * R * R / 3.0 * std::sin(theta / 2.0) + l * theta * std::pow(R, 4) / 4.0;
+               l * (P + Q).dot(bisector) * 2.0 * R * R * R / 3.0 * std::sin(theta / 2.0) +
+               l * theta * std::pow(R, 4) / 4.0;
   }
   for (int v = 0; v < s.vertexCount(); ++v) {
     const Vec3 axis = s.vertices[v].normalized();
@@ -655,8 +660,8 @@ namespace {
 /// An asymmetric, non-convex R-shape: a solid irregular tetrahedron with an edge sticking out
 /// and a lone vertex ball, off the origin.
 Shape irregularShape() {
-  std::vector<Vec3> v = {Vec3(0.1, 0.2, 0.0), Vec3(1.3, 0.1, 0.2), Vec3(0.4, 1.1, -0.1), Vec3(0.5, 0.4, 0.9),
-                         Vec3(2.2, 1.0, 0.7), Vec3(-0.6, 0.9, 0.8)};
+  std::vector<Vec3> v = {Vec3(0.1, 0.2, 0.0), Vec3(1.3, 0.1, 0.2), Vec3(0.4, 1.1, -0.1),
+                         Vec3(0.5, 0.4, 0.9), Vec3(2.2, 1.0, 0.7), Vec3(-0.6, 0.9, 0.8)};
   return Shape::build("irregular", 0.25, v, {{1, 4}}, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}});
 }
 
@@ -668,7 +673,9 @@ TEST(MassProperties, PrincipalFrameIsCentredDiagonalAscendingAndFrameIndependent
   // The same shape rotated and translated arbitrarily has the same volume and moments, and
   // its centre of mass moves with it.
   Shape moved = shape;
-  const Mat3 rotation = (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(-1.9, Vec3(-2, 0.5, 1).normalized())).toRotationMatrix();
+  const Mat3 rotation =
+      (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(-1.9, Vec3(-2, 0.5, 1).normalized()))
+          .toRotationMatrix();
   const Vec3 shift(3.0, -2.0, 5.0);
   moved.transform(shift, rotation);  // x -> rotation (x - shift)
   const MassProperties m = computeMassProperties(moved);

@@ -21,8 +21,12 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 std::vector<Shape> someShapes() {
-  return {makeSphere(0.5),       makeSpherocylinder(2.0, 0.3), makeHexapod(1.0, 0.5),
-          makePentagon(3.0, 0.2), makeBox(Vec3(1.0, 2.0, 0.5), 0.1), makePlatonic("tetrahedron", 1.0, 0.25),
+  return {makeSphere(0.5),
+          makeSpherocylinder(2.0, 0.3),
+          makeHexapod(1.0, 0.5),
+          makePentagon(3.0, 0.2),
+          makeBox(Vec3(1.0, 2.0, 0.5), 0.1),
+          makePlatonic("tetrahedron", 1.0, 0.25),
           makePlatonic("dodecahedron", 1.0, 0.1)};
 }
 
@@ -67,10 +71,12 @@ double pointFaceDistance(const Vec3& x, const Shape& s, const Face& f) {
 
 double distanceToFeature(const Vec3& x, const Shape& s, const MeshPiece& p) {
   switch (p.kind) {
-    case MeshPieceKind::VertexSphere: return (x - s.vertices[p.feature]).norm();
+    case MeshPieceKind::VertexSphere:
+      return (x - s.vertices[p.feature]).norm();
     case MeshPieceKind::EdgeCylinder:
       return support::pointSegmentDistance(x, s.vertices[s.edges[p.feature][0]], s.vertices[s.edges[p.feature][1]]);
-    case MeshPieceKind::FaceSlab: return pointFaceDistance(x, s, s.faces[p.feature]);
+    case MeshPieceKind::FaceSlab:
+      return pointFaceDistance(x, s, s.faces[p.feature]);
   }
   return -1.0;
 }

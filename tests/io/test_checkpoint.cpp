@@ -152,7 +152,8 @@ TEST(Checkpoint, VersionThreeFilesReadTheirWallsThenTheirSphereAsTheBoundaries) 
   // coordinate of size 0.03, each rounded by at most half an ulp of 0.03 (3.5e-18), so
   // 2.8e-14 at most; the time's own 8 000 additions add 0.01 x 8 000 x half an ulp of 0.1.
   ASSERT_EQ(w.step, 8000);
-  const double halfUlp003 = 0.5 * (std::nextafter(0.03, 1.0) - 0.03), halfUlp01 = 0.5 * (std::nextafter(0.1, 1.0) - 0.1);
+  const double halfUlp003 = 0.5 * (std::nextafter(0.03, 1.0) - 0.03),
+               halfUlp01 = 0.5 * (std::nextafter(0.1, 1.0) - 0.1);
   EXPECT_NEAR(pusher.point.x(), -0.03 + 0.01 * w.time, 8000 * (halfUlp003 + 0.01 * halfUlp01));
   ASSERT_GT(w.boundaryContacts.size(), 0u);
   for (const Contact& c : w.boundaryContacts) {
@@ -227,10 +228,10 @@ TEST(Checkpoint, WallTimeOfTheEarlierLegsSurvives) {
   Simulation sim;
   setUpSimulation(pour(), sim);
   sim.initialize();
-  const Checkpoint r = decodeCheckpoint(encodeCheckpoint(Checkpoint{"compact", "{}", sim.restartState(), {}, 1234.5}), "memory");
+  const Checkpoint r =
+      decodeCheckpoint(encodeCheckpoint(Checkpoint{"compact", "{}", sim.restartState(), {}, 1234.5}), "memory");
   EXPECT_EQ(r.wallSeconds, 1234.5);
 }
-
 
 // A checkpoint whose checksum is right but whose content does not fit the case (a contact
 // naming a grain or a feature that does not exist, a time step that is not a number) is

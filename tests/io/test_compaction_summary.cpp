@@ -3,6 +3,9 @@
 // with its default, while a summary missing an older field is refused as incomplete.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include <nlohmann/json.hpp>
 
 #include "io/compaction_summary.hpp"
@@ -51,4 +54,26 @@ TEST_F(CompactionSummaryFile, OlderSummaryWithoutTheDragReadsWithNoDrag) {
   EXPECT_EQ(back.steps, 63900);
   j.erase("phi");
   EXPECT_THROW(readSummary(write(j.dump(), "incomplete.json")), std::runtime_error);
+}
+
+// fuzz/regressions/summary/float_for_an_integer_field.json: a float where an integer is
+// saved (nlohmann would cast 1e10 to int without a check) is refused, naming the field.
+TEST_F(CompactionSummaryFile, AFloatForAnIntegerFieldIsRefusedNamingTheField) {
+  const std::string path = (dir_ / "summary.json").string();
+  rdem::CompactionSummary s;
+  s.np = 300;
+  rdem::writeSummary(path, s);
+  std::stringstream text;
+  text << std::ifstream(path).rdbuf();
+  std::string json = text.str();
+  const size_t at = json.find("\"np\": 300");
+  ASSERT_NE(at, std::string::npos) << json;
+  json.replace(at, 9, "\"np\": 1.00081e10");
+  std::ofstream(path) << json;
+  try {
+    rdem::readSummary(path);
+    FAIL() << "read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'np'"), std::string::npos) << e.what();
+  }
 }

@@ -27,8 +27,8 @@ class EarlierRun : public ::testing::Test {
 };
 
 TEST_F(EarlierRun, ARunRemovesAnEarlierRunsResultsOnly) {
-  for (const char* f : {"timeseries.csv", "timeseries.csv.partial", "final_state.toml", "vtk/grains.pvd", "case.toml",
-                        "notes.txt"})
+  for (const char* f :
+       {"timeseries.csv", "timeseries.csv.partial", "final_state.toml", "vtk/grains.pvd", "case.toml", "notes.txt"})
     touch(f);
   EXPECT_TRUE(rdem::clearEarlierRun(dir_.string(), "run"));
   for (const char* gone : {"timeseries.csv", "timeseries.csv.partial", "final_state.toml", "vtk"})

@@ -39,7 +39,6 @@ class ObjReader : public support::ScratchDirectoryTest {
       }
     }
   }
-
 };
 
 const std::string kCubeVertices =
@@ -175,9 +174,7 @@ TEST_F(ObjReader, IndexZero) { expectError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n
 TEST_F(ObjReader, RelativeIndexBeforeTheFirstVertex) { expectError("v 0 0 0\nv 1 0 0\nf -1 -2 -3\n", 3, "f"); }
 TEST_F(ObjReader, NotAnIndex) { expectError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x/1\n", 4, "f"); }
 TEST_F(ObjReader, FaceWithTwoVertices) { expectError("v 0 0 0\nv 1 0 0\nf 1 2\n", 3, "f"); }
-TEST_F(ObjReader, NonPlanarFace) {
-  expectError("v 0 0 0\nv 1 0 0\nv 1 1 0.5\nv 0 1 0\nf 1 2 4\nf 1 2 3 4\n", 6, "f");
-}
+TEST_F(ObjReader, NonPlanarFace) { expectError("v 0 0 0\nv 1 0 0\nv 1 1 0.5\nv 0 1 0\nf 1 2 4\nf 1 2 3 4\n", 6, "f"); }
 TEST_F(ObjReader, FaceRepeatingAVertex) { expectError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 1\n", 5, "f"); }
 TEST_F(ObjReader, UnsupportedStatement) { expectError("v 0 0 0\ncurv 0 1 1 2\n", 2, "curv"); }
 TEST_F(ObjReader, NoVertices) { expectError("# empty\n", 0, "v"); }
@@ -229,7 +226,8 @@ TEST_F(ObjReader, ShapesWhoseMassPropertiesWouldTakeMinutesAreRefusedWithTheReas
   }
   std::string polygon;
   for (int k = 0; k < 600; ++k)
-    polygon += "v " + std::to_string(std::cos(2 * kPi * k / 600)) + " " + std::to_string(std::sin(2 * kPi * k / 600)) + " 0\n";
+    polygon +=
+        "v " + std::to_string(std::cos(2 * kPi * k / 600)) + " " + std::to_string(std::sin(2 * kPi * k / 600)) + " 0\n";
   polygon += "f";
   for (int k = 1; k <= 600; ++k) polygon += " " + std::to_string(k);
   spec.file = write(polygon + "\n", "polygon.obj");

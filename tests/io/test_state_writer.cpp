@@ -3,11 +3,11 @@
 
 #include <filesystem>
 
-#include "support/mixed_shapes.hpp"
 #include "io/case_reader.hpp"
 #include "io/shape_input.hpp"
 #include "io/state_writer.hpp"
 #include "simulation/setup.hpp"
+#include "support/mixed_shapes.hpp"
 
 using namespace rdem;
 

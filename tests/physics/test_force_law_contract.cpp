@@ -51,7 +51,8 @@ TYPED_TEST(ForceLawContract, NormalForceAtRestIsMinusTheGradientOfTheElasticEner
     Vec3 spring = Vec3::Zero();
     const double force = law.evaluate(restingContact(overlap), spring).normal;
     const double h = 1e-4 * std::abs(overlap);
-    const double gradient = (law.elasticEnergy(overlap + h, Vec3::Zero()) - law.elasticEnergy(overlap - h, Vec3::Zero())) / (2 * h);
+    const double gradient =
+        (law.elasticEnergy(overlap + h, Vec3::Zero()) - law.elasticEnergy(overlap - h, Vec3::Zero())) / (2 * h);
     EXPECT_GT(force, 0.0) << "an overlapping contact at rest must push";
     EXPECT_NEAR(force, -gradient, 1e-7 * std::abs(force)) << "overlap " << overlap;
   }
@@ -79,7 +80,8 @@ TYPED_TEST(ForceLawContract, StickingTangentialForceIsMinusTheGradientOfTheElast
   for (int axis = 0; axis < 2; ++axis) {
     const double h = 1e-4 * spring.norm();
     const Vec3 step = h * Vec3::Unit(axis);
-    const double gradient = (law.elasticEnergy(overlap, spring + step) - law.elasticEnergy(overlap, spring - step)) / (2 * h);
+    const double gradient =
+        (law.elasticEnergy(overlap, spring + step) - law.elasticEnergy(overlap, spring - step)) / (2 * h);
     EXPECT_NEAR(f.tangential[axis], -gradient, 1e-7 * f.tangential.norm()) << "axis " << axis;
   }
 }
@@ -89,7 +91,7 @@ TYPED_TEST(ForceLawContract, SeenFromTheOtherGrainTheForceIsOpposite) {
   ContactKinematics k = restingContact(-2e-3);
   k.normal = Vec3(1, 2, 2) / 3.0;
   k.normalVelocity = -0.3;
-  k.tangentialVelocity = Vec3(2, -1, 0) / std::sqrt(5.0) * 0.7;  // orthogonal to the normal
+  k.tangentialVelocity = Vec3(2, -1, 0) / std::sqrt(5.0) * 0.7;                              // orthogonal to the normal
   for (const Vec3& start : {Vec3(0, 0, 0), Vec3(1e-4, 0, -0.5e-4), Vec3(0.2, -0.1, 0.0)}) {  // sticking, sliding
     ContactKinematics mirrored = k;
     mirrored.normal = -k.normal;

@@ -31,10 +31,10 @@ double completeEllipticK(double k) {  // K(k) = pi / (2 AGM(1, sqrt(1 - k^2)))
 }
 
 struct RunResult {
-  double halfPeriod;           // mean time between sign changes of omega_2
-  int flips;                   // sign changes of omega_2
-  double angularMomentumDrift; // max |L(t) - L(0)| / |L(0)|
-  double energyError;          // max |E(t) - E(0)| / E(0)
+  double halfPeriod;             // mean time between sign changes of omega_2
+  int flips;                     // sign changes of omega_2
+  double angularMomentumDrift;   // max |L(t) - L(0)| / |L(0)|
+  double energyError;            // max |E(t) - E(0)| / E(0)
   double minIntermediateAlongL;  // min over time of (world intermediate axis) . L/|L|
   double minMajorAlongL;         // min over time of (world major axis) . L/|L|
 };

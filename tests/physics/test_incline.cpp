@@ -24,8 +24,8 @@ namespace {
 constexpr double kG = 9.81, kNormalStiffness = 1e6;
 
 struct InclineRun {
-  double acceleration;     // along the slope: least-squares fit of x(t) over the second half
-  double displacement;     // along the slope at the end
+  double acceleration;  // along the slope: least-squares fit of x(t) over the second half
+  double displacement;  // along the slope at the end
   double secondHalfDisplacement;
   double angularVelocity;  // about the axis across the slope (y) at the end
 };

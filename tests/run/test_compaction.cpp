@@ -8,9 +8,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "run/compaction_run.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/shape_generators.hpp"
+#include "run/compaction_run.hpp"
 
 namespace rdem {
 namespace {

@@ -17,13 +17,19 @@ namespace rdem {
 namespace {
 
 struct Recorder final : Observer {
-  Recorder(std::string name, Trigger t, std::vector<std::string>& log) : Observer(std::move(t)), name(std::move(name)), log(log) {}
-  void begin(const Simulation& sim, RunControl&) override { log.push_back(name + " begin " + std::to_string(sim.stepCount())); }
-  void observe(const Simulation& sim, RunControl&) override { log.push_back(name + " " + std::to_string(sim.stepCount())); }
+  Recorder(std::string name, Trigger t, std::vector<std::string>& log)
+      : Observer(std::move(t)), name(std::move(name)), log(log) {}
+  void begin(const Simulation& sim, RunControl&) override {
+    log.push_back(name + " begin " + std::to_string(sim.stepCount()));
+  }
+  void observe(const Simulation& sim, RunControl&) override {
+    log.push_back(name + " " + std::to_string(sim.stepCount()));
+  }
   void end(const Simulation& sim, RunEnd how, RunControl&) override {
-    log.push_back(name + " end " + std::to_string(sim.stepCount()) + (how == RunEnd::Completed     ? " completed"
-                                                                       : how == RunEnd::Interrupted ? " interrupted"
-                                                                                                    : " failed"));
+    log.push_back(name + " end " + std::to_string(sim.stepCount()) +
+                  (how == RunEnd::Completed     ? " completed"
+                   : how == RunEnd::Interrupted ? " interrupted"
+                                                : " failed"));
   }
   std::string name;
   std::vector<std::string>& log;

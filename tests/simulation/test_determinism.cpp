@@ -7,8 +7,8 @@
 #include <cstring>
 
 #include "io/shape_input.hpp"
-#include "support/frictional_pour.hpp"
 #include "simulation/setup.hpp"
+#include "support/frictional_pour.hpp"
 
 using namespace rdem;
 

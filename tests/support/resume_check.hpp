@@ -73,5 +73,4 @@ inline void expectResumeIsExact(const CaseDescription& c, int stepsBefore, int s
   expectSameState(straight, resumed);
 }
 
-
 }  // namespace rdem::support

@@ -15,9 +15,8 @@ class ScratchDirectoryTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("rdem_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-            std::to_string(std::random_device{}()));
+    dir_ = std::filesystem::temp_directory_path() / ("rdem_" + std::string(info->test_suite_name()) + "_" +
+                                                     info->name() + "_" + std::to_string(std::random_device{}()));
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }

@@ -66,8 +66,10 @@ inline std::vector<Vec3> sampleSkeleton(const PosedSkeleton& s, double spacing, 
     double umin = 1e300, umax = -1e300, wmin = 1e300, wmax = -1e300;
     for (int id : f.loop) {
       const Vec3 d = s.world(id) - o;
-      umin = std::min(umin, d.dot(u)); umax = std::max(umax, d.dot(u));
-      wmin = std::min(wmin, d.dot(w)); wmax = std::max(wmax, d.dot(w));
+      umin = std::min(umin, d.dot(u));
+      umax = std::max(umax, d.dot(u));
+      wmin = std::min(wmin, d.dot(w));
+      wmax = std::max(wmax, d.dot(w));
     }
     for (double a = umin; a <= umax + 1e-12; a += spacing)
       for (double b = wmin; b <= wmax + 1e-12; b += spacing) {

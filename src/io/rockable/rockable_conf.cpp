@@ -32,17 +32,22 @@ const std::vector<NeutralNumber> kNeutralNumbers = {
 
 // Keys whose values do not change rdem's physics: read (so that their values are checked)
 // and reported as ignored.
-const std::vector<std::string> kIgnoredNumbers = {"interVerlet",  "interConf",     "DVerlet",
-                                                  "dVerlet",      "dispUpdateNL",  "angleUpdateNL",
-                                                  "VelocityBarrierExponent", "AngularVelocityBarrierExponent"};
+const std::vector<std::string> kIgnoredNumbers = {"interVerlet",
+                                                  "interConf",
+                                                  "DVerlet",
+                                                  "dVerlet",
+                                                  "dispUpdateNL",
+                                                  "angleUpdateNL",
+                                                  "VelocityBarrierExponent",
+                                                  "AngularVelocityBarrierExponent"};
 const std::vector<std::string> kIgnoredIntegers = {"dynamicUpdateNL", "ParamsInInterfaces", "boxForLinkCellsOpt",
                                                    "iconf", "precision"};
 const std::vector<std::string> kIgnoredWords = {"AddOrRemoveInteractions", "UpdateNL"};
 // Group-pair parameters of the bonds (Interfaces, refused) and of other force laws.
 const std::vector<std::string> kIgnoredPairParameters = {
-    "viscTContact",  "knInnerBond",  "ktInnerBond",  "krInnerBond",  "en2InnerBond", "fn0InnerBond",
-    "ft0InnerBond",  "mom0InnerBond", "powInnerBond", "knOuterBond", "ktOuterBond",  "krOuterBond",
-    "en2OuterBond",  "fn0OuterBond", "ft0OuterBond", "mom0OuterBond", "powOuterBond"};
+    "viscTContact", "knInnerBond",   "ktInnerBond",  "krInnerBond",   "en2InnerBond", "fn0InnerBond",
+    "ft0InnerBond", "mom0InnerBond", "powInnerBond", "knOuterBond",   "ktOuterBond",  "krOuterBond",
+    "en2OuterBond", "fn0OuterBond",  "ft0OuterBond", "mom0OuterBond", "powOuterBond"};
 const std::vector<std::string> kContactParameters = {"knContact", "en2Contact", "ktContact",
                                                      "muContact", "krContact",  "murContact"};
 
@@ -71,8 +76,8 @@ const std::vector<std::pair<std::string, std::string>> kRefused = {
 };
 
 const std::vector<std::string> kParticleColumns = {
-    "group", "cluster", "homothety", "pos.x",  "pos.y",  "pos.z",  "vel.x",  "vel.y",  "vel.z",  "acc.x",  "acc.y",
-    "acc.z", "Q.w",     "Q.x",       "Q.y",    "Q.z",    "vrot.x", "vrot.y", "vrot.z", "arot.x", "arot.y", "arot.z"};
+    "group", "cluster", "homothety", "pos.x", "pos.y", "pos.z",  "vel.x",  "vel.y",  "vel.z",  "acc.x",  "acc.y",
+    "acc.z", "Q.w",     "Q.x",       "Q.y",   "Q.z",   "vrot.x", "vrot.y", "vrot.z", "arot.x", "arot.y", "arot.z"};
 constexpr int kInteractionValues = 23;  // i j type isub jsub n(3) dn pos(3) vel(3) fn ft(3) mom(3) damp
 
 bool contains(const std::vector<std::string>& list, const std::string& key) {
@@ -81,7 +86,9 @@ bool contains(const std::vector<std::string>& list, const std::string& key) {
 
 class ConfParser {
  public:
-  ConfParser(std::vector<TextToken> tokens, std::string file) : tokens_(std::move(tokens)) { conf_.file = std::move(file); }
+  ConfParser(std::vector<TextToken> tokens, std::string file) : tokens_(std::move(tokens)) {
+    conf_.file = std::move(file);
+  }
 
   RockableConf parse() {
     if (tokens_.empty()) fail(0, "Rockable", "the file is empty (a Rockable conf starts with 'Rockable <date>')");
@@ -164,8 +171,9 @@ class ConfParser {
       const std::string law = value(key, "the force law's name").text;
       if (law != "Default")
         fail(key.line, k,
-             "force law '" + law + "': rdem reproduces only Rockable's Default law (linear spring-dashpot "
-             "with Coulomb friction)");
+             "force law '" + law +
+                 "': rdem reproduces only Rockable's Default law (linear spring-dashpot "
+                 "with Coulomb friction)");
       return store(conf_.forceLaw, key, law);
     }
     if (k == "Integrator") {
@@ -193,7 +201,8 @@ class ConfParser {
     if (k == "en2ContactFromViscRate") {
       const GroupPair groups = groupPair(key);
       const double rate = number(key, "the viscous damping rate");
-      if (!(rate >= 0.0 && rate < 1.0)) fail(key.line, k, "the damping rate must be in [0, 1), got " + shortestNumber(rate));
+      if (!(rate >= 0.0 && rate < 1.0))
+        fail(key.line, k, "the damping rate must be in [0, 1), got " + shortestNumber(rate));
       // As Rockable: en2 = exp(-rate pi / sqrt(1 - rate^2)).
       return storeContactParameter(key, "en2Contact", groups, std::exp(-rate * kPi / std::sqrt(1.0 - rate * rate)));
     }
@@ -294,7 +303,8 @@ class ConfParser {
     for (int c = 0; c < 22; ++c) {
       const std::string what = kParticleColumns[c] + " of the particle on line " + std::to_string(name.line);
       if (atEnd())
-        fail(name.line, "Particles", "the file ends after " + std::to_string(c) + " of the 22 values after the shape name");
+        fail(name.line, "Particles",
+             "the file ends after " + std::to_string(c) + " of the 22 values after the shape name");
       const TextToken& t = tokens_[pos_];
       const bool integral = c < 2;  // group and cluster
       std::optional<double> x;
@@ -348,9 +358,8 @@ class ConfParser {
         if (!ok) {
           if (t.line != firstLine)
             fail(firstLine, "Interactions",
-                 which + " (on this line) has " + std::to_string(c) + " of its " +
-                     std::to_string(kInteractionValues) + " values (found '" + t.text + "' on line " +
-                     std::to_string(t.line) + ")");
+                 which + " (on this line) has " + std::to_string(c) + " of its " + std::to_string(kInteractionValues) +
+                     " values (found '" + t.text + "' on line " + std::to_string(t.line) + ")");
           fail(t.line, "Interactions",
                "expected value " + std::to_string(c + 1) + " of " + which + (c < 5 ? " (an integer)" : " (a number)") +
                    ", got '" + t.text + "'");
@@ -363,20 +372,32 @@ class ConfParser {
   std::vector<TextToken> tokens_;
   size_t pos_ = 0;
   RockableConf conf_;
-
 };
 
 }  // namespace
 
 const std::vector<std::string>& rockableConfKeys() {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> k = {"t", "tmax", "dt", "gravity", "density", "forceLaw", "Integrator",
-                                  "ContactPartnership", "glue_with_walls", "en2ContactFromViscRate", "nDriven",
-                                  "shapeFile", "Particles", "Interactions", "Interfaces", "DataExtractor",
+    std::vector<std::string> k = {"t",
+                                  "tmax",
+                                  "dt",
+                                  "gravity",
+                                  "density",
+                                  "forceLaw",
+                                  "Integrator",
+                                  "ContactPartnership",
+                                  "glue_with_walls",
+                                  "en2ContactFromViscRate",
+                                  "nDriven",
+                                  "shapeFile",
+                                  "Particles",
+                                  "Interactions",
+                                  "Interfaces",
+                                  "DataExtractor",
                                   "cellMinSizes"};
     for (const auto& n : kNeutralNumbers) k.push_back(n.key);
-    for (const auto* list : {&kContactParameters, &kIgnoredNumbers, &kIgnoredIntegers, &kIgnoredWords,
-                             &kIgnoredPairParameters})
+    for (const auto* list :
+         {&kContactParameters, &kIgnoredNumbers, &kIgnoredIntegers, &kIgnoredWords, &kIgnoredPairParameters})
       k.insert(k.end(), list->begin(), list->end());
     return k;
   }();

@@ -43,7 +43,7 @@ struct RockableParticle {
   long long group = 0, cluster = 0;
   double homothety = 1.0;
   Vec3 position = Vec3::Zero(), velocity = Vec3::Zero(), acceleration = Vec3::Zero();
-  Quat orientation = Quat::Identity();  ///< as written, not normalised
+  Quat orientation = Quat::Identity();                                      ///< as written, not normalised
   Vec3 angularVelocity = Vec3::Zero(), angularAcceleration = Vec3::Zero();  ///< world frame
   int line = 0;
 };

@@ -36,7 +36,8 @@ std::map<long long, RockableVelocityControl> parseRockableDrivingSystem(std::ist
     if (type == "_z_Vel_") axis = 2;
     if (axis < 0)
       fail(key.line, "Control",
-           "control type '" + type + "': rdem's walls only translate at an imposed velocity (_x_Vel_, _y_Vel_, _z_Vel_)");
+           "control type '" + type +
+               "': rdem's walls only translate at an imposed velocity (_x_Vel_, _y_Vel_, _z_Vel_)");
     const TextToken& bodyToken = next(key, "the body index");
     const auto body = parseInteger(bodyToken.text);
     if (!body || *body < 0) fail(bodyToken.line, "Control", "expected a body index >= 0, got '" + bodyToken.text + "'");

@@ -25,14 +25,18 @@ constexpr int kConfsPerRun = 10;
 // Half side of the wall plates over the farthest grain surface from the grains' centroid.
 constexpr double kPlateExtentFactor = 10.0;
 
-std::string quat(const Quat& q) { return shortestNumber(q.w()) + " " + shortestNumber(q.x()) + " " + shortestNumber(q.y()) + " " + shortestNumber(q.z()); }
+std::string quat(const Quat& q) {
+  return shortestNumber(q.w()) + " " + shortestNumber(q.x()) + " " + shortestNumber(q.y()) + " " +
+         shortestNumber(q.z());
+}
 
 void checkParticleName(const std::string& name, const CaseDescription& original) {
   const bool comment = !name.empty() && (name[0] == '#' || name[0] == '!');
   if (comment || isRockableConfKeyword(name))
     throw InputError(original.sourceFile, 0, "name",
-                     "shape '" + name + "' cannot be exported to Rockable: in a conf's particle list a name starting "
-                     "with '#' or '!' is a comment and a keyword ends the list; rename the shape");
+                     "shape '" + name +
+                         "' cannot be exported to Rockable: in a conf's particle list a name starting "
+                         "with '#' or '!' is a comment and a keyword ends the list; rename the shape");
 }
 
 /// Angular acceleration in the world frame from Euler's equations in the principal frame.
@@ -52,7 +56,8 @@ Shape wallPlate(const std::string& name, double halfSide, double radius) {
                          {{0, 1, 2, 3}}, true);
   const double side = 2.0 * h, thickness = 2.0 * radius;
   s.volume = side * side * thickness;
-  s.inertiaPerMass = Vec3(side * side + thickness * thickness, side * side + thickness * thickness, 2.0 * side * side) / 12.0;
+  s.inertiaPerMass =
+      Vec3(side * side + thickness * thickness, side * side + thickness * thickness, 2.0 * side * side) / 12.0;
   return s;
 }
 
@@ -80,8 +85,9 @@ RockableExport makeRockableExport(const Simulation& sim, const CaseDescription& 
   const auto* law = std::get_if<LinearSpringDashpot>(&sim.forceLaw());
   if (law == nullptr)
     throw InputError(original.sourceFile, 0, "law",
-                     "force law '" + lawName + "' has no equivalent in Rockable (its Default law is rdem's "
-                     "linear_spring_dashpot)");
+                     "force law '" + lawName +
+                         "' has no equivalent in Rockable (its Default law is rdem's "
+                         "linear_spring_dashpot)");
   const GrainSet& g = sim.grains();
   const std::vector<Wall> walls = boundariesOfType<Wall>(sim.boundaries());
   RockableExport out;
@@ -115,9 +121,10 @@ RockableExport makeRockableExport(const Simulation& sim, const CaseDescription& 
 
   if (sim.hasPressureSphere()) {
     const PressureSphere& p = sim.pressureSphere();
-    out.dropped.push_back("rdem's pressure-controlled sphere (centre " + shortestNumbers(p.center) + ", radius " + shortestNumber(p.radius) +
-                          ", R' " + shortestNumber(p.radialVelocity) + ", mass " + shortestNumber(p.mass) + ", pressure " + shortestNumber(p.pressure) +
-                          ", terminal speed " + shortestNumber(p.terminalSpeed) +
+    out.dropped.push_back("rdem's pressure-controlled sphere (centre " + shortestNumbers(p.center) + ", radius " +
+                          shortestNumber(p.radius) + ", R' " + shortestNumber(p.radialVelocity) + ", mass " +
+                          shortestNumber(p.mass) + ", pressure " + shortestNumber(p.pressure) + ", terminal speed " +
+                          shortestNumber(p.terminalSpeed) +
                           "): Rockable has no pressure-controlled boundary; the grains are written without it");
   }
 
@@ -125,30 +132,34 @@ RockableExport makeRockableExport(const Simulation& sim, const CaseDescription& 
   const double skin = sim.neighborSkin();
   std::ostringstream o;
   o << "Rockable " << kFormatDate << "\n";
-  o << "# Written by rdem from " << (original.sourceFile.empty() ? "a case" : original.sourceFile) << ": its state at step "
-    << sim.stepCount() << ", t = " << shortestNumber(sim.time()) << ".\n";
+  o << "# Written by rdem from " << (original.sourceFile.empty() ? "a case" : original.sourceFile)
+    << ": its state at step " << sim.stepCount() << ", t = " << shortestNumber(sim.time()) << ".\n";
   o << "# Grains are group 0. ";
   if (!walls.empty())
     o << "rdem's walls are the first nDriven particles: square plates '" << plateName << "' of side "
-      << shortestNumber(2.0 * halfSide) << "\n# whose surface lies on the wall's plane (Rockable's plates are finite, rdem's walls "
+      << shortestNumber(2.0 * halfSide)
+      << "\n# whose surface lies on the wall's plane (Rockable's plates are finite, rdem's walls "
       << "infinite);\n# moving walls translate as " << kRockableDrivingSystemName << " says.\n";
   else
     o << "No walls.\n";
   for (const std::string& d : out.dropped) o << "# Not representable in Rockable, dropped: " << d << "\n";
   o << "# rdem's force law is Rockable's Default law, except the Coulomb threshold (mu times the whole normal force\n"
-       "# in rdem, mu times its elastic part kn |dn| in Rockable) and the tangential spring (kept in the tangent plane\n"
+       "# in rdem, mu times its elastic part kn |dn| in Rockable) and the tangential spring (kept in the tangent "
+       "plane\n"
        "# by rdem, not by Rockable unless built with FT_CORR). Contact histories are not exported (Interactions 0).\n"
        "# interVerlet, interConf, DVerlet and dVerlet are rdem's choices (rdem has no such settings): neighbour\n"
     << "# lists every " << kVerletPeriodSteps << " steps with rdem's skin " << shortestNumber(skin) << ", a conf every "
     << kConfsPerRun << "th of the duration.\n";
   o << "forceLaw Default\nIntegrator velocityVerlet\n";
-  o << "t " << shortestNumber(sim.time()) << "\ntmax " << shortestNumber(sim.time() + original.duration) << "\ndt " << shortestNumber(dt) << "\n";
+  o << "t " << shortestNumber(sim.time()) << "\ntmax " << shortestNumber(sim.time() + original.duration) << "\ndt "
+    << shortestNumber(dt) << "\n";
   o << "interVerlet " << shortestNumber(kVerletPeriodSteps * dt) << "\ninterConf "
     << shortestNumber(original.duration > 0.0 ? original.duration / kConfsPerRun : dt) << "\n";
   o << "DVerlet " << shortestNumber(2.0 * skin) << "\ndVerlet " << shortestNumber(skin) << "\n";
   o << "density 0 " << shortestNumber(sim.density()) << "\ngravity " << shortestNumbers(sim.gravity()) << "\n";
-  o << "knContact 0 0 " << shortestNumber(law->normalStiffness) << "\nen2Contact 0 0 " << shortestNumber(law->restitution * law->restitution)
-    << "\nktContact 0 0 " << shortestNumber(law->tangentialStiffness) << "\nmuContact 0 0 " << shortestNumber(law->friction) << "\n";
+  o << "knContact 0 0 " << shortestNumber(law->normalStiffness) << "\nen2Contact 0 0 "
+    << shortestNumber(law->restitution * law->restitution) << "\nktContact 0 0 "
+    << shortestNumber(law->tangentialStiffness) << "\nmuContact 0 0 " << shortestNumber(law->friction) << "\n";
   o << "iconf 0\nnDriven " << walls.size() << "\nshapeFile " << kRockableLibraryName << "\nprecision 16\n";
   o << "Particles " << walls.size() + static_cast<size_t>(g.size()) << "\n";
   o << "#name group cluster homothety pos.x pos.y pos.z vel.x vel.y vel.z acc.x acc.y acc.z Q.w Q.x Q.y Q.z vrot.x "
@@ -160,13 +171,14 @@ RockableExport makeRockableExport(const Simulation& sim, const CaseDescription& 
     const Vec3 onPlane = centroid - (centroid - wall.point).dot(wall.normal) * wall.normal;
     const Vec3 position = onPlane - plateRadius * wall.normal;
     const Quat q = rotationFromZ(wall.normal);
-    o << plateName << " 0 0 1 " << shortestNumbers(position) << " " << shortestNumbers(wall.velocity) << " 0 0 0 " << quat(q)
-      << " 0 0 0 0 0 0\n";
+    o << plateName << " 0 0 1 " << shortestNumbers(position) << " " << shortestNumbers(wall.velocity) << " 0 0 0 "
+      << quat(q) << " 0 0 0 0 0 0\n";
     if (wall.velocity != Vec3::Zero()) moving.emplace_back(static_cast<int>(w), wall.velocity);
   }
   for (int k = 0; k < g.size(); ++k)
-    o << sim.shapes()[g.shape[k]].name << " 0 0 1 " << shortestNumbers(g.position[k]) << " " << shortestNumbers(g.velocity[k]) << " "
-      << shortestNumbers(g.force[k] / g.mass[k]) << " " << quat(g.orientation[k]) << " " << shortestNumbers(g.angularVelocity[k]) << " "
+    o << sim.shapes()[g.shape[k]].name << " 0 0 1 " << shortestNumbers(g.position[k]) << " "
+      << shortestNumbers(g.velocity[k]) << " " << shortestNumbers(g.force[k] / g.mass[k]) << " "
+      << quat(g.orientation[k]) << " " << shortestNumbers(g.angularVelocity[k]) << " "
       << shortestNumbers(angularAcceleration(g, k)) << "\n";
   o << "Interactions 0\nInterfaces 0\n";
   out.conf = o.str();

@@ -25,9 +25,9 @@
 namespace rdem {
 
 struct RockableExport {
-  std::string conf;           ///< conf0
-  std::string library;        ///< shapes.shp
-  std::string drivingSystem;  ///< drivingSystem.txt
+  std::string conf;                  ///< conf0
+  std::string library;               ///< shapes.shp
+  std::string drivingSystem;         ///< drivingSystem.txt
   std::vector<std::string> dropped;  ///< what Rockable cannot represent
 };
 

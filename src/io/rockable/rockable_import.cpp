@@ -38,7 +38,10 @@ class Importer {
  public:
   Importer(const RockableConf& conf, const std::vector<ShapeLibraryEntry>& library, std::string libraryFile,
            const std::map<long long, RockableVelocityControl>& controls, std::string drivingFile)
-      : conf_(conf), library_(library), libraryFile_(std::move(libraryFile)), controls_(controls),
+      : conf_(conf),
+        library_(library),
+        libraryFile_(std::move(libraryFile)),
+        controls_(controls),
         drivingFile_(std::move(drivingFile)) {}
 
   RockableImport run() {
@@ -50,14 +53,15 @@ class Importer {
     driven_ = conf_.nDriven.value;
     if (driven_ > static_cast<long long>(conf_.particles.size()))
       fail(conf_.nDriven.line, "nDriven",
-           "nDriven is " + std::to_string(driven_) + " but the conf has only " + std::to_string(conf_.particles.size()) +
-               " particles");
+           "nDriven is " + std::to_string(driven_) + " but the conf has only " +
+               std::to_string(conf_.particles.size()) + " particles");
     if (driven_ == static_cast<long long>(conf_.particles.size()))
       fail(conf_.nDriven.line, "nDriven", "every particle is driven: rdem needs at least one free grain");
 
     readTime(c);
     c.gravity = conf_.gravity.given() ? conf_.gravity.value : kDefaultGravity;
-    if (!conf_.gravity.given()) warn(0, "gravity", "not given: Rockable's default " + vecText(kDefaultGravity) + " is used");
+    if (!conf_.gravity.given())
+      warn(0, "gravity", "not given: Rockable's default " + vecText(kDefaultGravity) + " is used");
     readGrains(c);
     readDensity(c);
     readForceLaw(c);
@@ -79,8 +83,10 @@ class Importer {
     const double tmax = conf_.tmax.given() ? conf_.tmax.value : kDefaultTmax;
     c.timeStep = conf_.dt.given() ? conf_.dt.value : kDefaultTimeStep;
     c.timeStepLine = conf_.dt.line;
-    if (!conf_.tmax.given()) warn(0, "tmax", "not given: Rockable's default " + shortestNumber(kDefaultTmax) + " is used");
-    if (!conf_.dt.given()) warn(0, "dt", "not given: Rockable's default " + shortestNumber(kDefaultTimeStep) + " is used");
+    if (!conf_.tmax.given())
+      warn(0, "tmax", "not given: Rockable's default " + shortestNumber(kDefaultTmax) + " is used");
+    if (!conf_.dt.given())
+      warn(0, "dt", "not given: Rockable's default " + shortestNumber(kDefaultTimeStep) + " is used");
     c.duration = tmax - t;
     if (!(c.duration > 0.0))
       fail(conf_.tmax.line, "tmax",
@@ -112,14 +118,16 @@ class Importer {
     if (!(norm > 0.0)) fail(p.line, "Particles", "the quaternion Q.w Q.x Q.y Q.z is zero");
     if (std::abs(norm - 1.0) > kUnitQuaternionTolerance)
       warn(p.line, "Particles",
-           "the quaternion has norm " + shortestNumber(norm) + "; rdem normalises it (Rockable uses it as given until "
-           "its first step)");
+           "the quaternion has norm " + shortestNumber(norm) +
+               "; rdem normalises it (Rockable uses it as given until "
+               "its first step)");
     return p.orientation;
   }
 
   // One rdem shape per (library shape, homothety).
   int shapeIndex(const RockableParticle& p) {
-    if (!(p.homothety > 0.0)) fail(p.line, "Particles", "the homothety must be > 0, got " + shortestNumber(p.homothety));
+    if (!(p.homothety > 0.0))
+      fail(p.line, "Particles", "the homothety must be > 0, got " + shortestNumber(p.homothety));
     const auto key = std::make_pair(p.shapeName, p.homothety);
     if (const auto it = shapeIndices_.find(key); it != shapeIndices_.end()) return it->second;
     const Shape& base = entryFor(p).shape;
@@ -256,15 +264,18 @@ class Importer {
     if (!kn.given())
       fail(conf_.particlesLine, "knContact",
            "not given for " + pairsText + ", which can touch (Rockable would give them no repulsion)");
-    if (!(kn.value > 0.0)) fail(kn.line, "knContact", "the normal stiffness must be > 0, got " + shortestNumber(kn.value));
+    if (!(kn.value > 0.0))
+      fail(kn.line, "knContact", "the normal stiffness must be > 0, got " + shortestNumber(kn.value));
     if (!en2.given())
       fail(conf_.particlesLine, "en2Contact",
-           "not given for " + pairsText + ": Rockable then damps critically (en2 = 0), which rdem's law (en > 0) "
-           "cannot represent");
+           "not given for " + pairsText +
+               ": Rockable then damps critically (en2 = 0), which rdem's law (en > 0) "
+               "cannot represent");
     if (!(en2.value > 0.0))
       fail(en2.line, "en2Contact",
-           shortestNumber(en2.value) + ": Rockable damps critically for en2 <= 0, which rdem's law (en > 0) cannot "
-           "represent");
+           shortestNumber(en2.value) +
+               ": Rockable damps critically for en2 <= 0, which rdem's law (en > 0) cannot "
+               "represent");
     if (en2.value > 1.0)
       warn(en2.line, "en2Contact", shortestNumber(en2.value) + " > 1: no damping, as in Rockable (en = 1)");
     if (kt.given() && !(kt.value >= 0.0)) fail(kt.line, "ktContact", "must be >= 0, got " + shortestNumber(kt.value));
@@ -297,8 +308,8 @@ class Importer {
     for (const auto& [body, control] : controls_)
       if (body >= driven_)
         throw InputError(drivingFile_, control.line, "Control",
-                         "body " + std::to_string(body) + " is not a driven body (nDriven = " + std::to_string(driven_) +
-                             "): rdem imposes velocities on walls only");
+                         "body " + std::to_string(body) + " is not a driven body (nDriven = " +
+                             std::to_string(driven_) + "): rdem imposes velocities on walls only");
     for (long long i = 0; i < driven_; ++i) c.boundaries.push_back(wallFrom(conf_.particles[i], i, c));
   }
 
@@ -309,7 +320,8 @@ class Importer {
       fail(p.line, "nDriven",
            label + " has " + std::to_string(plate.faceCount()) +
                " faces: rdem turns only flat plates (one face) into walls, and has no other driven bodies");
-    if (!(p.homothety > 0.0)) fail(p.line, "Particles", "the homothety must be > 0, got " + shortestNumber(p.homothety));
+    if (!(p.homothety > 0.0))
+      fail(p.line, "Particles", "the homothety must be > 0, got " + shortestNumber(p.homothety));
     const Face& face = plate.faces.front();
     const double size = std::max(plate.skeletonSize(), plate.radius);
     for (const Vec3& v : plate.vertices)

@@ -19,10 +19,10 @@
 namespace rdem {
 namespace {
 
-const std::vector<std::string> kKeywords = {
-    "name",   "radius",       "preCompDone", "volume",      "I/m",          "obb.extent", "obb.center",
-    "obb.e1", "obb.e2",       "obb.e3",      "OBBtreeLevel", "position",    "orientation", "isSurface",
-    "MCnstep", "fibObbOption", "nv",         "ne",          "nf"};
+const std::vector<std::string> kKeywords = {"name",         "radius",     "preCompDone", "volume",    "I/m",
+                                            "obb.extent",   "obb.center", "obb.e1",      "obb.e2",    "obb.e3",
+                                            "OBBtreeLevel", "position",   "orientation", "isSurface", "MCnstep",
+                                            "fibObbOption", "nv",         "ne",          "nf"};
 
 bool isKeyword(const std::string& t) { return std::find(kKeywords.begin(), kKeywords.end(), t) != kKeywords.end(); }
 
@@ -35,7 +35,6 @@ std::string keywordList() {
 // Rockable's kwParser treats these as the start of a comment where a keyword is expected.
 
 using Token = TextToken;
-
 
 /// One block as the file gives it, with the lines needed to point at its parts.
 struct Block {
@@ -148,7 +147,8 @@ class LibraryParser {
       }
       if (!isKeyword(key.text)) fail(key.line, key.text, "unknown keyword (known: " + keywordList() + ")");
       const auto [it, fresh] = b.keyLines.emplace(key.text, key.line);
-      if (!fresh) fail(key.line, key.text, "given twice in one block (first on line " + std::to_string(it->second) + ")");
+      if (!fresh)
+        fail(key.line, key.text, "given twice in one block (first on line " + std::to_string(it->second) + ")");
       readKeyword(key, b);
     }
     checkBlock(b);
@@ -191,14 +191,18 @@ class LibraryParser {
       for (int v = 0; v < n; ++v) {
         Vec3 p;
         for (int c = 0; c < 3; ++c)
-          p[c] = number(key, [&] { return "coordinate " + std::to_string(c + 1) + " of vertex " + std::to_string(v) +
-                                          " (of " + std::to_string(n) + ")"; });
+          p[c] = number(key, [&] {
+            return "coordinate " + std::to_string(c + 1) + " of vertex " + std::to_string(v) + " (of " +
+                   std::to_string(n) + ")";
+          });
         b.vertices.push_back(p);
       }
     } else if (k == "ne") {
       const int n = count(key);
       for (int e = 0; e < n; ++e) {
-        auto describe = [&] { return "the two vertex ids of edge " + std::to_string(e) + " (of " + std::to_string(n) + ")"; };
+        auto describe = [&] {
+          return "the two vertex ids of edge " + std::to_string(e) + " (of " + std::to_string(n) + ")";
+        };
         if (!atEnd()) b.edgeLines.push_back(tokens_[pos_].line);
         const int from = static_cast<int>(integer(key, 0, describe));
         const int to = static_cast<int>(integer(key, 0, describe));
@@ -212,8 +216,8 @@ class LibraryParser {
           return "the vertex count of face " + std::to_string(f) + " (of " + std::to_string(n) + ")";
         }));
         if (size < 3)
-          fail(b.faceLines.back(), k, "face " + std::to_string(f) + " has " + std::to_string(size) +
-                                          " vertices; a face needs at least 3");
+          fail(b.faceLines.back(), k,
+               "face " + std::to_string(f) + " has " + std::to_string(size) + " vertices; a face needs at least 3");
         std::vector<int> loop;
         for (int i = 0; i < size; ++i)
           loop.push_back(static_cast<int>(integer(key, 0, [&] {
@@ -234,18 +238,21 @@ class LibraryParser {
     for (size_t e = 0; e < b.edges.size(); ++e)
       for (int id : b.edges[e])
         if (outOfRange(id))
-          fail(b.edgeLines[e], "ne", "edge " + std::to_string(e) + " refers to vertex " + std::to_string(id) +
-                                         " but the shape has " + std::to_string(nv) + " vertices (ids start at 0)");
+          fail(b.edgeLines[e], "ne",
+               "edge " + std::to_string(e) + " refers to vertex " + std::to_string(id) + " but the shape has " +
+                   std::to_string(nv) + " vertices (ids start at 0)");
     for (size_t f = 0; f < b.faces.size(); ++f)
       for (int id : b.faces[f])
         if (outOfRange(id))
-          fail(b.faceLines[f], "nf", "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) +
-                                         " but the shape has " + std::to_string(nv) + " vertices (ids start at 0)");
+          fail(b.faceLines[f], "nf",
+               "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) + " but the shape has " +
+                   std::to_string(nv) + " vertices (ids start at 0)");
     if (b.preCompDone) {
       // preCompDone y means "trust the mass data": it has to be there and make sense.
       if (!b.keyLines.count("volume")) fail(b.line, "volume", "preCompDone y but shape '" + b.name + "' has no volume");
       if (!b.keyLines.count("I/m")) fail(b.line, "I/m", "preCompDone y but shape '" + b.name + "' has no I/m");
-      if (!(b.volume > 0.0)) fail(b.keyLines.at("volume"), "volume", "the volume must be > 0, got " + shortestNumber(b.volume));
+      if (!(b.volume > 0.0))
+        fail(b.keyLines.at("volume"), "volume", "the volume must be > 0, got " + shortestNumber(b.volume));
       if (!(b.inertiaPerMass.minCoeff() > 0.0)) fail(b.keyLines.at("I/m"), "I/m", "the three moments must be > 0");
     }
   }
@@ -265,7 +272,8 @@ class LibraryParser {
         fail(b.edgeLines[err.index], "ne", message);
       if (err.parameter == "faces" && known && static_cast<size_t>(err.index) < b.faceLines.size())
         fail(b.faceLines[err.index], "nf", message);
-      if (err.parameter == "radius") fail(b.keyLines.count("radius") ? b.keyLines.at("radius") : b.line, "radius", message);
+      if (err.parameter == "radius")
+        fail(b.keyLines.count("radius") ? b.keyLines.at("radius") : b.line, "radius", message);
       fail(b.keyLines.count("nv") ? b.keyLines.at("nv") : b.line, "nv", message);
     }
   }
@@ -315,7 +323,6 @@ void checkWritable(const std::vector<Shape>& shapes, const std::string& file) {
   }
 }
 
-
 }  // namespace
 
 std::vector<ShapeLibraryEntry> parseShapeLibraryEntries(std::istream& in, const std::string& fileName) {
@@ -356,9 +363,10 @@ void writeShapeLibrary(std::ostream& out, const std::vector<Shape>& shapes, cons
       lo = lo.cwiseMin(v);
       hi = hi.cwiseMax(v);
     }
-    out << "<\nname " << s.name << "\nradius " << shortestNumber(s.radius) << "\npreCompDone y\nvolume " << shortestNumber(s.volume)
-        << "\nI/m " << shortestNumbers(s.inertiaPerMass) << "\nobb.extent " << shortestNumbers(0.5 * (hi - lo) + Vec3::Constant(s.radius))
-        << "\nobb.center " << shortestNumbers(0.5 * (lo + hi)) << "\nobb.e1 1 0 0\nobb.e2 0 1 0\nobb.e3 0 0 1\n";
+    out << "<\nname " << s.name << "\nradius " << shortestNumber(s.radius) << "\npreCompDone y\nvolume "
+        << shortestNumber(s.volume) << "\nI/m " << shortestNumbers(s.inertiaPerMass) << "\nobb.extent "
+        << shortestNumbers(0.5 * (hi - lo) + Vec3::Constant(s.radius)) << "\nobb.center "
+        << shortestNumbers(0.5 * (lo + hi)) << "\nobb.e1 1 0 0\nobb.e2 0 1 0\nobb.e3 0 0 1\n";
     // Rockable counts a point inside a face set by ray crossing unless isSurface is given,
     // so every face set that is not a closed solid says isSurface.
     if (!s.solid && !s.faces.empty()) out << "isSurface\n";

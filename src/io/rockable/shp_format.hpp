@@ -35,13 +35,13 @@ namespace rdem {
 
 /// One block of a library, with what the file says beyond the shape itself.
 struct ShapeLibraryEntry {
-  Shape shape;                 ///< in its principal frame, volume and inertiaPerMass set
-  bool massPrecomputed = false;///< preCompDone y: volume and I/m were taken from the file
+  Shape shape;                   ///< in its principal frame, volume and inertiaPerMass set
+  bool massPrecomputed = false;  ///< preCompDone y: volume and I/m were taken from the file
   /// The shape's original frame: x_original = position + orientation * x_shape. From the file
   /// when preCompDone is y (default 0 and identity), computed when it is n.
   Vec3 position = Vec3::Zero();
   Quat orientation = Quat::Identity();
-  int line = 0;                ///< line of the block's '<'
+  int line = 0;  ///< line of the block's '<'
 };
 
 /// Parse a whole library. fileName is only used in error messages.

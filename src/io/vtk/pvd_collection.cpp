@@ -31,7 +31,8 @@ std::vector<PvdEntry> parsePvdCollection(const std::string& text) {
   };
   while (std::getline(in, line)) {
     std::string time, file;
-    if (line.find("<DataSet") == std::string::npos || !attribute(line, "timestep", time) || !attribute(line, "file", file))
+    if (line.find("<DataSet") == std::string::npos || !attribute(line, "timestep", time) ||
+        !attribute(line, "file", file))
       continue;
     try {
       entries.push_back({std::stod(time), file});

@@ -19,7 +19,8 @@ struct GrainFields {
     contacts.insert(contacts.end(), count, contactCount);
     speed.insert(speed.end(), count, static_cast<float>(v.norm()));
     for (int k = 0; k < count; ++k) {
-      velocity.insert(velocity.end(), {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())});
+      velocity.insert(velocity.end(),
+                      {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())});
       angularVelocity.insert(angularVelocity.end(),
                              {static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z())});
     }
@@ -54,7 +55,8 @@ std::vector<int> contactsPerGrain(const Simulation& sim) {
   return count;
 }
 
-VtkPolyData grainSurfaces(const Simulation& sim, const std::vector<RShapeMesh>& meshes, const std::vector<int>& grains) {
+VtkPolyData grainSurfaces(const Simulation& sim, const std::vector<RShapeMesh>& meshes,
+                          const std::vector<int>& grains) {
   const GrainSet& g = sim.grains();
   const std::vector<int> contacts = contactsPerGrain(sim);
   VtkPolyData out;
@@ -155,7 +157,8 @@ VtkPolyData boundarySurfaces(const Simulation& sim, int resolution) {
   const GrainExtent extent = grainExtent(sim);
   for (int b = 0; b < static_cast<int>(sim.boundaries().size()); ++b) {
     TriangleMesh surface;
-    std::visit([&](const auto& bound) { appendBoundarySurface(bound, extent, resolution, surface); }, sim.boundaries()[b]);
+    std::visit([&](const auto& bound) { appendBoundarySurface(bound, extent, resolution, surface); },
+               sim.boundaries()[b]);
     addTriangles(surface, out);
     boundary.resize(out.cellCount(), b);
   }

@@ -42,8 +42,10 @@ std::string VtkAppendedData::dataArray(const std::string& name, const std::vecto
 std::string VtkAppendedData::add(const std::string& name, const char* type, int components, const void* data,
                                  std::size_t bytes) {
   const std::size_t offset = bytes_.size();
-  if (compression_ == VtkCompression::ZLib) encodeZLib(data, bytes);
-  else encodeRaw(data, bytes);
+  if (compression_ == VtkCompression::ZLib)
+    encodeZLib(data, bytes);
+  else
+    encodeRaw(data, bytes);
   return "<DataArray type=\"" + std::string(type) + "\" Name=\"" + name + "\" NumberOfComponents=\"" +
          std::to_string(components) + "\" format=\"appended\" offset=\"" + std::to_string(offset) + "\"/>\n";
 }

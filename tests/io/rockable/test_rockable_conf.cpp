@@ -61,40 +61,40 @@ nf 6
 // Line k of the conf is conf()[k - 1].
 std::vector<std::string> conf() {
   return {
-      "Rockable 21-08-2022",                                              // 1
-      "# a ground plate, a rod and a ball",                               // 2
-      "t 0.5",                                                            // 3
-      "tmax 1.5",                                                         // 4
-      "dt 1e-5",                                                          // 5
-      "interVerlet 0.01",                                                 // 6
-      "interConf 0.1",                                                    // 7
-      "DVerlet 0.02",                                                     // 8
-      "dVerlet 0.01",                                                     // 9
-      "density 0 2700",                                                   // 10
-      "density 1 2700",                                                   // 11
-      "forceLaw Default",                                                 // 12
-      "knContact 0 1 1e6",                                                // 13
-      "en2Contact 0 1 0.25",                                              // 14
-      "ktContact 0 1 2e5",                                                // 15
-      "muContact 0 1 0.4",                                                // 16
-      "knContact 1 1 1e6",                                                // 17
-      "en2Contact 1 1 0.25",                                              // 18
-      "ktContact 1 1 2e5",                                                // 19
-      "muContact 1 1 0.4",                                                // 20
-      "krContact 1 1 1e7",                                                // 21
-      "murContact 1 1 0",                                                 // 22
-      "gravity 0 -9.81 0",                                                // 23
-      "nDriven 1",                                                        // 24
-      "shapeFile lib.shp",                                                // 25
-      "Particles 4",                                                      // 26
-      "#name group cluster homothety pos vel acc Q vrot arot",            // 27
-      "Ground 0 0 1  0 0 0  0 0 0  0 0 0  1 0 0 0  0 0 0  0 0 0",         // 28
+      "Rockable 21-08-2022",                                                                                  // 1
+      "# a ground plate, a rod and a ball",                                                                   // 2
+      "t 0.5",                                                                                                // 3
+      "tmax 1.5",                                                                                             // 4
+      "dt 1e-5",                                                                                              // 5
+      "interVerlet 0.01",                                                                                     // 6
+      "interConf 0.1",                                                                                        // 7
+      "DVerlet 0.02",                                                                                         // 8
+      "dVerlet 0.01",                                                                                         // 9
+      "density 0 2700",                                                                                       // 10
+      "density 1 2700",                                                                                       // 11
+      "forceLaw Default",                                                                                     // 12
+      "knContact 0 1 1e6",                                                                                    // 13
+      "en2Contact 0 1 0.25",                                                                                  // 14
+      "ktContact 0 1 2e5",                                                                                    // 15
+      "muContact 0 1 0.4",                                                                                    // 16
+      "knContact 1 1 1e6",                                                                                    // 17
+      "en2Contact 1 1 0.25",                                                                                  // 18
+      "ktContact 1 1 2e5",                                                                                    // 19
+      "muContact 1 1 0.4",                                                                                    // 20
+      "krContact 1 1 1e7",                                                                                    // 21
+      "murContact 1 1 0",                                                                                     // 22
+      "gravity 0 -9.81 0",                                                                                    // 23
+      "nDriven 1",                                                                                            // 24
+      "shapeFile lib.shp",                                                                                    // 25
+      "Particles 4",                                                                                          // 26
+      "#name group cluster homothety pos vel acc Q vrot arot",                                                // 27
+      "Ground 0 0 1  0 0 0  0 0 0  0 0 0  1 0 0 0  0 0 0  0 0 0",                                             // 28
       "Rod 1 0 1  0 0.5 0  1 2 3  0 -9.81 0  0.7071067811865476 0 0 0.7071067811865476  0.1 0.2 0.3  0 0 0",  // 29
-      "!Ball 1 0 1  9 9 9  0 0 0  0 0 0  1 0 0 0  0 0 0  0 0 0",         // 30: disabled, counts in N
-      "Ball 1 5 1  0.5 0.3 0.1  -1 0 0  0 0 0  1 0 0 0  0 0 4  0 0 0",    // 31
-      "Interactions 1",                                                   // 32
-      "1 2 0 0 0  1 0 0  -0.001  0 0 0  0 0 0  10  0 0 0  0 0 0  100",    // 33
-      "Interfaces 0",                                                     // 34
+      "!Ball 1 0 1  9 9 9  0 0 0  0 0 0  1 0 0 0  0 0 0  0 0 0",        // 30: disabled, counts in N
+      "Ball 1 5 1  0.5 0.3 0.1  -1 0 0  0 0 0  1 0 0 0  0 0 4  0 0 0",  // 31
+      "Interactions 1",                                                 // 32
+      "1 2 0 0 0  1 0 0  -0.001  0 0 0  0 0 0  10  0 0 0  0 0 0  100",  // 33
+      "Interfaces 0",                                                   // 34
   };
 }
 
@@ -123,7 +123,9 @@ class RockableConfReader : public support::ScratchDirectoryTest {
     ScratchDirectoryTest::SetUp();
     library_ = write(kLibrary, "lib.shp");
   }
-  RockableImport read(const std::vector<std::string>& lines) const { return readRockableConf(write(join(lines), "conf0")); }
+  RockableImport read(const std::vector<std::string>& lines) const {
+    return readRockableConf(write(join(lines), "conf0"));
+  }
 
   /// Reading must fail with an InputError naming this file ("conf0" or another file of the
   /// scratch folder), line and key.
@@ -139,7 +141,8 @@ class RockableConfReader : public support::ScratchDirectoryTest {
       EXPECT_EQ(e.line(), line) << e.what();
       EXPECT_EQ(e.key(), key) << e.what();
       const std::string what = e.what();
-      EXPECT_NE(what.find(named + (line > 0 ? ":" + std::to_string(line) : std::string(":"))), std::string::npos) << what;
+      EXPECT_NE(what.find(named + (line > 0 ? ":" + std::to_string(line) : std::string(":"))), std::string::npos)
+          << what;
       EXPECT_NE(what.find("key '" + key + "'"), std::string::npos) << what;
     }
   }
@@ -222,9 +225,9 @@ TEST_F(RockableConfReader, DampingEqualsRockables) {
   // en2ContactFromViscRate sets en2 = exp(-rate pi / sqrt(1 - rate^2)), the e_n of that damping
   // ratio rather than its square, so Rockable then damps with a smaller ratio (0.155 for 0.3):
   // rdem does as Rockable does.
-  const CaseDescription c = read(replaced(replaced(conf(), 14, "en2ContactFromViscRate 0 1 0.3"), 18,
-                                          "en2ContactFromViscRate 1 1 0.3"))
-                                .description;
+  const CaseDescription c =
+      read(replaced(replaced(conf(), 14, "en2ContactFromViscRate 0 1 0.3"), 18, "en2ContactFromViscRate 1 1 0.3"))
+          .description;
   const double en2 = std::exp(-0.3 * kPi / std::sqrt(1.0 - 0.3 * 0.3));
   const double logen = 0.5 * std::log(en2);
   const double rockable = -logen / std::sqrt(logen * logen + kPi * kPi);
@@ -303,21 +306,27 @@ TEST_F(RockableConfReader, MissingShapeInTheLibrary) {
   expectError(replaced(conf(), 31, "Cone 1 0 1  0.5 0.3 0.1  -1 0 0  0 0 0  1 0 0 0  0 0 4  0 0 0"), 31, "Particles");
 }
 TEST_F(RockableConfReader, MissingShapeFile) { expectError(removed(conf(), 25), 25, "shapeFile"); }
-TEST_F(RockableConfReader, ShapeFileThatDoesNotExist) { expectError(replaced(conf(), 25, "shapeFile nope.shp"), 25, "shapeFile"); }
+TEST_F(RockableConfReader, ShapeFileThatDoesNotExist) {
+  expectError(replaced(conf(), 25, "shapeFile nope.shp"), 25, "shapeFile");
+}
 TEST_F(RockableConfReader, ShapeWithoutPrecomputedMassIsRefused) {
   // The library's block of Cube opens on line 44.
   expectError(replaced(conf(), 31, "Cube 1 0 1  0.5 0.3 0.1  -1 0 0  0 0 0  1 0 0 0  0 0 4  0 0 0"), 44, "preCompDone",
               "lib.shp");
 }
 TEST_F(RockableConfReader, OtherForceLaw) { expectError(replaced(conf(), 12, "forceLaw Avalanche"), 12, "forceLaw"); }
-TEST_F(RockableConfReader, OtherIntegrator) { expectError(inserted(conf(), 12, "Integrator Beeman"), 12, "Integrator"); }
+TEST_F(RockableConfReader, OtherIntegrator) {
+  expectError(inserted(conf(), 12, "Integrator Beeman"), 12, "Integrator");
+}
 TEST_F(RockableConfReader, TwoDensities) {
   // The Ball in group 2 of density 2500, the Rod in group 1 of density 2700.
   expectError(replaced(replaced(conf(), 10, "density 2 2500"), 31,
                        "Ball 2 5 1  0.5 0.3 0.1  -1 0 0  0 0 0  1 0 0 0  0 0 4  0 0 0"),
               10, "density");
 }
-TEST_F(RockableConfReader, DensityAfterParticles) { expectError(inserted(conf(), 32, "density 1 2500"), 32, "density"); }
+TEST_F(RockableConfReader, DensityAfterParticles) {
+  expectError(inserted(conf(), 32, "density 1 2500"), 32, "density");
+}
 TEST_F(RockableConfReader, NoDensityForTheGrains) { expectError(removed(conf(), 11), 28, "density"); }
 TEST_F(RockableConfReader, GroupPairsWithDifferentStiffness) {
   expectError(replaced(conf(), 17, "knContact 1 1 2e6"), 17, "knContact");
@@ -326,7 +335,9 @@ TEST_F(RockableConfReader, NoRestitution) {
   // Rockable would damp critically (en2 = 0): not representable.
   expectError(removed(removed(conf(), 18), 14), 24, "en2Contact");
 }
-TEST_F(RockableConfReader, RollingResistance) { expectError(replaced(conf(), 22, "murContact 1 1 0.01"), 22, "murContact"); }
+TEST_F(RockableConfReader, RollingResistance) {
+  expectError(replaced(conf(), 22, "murContact 1 1 0.01"), 22, "murContact");
+}
 TEST_F(RockableConfReader, NumericalDamping) {
   expectError(inserted(conf(), 12, "numericalDampingCoeff 0.1"), 12, "numericalDampingCoeff");
 }
@@ -470,7 +481,8 @@ TEST_F(RockableConfWriter, ThePressureSphereIsDroppedAndSaid) {
   const RockableExport e = makeRockableExport(sim, c);
   ASSERT_EQ(e.dropped.size(), 1u);
   EXPECT_NE(e.dropped[0].find("pressure-controlled sphere"), std::string::npos);
-  EXPECT_NE(e.conf.find("# Not representable in Rockable, dropped: rdem's pressure-controlled sphere"), std::string::npos);
+  EXPECT_NE(e.conf.find("# Not representable in Rockable, dropped: rdem's pressure-controlled sphere"),
+            std::string::npos);
   EXPECT_NE(e.conf.find("nDriven 0\n"), std::string::npos);
 }
 

@@ -38,11 +38,11 @@ class ShpFormat : public support::ScratchDirectoryTest {
       EXPECT_EQ(e.line(), line) << e.what();
       EXPECT_EQ(e.key(), key) << e.what();
       const std::string what = e.what();
-      EXPECT_NE(what.find(path + (line > 0 ? ":" + std::to_string(line) : std::string(":"))), std::string::npos) << what;
+      EXPECT_NE(what.find(path + (line > 0 ? ":" + std::to_string(line) : std::string(":"))), std::string::npos)
+          << what;
       EXPECT_NE(what.find("key '" + key + "'"), std::string::npos) << what;
     }
   }
-
 };
 
 std::string join(const std::vector<std::string>& lines) {
@@ -53,8 +53,8 @@ std::string join(const std::vector<std::string>& lines) {
 
 // A valid square plate; line k of the file is plate()[k - 1].
 std::vector<std::string> plate() {
-  return {"<",     "name plate",  "radius 0.1", "preCompDone y", "volume 1", "I/m 1 1 1", "nv 4", "0 0 0",
-          "1 0 0", "1 1 0",       "0 1 0",      "ne 1",          "0 2",      "nf 1",      "4 0 1 2 3", ">"};
+  return {"<",     "name plate", "radius 0.1", "preCompDone y", "volume 1", "I/m 1 1 1", "nv 4",      "0 0 0",
+          "1 0 0", "1 1 0",      "0 1 0",      "ne 1",          "0 2",      "nf 1",      "4 0 1 2 3", ">"};
 }
 std::vector<std::string> replaced(std::vector<std::string> lines, int line, const std::string& text) {
   lines.at(line - 1) = text;
@@ -90,8 +90,12 @@ void expectSameShape(const Shape& a, const Shape& b) {
 }
 
 std::vector<Shape> generatorShapes() {
-  return {makeHexapod(2.0, 0.5), makePentagon(3.0, 0.5), makeBox(Vec3(1, 2, 3), 0.2),
-          makePlatonic("icosahedron", 1.0, 0.1), makeSphere(0.3), makeSpherocylinder(1.0, 0.25)};
+  return {makeHexapod(2.0, 0.5),
+          makePentagon(3.0, 0.5),
+          makeBox(Vec3(1, 2, 3), 0.2),
+          makePlatonic("icosahedron", 1.0, 0.1),
+          makeSphere(0.3),
+          makeSpherocylinder(1.0, 0.25)};
 }
 
 }  // namespace
@@ -134,7 +138,7 @@ TEST_F(ShpFormat, SurfacesAreMarkedIsSurfaceAndSolidsAreNot) {
   const size_t box = text.find("name box");
   ASSERT_NE(box, std::string::npos);
   EXPECT_NE(text.find("isSurface"), std::string::npos);
-  EXPECT_LT(text.find("isSurface"), box);                      // in the pentagon's block
+  EXPECT_LT(text.find("isSurface"), box);                     // in the pentagon's block
   EXPECT_EQ(text.find("isSurface", box), std::string::npos);  // not in the box's
 }
 
@@ -273,18 +277,14 @@ TEST_F(ShpFormat, NegativeRadius) { expectError(join(replaced(plate(), 3, "radiu
 TEST_F(ShpFormat, BlockWithoutName) { expectError(join(erased(plate(), 2, 2)), 1, "name"); }
 TEST_F(ShpFormat, BlockWithoutRadius) { expectError(join(erased(plate(), 3, 3)), 1, "radius"); }
 TEST_F(ShpFormat, BlockWithoutVertices) { expectError(join(erased(plate(), 7, 15)), 1, "nv"); }
-TEST_F(ShpFormat, BlockWithZeroVertices) {
-  expectError(join(replaced(erased(plate(), 8, 15), 7, "nv 0")), 7, "nv");
-}
+TEST_F(ShpFormat, BlockWithZeroVertices) { expectError(join(replaced(erased(plate(), 8, 15), 7, "nv 0")), 7, "nv"); }
 TEST_F(ShpFormat, DuplicateNames) { expectError(join(plate()) + join(plate()), 18, "name"); }
 TEST_F(ShpFormat, KeywordGivenTwice) {
   auto lines = plate();
   lines.insert(lines.begin() + 4, "radius 0.2");
   expectError(join(lines), 5, "radius");
 }
-TEST_F(ShpFormat, BadPrecompDoneValue) {
-  expectError(join(replaced(plate(), 4, "preCompDone yes")), 4, "preCompDone");
-}
+TEST_F(ShpFormat, BadPrecompDoneValue) { expectError(join(replaced(plate(), 4, "preCompDone yes")), 4, "preCompDone"); }
 TEST_F(ShpFormat, PrecompDoneWithoutVolume) { expectError(join(erased(plate(), 5, 5)), 1, "volume"); }
 TEST_F(ShpFormat, PrecompDoneWithNonPositiveVolume) {
   expectError(join(replaced(plate(), 5, "volume 0")), 5, "volume");

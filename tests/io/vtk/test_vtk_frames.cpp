@@ -84,8 +84,8 @@ TEST_F(VtkFrames, ContactNetworkHasAPolylineThroughBothCentresPerGrainContact) {
   EXPECT_EQ(lines.pointCount(), 5);
   const std::vector<int> perGrain = contactsPerGrain(sim);
   EXPECT_EQ(perGrain, (std::vector<int>{1, 1}));
-  EXPECT_FLOAT_EQ(lines.points[2], 0.499f);   // z of grain 0's centre
-  EXPECT_FLOAT_EQ(lines.points[8], 1.497f);   // z of grain 1's centre
+  EXPECT_FLOAT_EQ(lines.points[2], 0.499f);  // z of grain 0's centre
+  EXPECT_FLOAT_EQ(lines.points[8], 1.497f);  // z of grain 1's centre
 }
 
 TEST_F(VtkFrames, RefusesBadSettings) {

@@ -66,8 +66,8 @@ TEST(VtkXmlAppended, ArraysDecodeToTheirBytesAtTheirOffsetsRawAndCompressed) {
     SCOPED_TRACE(compressed ? "zlib" : "raw");
     VtkAppendedData data(compression);
     // 0 bytes, one byte short of a block, exactly two blocks, and two blocks and a bit.
-    std::vector<std::vector<std::int32_t>> ints = {{}, std::vector<std::int32_t>(8191), std::vector<std::int32_t>(16384),
-                                                   std::vector<std::int32_t>(17000)};
+    std::vector<std::vector<std::int32_t>> ints = {
+        {}, std::vector<std::int32_t>(8191), std::vector<std::int32_t>(16384), std::vector<std::int32_t>(17000)};
     std::vector<float> floats(3 * 5000);
     for (auto& v : ints) std::iota(v.begin(), v.end(), -7);
     for (size_t k = 0; k < floats.size(); ++k) floats[k] = 0.1f * static_cast<float>(k);
