@@ -54,7 +54,7 @@ asan:
 	ctest --preset asan-ubsan -j $(JOBS)
 
 ci:
-	$(MAKE) test CMAKE_FLAGS=-DRDEM_WERROR=ON
+	$(MAKE) test CMAKE_FLAGS="-DRDEM_WERROR=ON -DRDEM_BUILD_BENCH=OFF"
 	$(MAKE) asan
 
 # Benchmarks run on the native build (BENCHMARKS.md): build-native/, -march=native.

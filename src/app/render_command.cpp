@@ -105,6 +105,13 @@ int render(const RenderOptions& o) {
     return bad("<command line>: option '--resolution': must be in [" + std::to_string(kMinimumMeshResolution) + ", " +
                std::to_string(kMaximumMeshResolution) + "]");
   if (o.width < 200 || o.width > 8000) return bad("<command line>: option '--width': must be in [200, 8000]");
+  // rdem compact writes state.toml, rdem run final_state.toml.
+  std::error_code ec;
+  std::string statePath = (fs::path(o.directory) / "state.toml").string();
+  if (!fs::exists(statePath, ec) && fs::exists(fs::path(o.directory) / "final_state.toml", ec))
+    statePath = (fs::path(o.directory) / "final_state.toml").string();
+  if (!fs::exists(statePath, ec))
+    return bad(statePath + ": no such file (rdem compact writes DIR/state.toml, rdem run DIR/final_state.toml)");
   const std::string png = o.out.empty() ? (fs::path(o.directory) / "render.png").string() : o.out;
   if (const std::string why = unwritablePicture(png); !why.empty())
     return bad("<command line>: option '--out': " + png + ": " + why);
@@ -117,11 +124,6 @@ int render(const RenderOptions& o) {
     return bad(e.what());
   }
   if (!pvpython) return bad("rdem render needs pvpython (Debian package paraview), which is not installed");
-
-  // rdem compact writes state.toml, rdem run final_state.toml.
-  std::string statePath = (fs::path(o.directory) / "state.toml").string();
-  if (!fs::exists(statePath) && fs::exists(fs::path(o.directory) / "final_state.toml"))
-    statePath = (fs::path(o.directory) / "final_state.toml").string();
 
   Simulation sim;
   try {
@@ -161,7 +163,6 @@ int render(const RenderOptions& o) {
     fs::remove(temporaryPng);
     return kExitSimulationFailed;
   }
-  std::error_code ec;
   fs::rename(temporaryPng, png, ec);
   if (ec) return bad("cannot rename " + temporaryPng + " to " + png + ": " + ec.message());
   std::cout << "rdem render: wrote " << png << " (" << sim.grains().size() << " grains coloured by " << o.field

@@ -15,8 +15,13 @@ using rdem::support::runRdem;
 
 namespace {
 
+// The folder holds a state (its content is not read: --out is checked first).
 class RenderOut : public rdem::support::ScratchDirectoryTest {
  protected:
+  void SetUp() override {
+    ScratchDirectoryTest::SetUp();
+    write("# a state\n", "state.toml");
+  }
   void expectRefused(const std::string& out, const std::string& why) {
     const auto o = runRdem("render " + dir_.string() + " --out '" + out + "'");
     EXPECT_EQ(o.exitCode, 2) << o.stderrText;
