@@ -17,15 +17,6 @@
 
 namespace {
 
-std::uint64_t fnv1a(const char* data, size_t size) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (size_t k = 0; k < size; ++k) {
-    h ^= static_cast<unsigned char>(data[k]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 /// The case a checkpoint's options describe, without its grains (they come from the state).
 rdem::CaseDescription caseOf(const rdem::Checkpoint& c) {
   using namespace rdem;
@@ -53,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   using namespace rdem;
   if (size > 4 * fuzz::kMaxInput || size < 16) return 0;
   std::string bytes(reinterpret_cast<const char*>(data), size);
-  const std::uint64_t sum = fnv1a(bytes.data(), size - 8);
+  const std::uint64_t sum = checkpointChecksum(bytes.data(), size - 8);
   std::memcpy(bytes.data() + size - 8, &sum, 8);
   try {
     const Checkpoint checkpoint = decodeCheckpoint(bytes, "fuzz.bin");

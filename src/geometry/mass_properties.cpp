@@ -31,6 +31,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -48,6 +49,7 @@ using quadrature::Values;
 
 constexpr const auto& kOuterRule = quadrature::kGaussKronrod15;
 constexpr int kMaxOuterPanels = 2000;
+constexpr int kMaxPilotTurns = 4;         // turns of a faceless skeleton towards its principal axes
 constexpr double kObliqueInertia = 1e-6;  // |J_ij| / sqrt(J_ii J_jj) beyond which the frame is not principal
 
 // Outer integrand components: volume, ∫x, ∫x², ∫y, ∫xy, ∫y², ∫z, ∫xz, ∫yz, ∫z².
@@ -76,6 +78,14 @@ CentralInertia centralInertia(const Moments& m) {
   return c;
 }
 
+/// max |J_ij| / sqrt(J_ii J_jj) over i != j: 0 in the principal frame.
+double obliquity(const Mat3& J) {
+  double worst = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) worst = std::max(worst, std::abs(J(i, j)) / std::sqrt(J(i, i) * J(j, j)));
+  return worst;
+}
+
 /// The moments' absolute tolerances (see the file comment). Floors (a ball of radius R is
 /// always inside; no R-shape has a moment per mass below 0.05 R²) keep them positive on
 /// crude estimates.
@@ -92,10 +102,8 @@ Moments momentTolerances(const Moments& m, double tol, double radius) {
     smallest = std::max(floor, eigen.eigenvalues()(0));
   }
   // In a frame oblique to the principal axes any second moment feeds the smallest moment.
-  double obliquity = 0.0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = i + 1; j < 3; ++j) obliquity = std::max(obliquity, std::abs(J(i, j)) / std::sqrt(J(i, i) * J(j, j)));
-  const Vec3 d = obliquity > kObliqueInertia ? Vec3(Vec3::Constant(smallest)) : Vec3(J.diagonal().cwiseMax(smallest));
+  const Vec3 d =
+      obliquity(J) > kObliqueInertia ? Vec3(Vec3::Constant(smallest)) : Vec3(J.diagonal().cwiseMax(smallest));
   const double first = 0.25 * tol * volume * std::sqrt(smallest), second = tol * volume / 6.0;
   return {0.25 * tol * volume,
           first,
@@ -168,6 +176,92 @@ Moments pilotMoments(const Shape& shape) {
       .value;
 }
 
+/// The skeleton split into pieces whose R-shapes lie in disjoint boxes: vertex ids per
+/// piece, ascending, pieces in the order of their first vertex. Vertices joined by an edge
+/// or a face are in one piece, and so are two pieces whose bounding boxes (skeleton ± R)
+/// meet; the R-shapes of different pieces are therefore disjoint and their moments add.
+/// (Integrated as one, far-apart pieces cost minutes: the inner tolerance is spread over
+/// the empty x-range between them.)
+std::vector<std::vector<int>> disjointPieces(const Shape& shape) {
+  const int n = shape.vertexCount();
+  std::vector<int> parent(n);
+  for (int v = 0; v < n; ++v) parent[v] = v;
+  const auto root = [&parent](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  const auto join = [&](int a, int b) { parent[root(a)] = root(b); };
+  for (const auto& e : shape.edges) join(e[0], e[1]);
+  for (const Face& f : shape.faces)
+    for (int v : f.loop) join(v, f.loop[0]);
+  const Vec3 inflate = Vec3::Constant(shape.radius);
+  for (bool merged = true; merged;) {
+    merged = false;
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<Vec3> lower(n, Vec3::Constant(inf)), upper(n, Vec3::Constant(-inf));
+    for (int v = 0; v < n; ++v) {
+      lower[root(v)] = lower[root(v)].cwiseMin(shape.vertices[v] - inflate);
+      upper[root(v)] = upper[root(v)].cwiseMax(shape.vertices[v] + inflate);
+    }
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) {
+        if (root(a) != a || root(b) != b) continue;
+        if ((lower[a].array() <= upper[b].array()).all() && (lower[b].array() <= upper[a].array()).all()) {
+          join(b, a);
+          merged = true;
+        }
+      }
+  }
+  std::vector<int> pieceOfRoot(n, -1);
+  std::vector<std::vector<int>> pieces;
+  for (int v = 0; v < n; ++v) {
+    int& piece = pieceOfRoot[root(v)];
+    if (piece < 0) {
+      piece = static_cast<int>(pieces.size());
+      pieces.emplace_back();
+    }
+    pieces[piece].push_back(v);
+  }
+  return pieces;
+}
+
+/// The sub-shape of one piece (its vertices renumbered in order).
+Shape pieceShape(const Shape& shape, const std::vector<int>& vertexIds) {
+  std::vector<int> newId(shape.vertexCount(), -1);
+  std::vector<Vec3> vertices;
+  for (int v : vertexIds) {
+    newId[v] = static_cast<int>(vertices.size());
+    vertices.push_back(shape.vertices[v]);
+  }
+  std::vector<std::array<int, 2>> edges;
+  for (const auto& e : shape.edges)
+    if (newId[e[0]] >= 0) edges.push_back({newId[e[0]], newId[e[1]]});
+  std::vector<std::vector<int>> loops;
+  for (const Face& f : shape.faces)
+    if (newId[f.loop[0]] >= 0) {
+      std::vector<int> loop;
+      for (int v : f.loop) loop.push_back(newId[v]);
+      loops.push_back(std::move(loop));
+    }
+  return Shape::build(shape.name, shape.radius, std::move(vertices), std::move(edges), std::move(loops), !shape.solid);
+}
+
+/// Volume, centre and inertia per mass of disjoint bodies together (parallel-axis theorem).
+MassProperties combined(const std::vector<MassProperties>& parts) {
+  MassProperties all;
+  for (const MassProperties& p : parts) {
+    all.volume += p.volume;
+    all.centerOfMass += p.volume * p.centerOfMass;
+  }
+  all.centerOfMass /= all.volume;
+  for (const MassProperties& p : parts) {
+    const Vec3 r = p.centerOfMass - all.centerOfMass;
+    all.inertiaPerMass +=
+        p.volume / all.volume * (p.inertiaPerMass + r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+  }
+  return all;
+}
+
 /// The cost of the integration grows as about E^2.3 with the skeleton's edges E (a flat
 /// 100-gon 0.2 s, a 250-gon 1.4 s, a 500-gon 7 s; prisms alike per edge) and sharply with the
 /// reach of the skeleton in radii R (the smallest moment, of order R^2, is resolved to the
@@ -181,6 +275,10 @@ void refuseCostlyShape(const Shape& shape) {
                          ": the mass properties' cost grows as about edges^2.3 (7 s "
                          "at 500 edges); merge coplanar faces or simplify the mesh",
                      "edges");
+  if (shape.vertexCount() > kMaxMassVertices)
+    throw ShapeError("shape '" + shape.name + "': " + std::to_string(shape.vertexCount()) + " vertices, more than " +
+                         std::to_string(kMaxMassVertices) + ": the mass properties' cost grows with every primitive",
+                     "vertices");
   double reach = 0.0;
   Vec3 centre = Vec3::Zero();
   for (const Vec3& v : shape.vertices) centre += v / static_cast<double>(shape.vertices.size());
@@ -195,13 +293,8 @@ void refuseCostlyShape(const Shape& shape) {
   }
 }
 
-}  // namespace
-
-MassProperties computeMassProperties(const Shape& shape, double relativeTolerance) {
-  if (!(relativeTolerance >= 1e-13 && relativeTolerance <= 0.1))
-    throw ShapeError("shape '" + shape.name + "': mass properties need a relative tolerance in [1e-13, 0.1]");
-  if (shape.vertices.empty() || !(shape.radius > 0.0)) throw ShapeError("shape '" + shape.name + "': empty shape");
-  refuseCostlyShape(shape);
+/// The mass properties of one piece (disjointPieces), principal axes left unset.
+MassProperties pieceMassProperties(const Shape& shape, double relativeTolerance) {
   const double R = shape.radius;
 
   // Pilot pass about the skeleton's bounding-box centre (moments about a far origin would
@@ -216,14 +309,17 @@ MassProperties computeMassProperties(const Shape& shape, double relativeToleranc
   work.transform(origin, Mat3::Identity());
   Moments pilot = pilotMoments(work);
 
-  // Main pass about the pilot centre of mass (in the given orientation: rotating to the
-  // pilot's principal axes would leave faces parallel to the lines up to the pilot's error,
-  // the costliest case).
+  // Main pass about the pilot centre of mass. A skeleton without faces oblique to the axes
+  // is turned to the pilot's principal axes: in an oblique frame every second moment must be
+  // resolved to the smallest one's tolerance (30 s for a capsule 80 R long, 0.01 s turned).
+  // A shape with faces keeps the given orientation: turned, faces parallel to the lines
+  // would be left oblique by the pilot's error, the costliest case.
+  Mat3 rotation = Mat3::Identity();  // the main pass's frame: x -> rotation (x - origin)
   if (pilot[kVolume] > 0.0) {
     const CentralInertia c = centralInertia(pilot);
     origin += c.centre;
     work = shape;
-    work.transform(origin, Mat3::Identity());
+    work.transform(origin, rotation);
     const Vec3 shift = c.centre;  // moments about the new origin, for the tolerances
     pilot[kXX] -= c.volume * shift.x() * shift.x();
     pilot[kYY] -= c.volume * shift.y() * shift.y();
@@ -232,6 +328,18 @@ MassProperties computeMassProperties(const Shape& shape, double relativeToleranc
     pilot[kXZ] -= c.volume * shift.x() * shift.z();
     pilot[kYZ] -= c.volume * shift.y() * shift.z();
     pilot[kX] = pilot[kY] = pilot[kZ] = 0.0;
+  }
+  // Each turn's pilot is more accurate than the last (the capsules come closer to the
+  // axes, where they are integrated exactly), so two or three turns make the frame principal.
+  for (int turn = 0; turn < kMaxPilotTurns && shape.faces.empty() && pilot[kVolume] > 0.0; ++turn) {
+    const CentralInertia c = centralInertia(pilot);
+    if (!(obliquity(c.inertiaPerMass) > kObliqueInertia)) break;
+    const Eigen::SelfAdjointEigenSolver<Mat3> eigen(0.5 * (c.inertiaPerMass + c.inertiaPerMass.transpose()));
+    origin += rotation.transpose() * c.centre;
+    rotation = eigen.eigenvectors().transpose() * rotation;
+    work = shape;
+    work.transform(origin, rotation);
+    pilot = pilotMoments(work);
   }
   const ShapeColumns columns(work);
   const std::vector<Segment> segments = outerSegments(columns);
@@ -256,8 +364,29 @@ MassProperties computeMassProperties(const Shape& shape, double relativeToleranc
   const CentralInertia c = centralInertia(result.value);
   MassProperties props;
   props.volume = c.volume;
-  props.centerOfMass = origin + c.centre;
-  props.inertiaPerMass = 0.5 * (c.inertiaPerMass + c.inertiaPerMass.transpose());
+  props.centerOfMass = origin + rotation.transpose() * c.centre;
+  props.inertiaPerMass = rotation.transpose() * c.inertiaPerMass * rotation;
+  return props;
+}
+
+}  // namespace
+
+MassProperties computeMassProperties(const Shape& shape, double relativeTolerance) {
+  if (!(relativeTolerance >= 1e-13 && relativeTolerance <= 0.1))
+    throw ShapeError("shape '" + shape.name + "': mass properties need a relative tolerance in [1e-13, 0.1]");
+  if (shape.vertices.empty() || !(shape.radius > 0.0)) throw ShapeError("shape '" + shape.name + "': empty shape");
+  refuseCostlyShape(shape);
+  const std::vector<std::vector<int>> pieces = disjointPieces(shape);
+  MassProperties props;
+  if (pieces.size() == 1) {
+    props = pieceMassProperties(shape, relativeTolerance);
+  } else {
+    std::vector<MassProperties> parts;
+    for (const std::vector<int>& piece : pieces)
+      parts.push_back(pieceMassProperties(pieceShape(shape, piece), relativeTolerance));
+    props = combined(parts);
+  }
+  props.inertiaPerMass = 0.5 * (props.inertiaPerMass + props.inertiaPerMass.transpose());
   const Eigen::SelfAdjointEigenSolver<Mat3> eigen(props.inertiaPerMass);  // ascending eigenvalues
   props.principalInertiaPerMass = eigen.eigenvalues();
   props.principalAxes = eigen.eigenvectors();

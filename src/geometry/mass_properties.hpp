@@ -20,9 +20,11 @@ struct MassProperties {
 };
 
 /// The largest shapes computeMassProperties takes (see refuseCostlyShape in the .cpp for
-/// the measured costs): skeleton edges, and skeleton reach (largest vertex distance from the
-/// vertices' centroid) in radii R.
+/// the measured costs): skeleton edges and vertices, and skeleton reach (largest vertex
+/// distance from the vertices' centroid) in radii R. A skeleton in pieces far apart
+/// (disjoint bounding boxes) is integrated piece by piece and the moments added.
 inline constexpr int kMaxMassEdges = 500;
+inline constexpr int kMaxMassVertices = 1000;
 inline constexpr double kMaxReachOverRadius = 500.0;
 
 /// relativeTolerance: target relative error of the volume and of each principal moment

@@ -205,6 +205,8 @@ constexpr size_t kContactBytes = 2 * sizeof(int) + 1 + 2 * sizeof(int) + 14 * si
 
 }  // namespace
 
+std::uint64_t checkpointChecksum(const char* data, size_t size) { return fnv1a(data, size); }
+
 std::string checkpointPath(const std::string& directory) {
   return (std::filesystem::path(directory) / "checkpoint.bin").string();
 }

@@ -8,6 +8,7 @@
 // writeCheckpoint, doubles as IEEE-754 binary64, and a final uint64 FNV-1a of all bytes before.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "simulation/restart_state.hpp"
@@ -29,6 +30,8 @@ struct Checkpoint {
 std::string checkpointPath(const std::string& directory);
 
 std::string encodeCheckpoint(const Checkpoint& checkpoint);
+/// The checksum that closes a checkpoint: FNV-1a (64 bits) of every byte before it.
+std::uint64_t checkpointChecksum(const char* data, size_t size);
 /// Throws InputError(fileName, 0, field, why) on a truncated, damaged or foreign file.
 Checkpoint decodeCheckpoint(const std::string& bytes, const std::string& fileName);
 

@@ -701,6 +701,47 @@ TEST(MassProperties, PrincipalFrameIsCentredDiagonalAscendingAndFrameIndependent
   EXPECT_LT(worstRelative(after.inertiaPerMass.diagonal(), shape.inertiaPerMass), kRelative);
 }
 
+TEST(MassProperties, SlenderObliqueSticksMatchTheCapsuleInTheirFrame) {
+  // A capsule of half-length h and radius r along the unit vector a through o is capsuleZ
+  // placed by a rotation taking z to a. Oblique to the axes, every second moment of a frame
+  // not principal feeds the smallest one (r² beside h²): these are the sticks the
+  // integration turns to their axes first. The tensor is compared in the given frame.
+  const double r = 0.05;
+  const Vec3 o(0.3, -0.2, 0.1);
+  for (const Vec3& direction : {Vec3(0.1, 0.8, 0.45), Vec3(0.6, 4.0, 0.4), Vec3(1.0, -7.5, 4.5)}) {
+    const Vec3 a = direction.normalized();
+    const double h = 0.5 * direction.norm();
+    const Mat3 Q = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), a).toRotationMatrix();
+    const Body ref = capsuleZ(h, r).placed(Q, o);
+    const MassProperties p = compute(Shape::build("stick", r, {o - h * a, o + h * a}, {{0, 1}}, {}));
+    EXPECT_NEAR(p.volume / ref.volume, 1.0, kRelative) << h / r;
+    EXPECT_LT(worstRelative(p.principalInertiaPerMass, ref.principalMoments()), kRelative) << h / r;
+    const double largest = ref.principalMoments()[2];
+    EXPECT_LT((p.inertiaPerMass - ref.inertiaPerMass()).cwiseAbs().maxCoeff(), kRelative * largest) << h / r;
+    EXPECT_LT((p.centerOfMass - o).norm(), kRelative * r) << h / r;
+    EXPECT_NEAR(std::abs(p.principalAxes.col(0).dot(a)), 1.0, kRelative) << h / r;
+  }
+}
+
+TEST(MassProperties, PiecesFarApartAddUp) {
+  // A ball and an oblique stick 9 apart with no edge between them: the grain's moments are
+  // the sum of the two bodies' (their R-shapes are disjoint), about the common centre.
+  const double r = 0.05, h = 0.5;
+  const Vec3 ballCentre(-0.5, -0.5, -0.5), stickCentre(0.5, -8.0, 4.0), a = Vec3(1, 2, 2).normalized();
+  const Mat3 Q = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), a).toRotationMatrix();
+  Body ref = capsuleZ(0.0, r).placed(Mat3::Identity(), ballCentre);
+  ref.add(capsuleZ(h, r).placed(Q, stickCentre));
+  const MassProperties p =
+      compute(Shape::build("apart", r, {stickCentre - h * a, ballCentre, stickCentre + h * a}, {{0, 2}}, {}));
+  EXPECT_NEAR(p.volume / ref.volume, 1.0, kRelative);
+  EXPECT_LT(worstRelative(p.principalInertiaPerMass, ref.principalMoments()), kRelative);
+  EXPECT_LT((p.centerOfMass - ref.centre()).norm(), kRelative * r);
+  // Two balls 9 apart: 2/5 R² about the line of centres, 2/5 R² + (9/2)² across it.
+  const MassProperties balls = compute(Shape::build("balls", r, {Vec3(0, 0, 0), Vec3(9, 0, 0)}, {}, {}));
+  EXPECT_LT(worstRelative(balls.principalInertiaPerMass, Vec3(0.4 * r * r, 0.4 * r * r + 20.25, 0.4 * r * r + 20.25)),
+            kRelative);
+}
+
 TEST(MassProperties, IsDeterministic) {
   const Shape s = makeHexapod(0.6, 0.5);
   const MassProperties a = computeMassProperties(s), b = computeMassProperties(s);

@@ -16,6 +16,7 @@
 #include "simulation/compaction_case.hpp"
 #include "simulation/setup.hpp"
 #include "support/frictional_pour.hpp"
+#include "support/hexapod_compaction.hpp"
 #include "support/resume_check.hpp"
 
 using namespace rdem;
@@ -26,18 +27,7 @@ namespace {
 CaseDescription pour() { return support::frictionalPentagonPour(5); }
 
 /// Frictional hexapods squeezed by the pressure sphere (eq. 6).
-CaseDescription compaction() {
-  CompactionSettings s;
-  ShapeSpec spec;
-  spec.kind = "hexapod";
-  spec.alpha = 2.0;
-  spec.diameter = 1.0;
-  s.shape = makePreparedShape(spec);
-  s.count = 60;
-  s.friction = 0.3;
-  s.seed = 2;
-  return compactionCase(s);
-}
+CaseDescription compaction() { return support::hexapodCompaction(2, 0.3); }
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include "simulation/compaction_case.hpp"
 #include "simulation/setup.hpp"
 #include "support/frictional_pour.hpp"
+#include "support/hexapod_compaction.hpp"
 
 namespace rdem {
 namespace {
@@ -32,17 +33,7 @@ void expectValidAlong(const CaseDescription& c, int steps) {
 
 TEST(Validation, APourOfPlatesKeepsEveryInvariant) { expectValidAlong(support::frictionalPentagonPour(4), 3000); }
 
-TEST(Validation, HexapodsInTheMembraneKeepEveryInvariant) {
-  CompactionSettings s;
-  ShapeSpec spec;
-  spec.kind = "hexapod";
-  spec.alpha = 2.0;
-  spec.diameter = 1.0;
-  s.shape = makePreparedShape(spec);
-  s.count = 60;
-  s.seed = 3;
-  expectValidAlong(compactionCase(s), 1500);
-}
+TEST(Validation, HexapodsInTheMembraneKeepEveryInvariant) { expectValidAlong(support::hexapodCompaction(3), 1500); }
 
 TEST(Validation, ListsBuiltFromStalePosesAreCaught) {
   // Two spheres of radius 0.5 at rest, 3 apart; the checkpoint claims the lists were built
