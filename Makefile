@@ -5,9 +5,10 @@
 #   make test   install missing Debian packages, build (Release), run the whole test suite
 # and for developers:
 #   make unit   the fast tests only (ctest -L unit, about a minute)
-#   make asan   the asan-ubsan preset: AddressSanitizer + UBSan + RDEM_VALIDATE, its unit tests
+#   make asan   the asan-ubsan preset: AddressSanitizer + UBSan (clang), its unit tests
 #               and every fuzz target for a bounded time (CMakePresets.json)
-#   make ci     what CI runs (.ci/run): make test with warnings as errors, then make asan
+#   make ci     what CI runs (.ci/run): make test with warnings as errors and make asan, the
+#               asan-ubsan build running beside the release tests
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 DEBIAN_PACKAGES = g++ cmake make libeigen3-dev libcli11-dev libtoml11-dev nlohmann-json3-dev \
@@ -53,9 +54,17 @@ asan:
 	cmake --build --preset asan-ubsan -j $(JOBS)
 	ctest --preset asan-ubsan -j $(JOBS)
 
+# The release tests leave a core idle for most of their longest test (a compaction of 1 000
+# plates, about 9 min on one thread): CI builds the asan-ubsan preset beside them.
 ci:
-	$(MAKE) test CMAKE_FLAGS="-DRDEM_WERROR=ON -DRDEM_BUILD_BENCH=OFF"
-	$(MAKE) asan
+	$(MAKE) deps EXTRA_PACKAGES="$(ASAN_PACKAGES)"
+	$(MAKE) build CMAKE_FLAGS="-DRDEM_WERROR=ON -DRDEM_BUILD_BENCH=OFF"
+	cmake --preset asan-ubsan
+	(cmake --build --preset asan-ubsan -j $(JOBS) > build-asan/build.log 2>&1; echo $$? > build-asan/build.rc) & \
+	  (cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE fuzz); tests=$$?; wait; \
+	  tail -n 5 build-asan/build.log; [ "$$(cat build-asan/build.rc)" = 0 ] || { tail -n 60 build-asan/build.log; exit 1; }; \
+	  exit $$tests
+	ctest --preset asan-ubsan -j $(JOBS)
 
 # Benchmarks run on the native build (BENCHMARKS.md): build-native/, -march=native.
 bench: deps

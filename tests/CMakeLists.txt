@@ -18,6 +18,7 @@ set(RDEM_TEST_SOURCES
   app/test_resume.cpp
   app/test_rockable_run.cpp
   app/test_vtk_commands.cpp
+  boundary/test_boundary_contract.cpp
   boundary/test_pressure_sphere.cpp
   contact/test_candidate_skips.cpp
   contact/test_contact_weight.cpp

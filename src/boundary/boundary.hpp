@@ -53,6 +53,7 @@ concept BoundaryLike = std::default_initializable<B> && std::copyable<B> &&
   { cb.failure() } -> std::same_as<std::optional<std::string>>;  ///< a state that cannot go on, said
   { cb.deepOverlapHint() } -> std::same_as<std::string>;         ///< likely cause of a too deep contact, or ""
   { cb.label(id) } -> std::same_as<std::string>;                 ///< "wall 2": how messages name it
+  { B::example() } -> std::same_as<B>;  ///< a state with every field in use, for the contract tests
   b.archive(archive);
 };
 

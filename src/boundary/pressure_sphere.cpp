@@ -62,6 +62,20 @@ void PressureSphere::takeLoad(const BoundaryLoad& load) {
   velocityAtForces = radialVelocity;
 }
 
+PressureSphere PressureSphere::example() {
+  PressureSphere s;
+  s.center = Vec3(0.1, 0.2, -0.3);
+  s.radius = 2.0;
+  s.radialVelocity = -0.4;
+  s.mass = 3.0;
+  s.pressure = 5.0;
+  s.terminalSpeed = 0.7;
+  s.outwardForce = 1.5;
+  s.contactDamping = 0.2;
+  s.velocityAtForces = -0.3;
+  return s;
+}
+
 std::optional<std::string> PressureSphere::failure() const {
   if (!(std::isfinite(mass) && mass > 0.0 && std::isfinite(pressure) && pressure >= 0.0 && center.allFinite() &&
         std::isfinite(terminalSpeed) && terminalSpeed >= 0.0))

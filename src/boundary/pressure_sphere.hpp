@@ -66,6 +66,8 @@ struct PressureSphere {
   std::optional<std::string> failure() const;
   std::string deepOverlapHint() const;
   std::string label(int) const { return "the pressure sphere"; }
+  /// A contracting, damped, loaded membrane, for the contract tests over every boundary.
+  static PressureSphere example();
   template <class Archive>
   void archive(Archive& a) {
     a(center);

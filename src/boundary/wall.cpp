@@ -26,6 +26,14 @@ int Wall::findContacts(const PosedShape& grain, double range, std::vector<Contac
   return found;
 }
 
+Wall Wall::example() {
+  Wall w;
+  w.point = Vec3(0.1, -0.2, 0.3);
+  w.normal = Vec3(1.0, 2.0, 2.0) / 3.0;
+  w.velocity = Vec3(0.3, -0.1, 0.2);
+  return w;
+}
+
 std::optional<std::string> Wall::failure() const {
   if (point.allFinite() && velocity.allFinite() && std::abs(normal.norm() - 1.0) < 1e-9) return std::nullopt;
   return "its point, normal or velocity is not finite, or its normal is not a unit vector";

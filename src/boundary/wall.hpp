@@ -34,6 +34,8 @@ struct Wall {
   std::optional<std::string> failure() const;
   std::string deepOverlapHint() const { return ""; }
   std::string label(int id) const { return "wall " + std::to_string(id); }
+  /// A moving oblique wall, for the contract tests over every boundary.
+  static Wall example();
   template <class Archive>
   void archive(Archive& a) {
     a(point);

@@ -27,6 +27,9 @@ struct BadOption {
   const char* named;  // what the message must mention
 };
 
+// The parameter as gtest lists it (--gtest_list_tests), in place of its bytes.
+void PrintTo(const BadOption& b, std::ostream* os) { *os << "rdem " << b.arguments; }
+
 class CompactBadOptions : public ::testing::TestWithParam<BadOption> {};
 
 TEST_P(CompactBadOptions, RefusedBeforeAnyWork) {
