@@ -12,6 +12,8 @@
 //  - checkpoints: archive() saves what the steps depend on: a default boundary restored from
 //    the fields of the example finds the same contacts, reports the same velocity and drifts
 //    the same, bit for bit, and saving it again gives the same fields;
+//  - restart: a run of frictional balls pressed on it, checkpointed and restored, goes on
+//    bit for bit on another thread count (tests/support/resume_check.hpp);
 //  - names: every alternative has its own checkpoint name, and boundaryNamed finds it.
 #include <gtest/gtest.h>
 
@@ -21,21 +23,17 @@
 #include <vector>
 
 #include "boundary/boundary.hpp"
+#include "geometry/mass_properties.hpp"
 #include "geometry/shape_generators.hpp"
+#include "support/resume_check.hpp"
+#include "support/variant_types.hpp"
 
 namespace rdem {
 namespace {
 
-template <class V>
-struct TypesOf;
-template <class... Bs>
-struct TypesOf<std::variant<Bs...>> {
-  using type = ::testing::Types<Bs...>;
-};
-
 template <class B>
 class BoundaryContract : public ::testing::Test {};
-TYPED_TEST_SUITE(BoundaryContract, TypesOf<Boundary>::type);
+TYPED_TEST_SUITE(BoundaryContract, support::VariantTypes<Boundary>);
 
 constexpr double kBallRadius = 0.2;
 constexpr double kRange = 100.0;  // every contact, touching or not
@@ -62,13 +60,6 @@ Vec3 probeCentre(const B& boundary) {
   return x;
 }
 
-struct Recorder {  // archive(): the fields, in order
-  std::vector<double> fields;
-  void operator()(double& v) { fields.push_back(v); }
-  void operator()(Vec3& v) {
-    for (int k = 0; k < 3; ++k) fields.push_back(v[k]);
-  }
-};
 struct Replayer {  // archive(): the fields written back
   const std::vector<double>& fields;
   size_t next = 0;
@@ -105,15 +96,12 @@ TYPED_TEST(BoundaryContract, TheSurfaceMovesWithTheVelocityItReports) {
 
 TYPED_TEST(BoundaryContract, ArchiveRestoresEverythingTheStepsUse) {
   TypeParam original = TypeParam::example();
-  Recorder saved;
-  original.archive(saved);
+  const std::vector<double> saved = support::archivedFields(original);
   TypeParam restored;
-  Replayer replay{saved.fields};
+  Replayer replay{saved};
   restored.archive(replay);
-  EXPECT_EQ(replay.next, saved.fields.size());
-  Recorder again;
-  restored.archive(again);
-  EXPECT_EQ(again.fields, saved.fields);
+  EXPECT_EQ(replay.next, saved.size());
+  EXPECT_EQ(support::archivedFields(restored), saved);
 
   const Vec3 x = probeCentre(original);
   for (int step = 0; step < 3; ++step) {
@@ -134,6 +122,37 @@ TYPED_TEST(BoundaryContract, ArchiveRestoresEverythingTheStepsUse) {
     }
   }
   EXPECT_EQ(original.failure(), restored.failure());
+}
+
+// Eight frictional balls in two layers of four stacked in columns (neighbours and the
+// boundary overlapping by 1e-4 r), pressed onto the example boundary by a gravity along
+// minus its normal there, the balls sliding at different speeds: grain and boundary
+// contacts with tangential springs. Checkpointed at step 300 (before the examples' motion
+// topples the columns) and restored, the run goes on bit for bit on another thread count,
+// the boundary's own state included.
+TYPED_TEST(BoundaryContract, ARunAgainstItRestartsBitForBit) {
+  const TypeParam boundary = TypeParam::example();
+  const Vec3 x = probeCentre(boundary);
+  const Vec3 n = ballContact(boundary, x).normal;
+  CaseDescription c;
+  c.shapes.push_back(makeSphere(kBallRadius));
+  moveToPrincipalFrame(c.shapes.back());
+  LinearSpringDashpot law;
+  law.normalStiffness = 1e4;
+  law.restitution = 0.4;
+  law.tangentialStiffness = 2e3;
+  law.friction = 0.5;
+  c.law = law;
+  c.gravity = -2000.0 * n;  // the pile's weight (about 540) holds it against the examples' loads
+  const Vec3 u = n.unitOrthogonal(), w = n.cross(u);
+  const double spacing = 1.999 * kBallRadius;
+  const Vec3 base = x - (0.4 + 1e-4 * kBallRadius) * n;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 at = base + spacing * ((k & 1) * u + ((k >> 1) & 1) * w + (k >> 2) * n);
+    c.grains.push_back(GrainPlacement{0, at, Quat::Identity(), 0.02 * k * u, Vec3::Zero()});
+  }
+  c.boundaries.push_back(boundary);
+  support::expectResumeIsExact(c, 300, 200, 2);
 }
 
 TYPED_TEST(BoundaryContract, HasItsOwnNameAndLabel) {

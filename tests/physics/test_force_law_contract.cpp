@@ -20,20 +20,14 @@
 #include "physics/force_laws.hpp"
 #include "support/frictional_pour.hpp"
 #include "support/resume_check.hpp"
+#include "support/variant_types.hpp"
 
 namespace rdem {
 namespace {
 
-template <class V>
-struct TypesOf;
-template <class... Ls>
-struct TypesOf<std::variant<Ls...>> {
-  using type = ::testing::Types<Ls...>;
-};
-
 template <class Law>
 class ForceLawContract : public ::testing::Test {};
-TYPED_TEST_SUITE(ForceLawContract, TypesOf<ForceLaw>::type);
+TYPED_TEST_SUITE(ForceLawContract, support::VariantTypes<ForceLaw>);
 
 /// A contact of overlap `overlap` along z, at rest, between grains of effective mass 0.5.
 ContactKinematics restingContact(double overlap) {

@@ -8,6 +8,8 @@
 #include <omp.h>
 
 #include <cstring>
+#include <variant>
+#include <vector>
 
 #include "io/checkpoint.hpp"
 #include "simulation/setup.hpp"
@@ -15,6 +17,19 @@
 namespace rdem::support {
 
 inline bool sameBits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
+
+/// Every field a boundary saves in checkpoints (its archive()), in order.
+inline std::vector<double> archivedFields(Boundary b) {
+  struct Recorder {
+    std::vector<double> fields;
+    void operator()(double& v) { fields.push_back(v); }
+    void operator()(Vec3& v) {
+      for (int k = 0; k < 3; ++k) fields.push_back(v[k]);
+    }
+  } recorder;
+  std::visit([&](auto& boundary) { boundary.archive(recorder); }, b);
+  return recorder.fields;
+}
 
 inline void expectSameState(const Simulation& a, const Simulation& b) {
   ASSERT_EQ(a.stepCount(), b.stepCount());
@@ -31,10 +46,9 @@ inline void expectSameState(const Simulation& a, const Simulation& b) {
   const auto& cb = b.grainContacts().contacts();
   ASSERT_EQ(ca.size(), cb.size());
   for (size_t k = 0; k < ca.size(); ++k) ASSERT_TRUE(sameBits(ca[k].tangentialSpring, cb[k].tangentialSpring)) << k;
-  if (a.hasPressureSphere()) {
-    EXPECT_EQ(a.pressureSphere().radius, b.pressureSphere().radius);
-    EXPECT_EQ(a.pressureSphere().radialVelocity, b.pressureSphere().radialVelocity);
-  }
+  ASSERT_EQ(a.boundaries().size(), b.boundaries().size());
+  for (size_t k = 0; k < a.boundaries().size(); ++k)
+    EXPECT_EQ(archivedFields(a.boundaries()[k]), archivedFields(b.boundaries()[k])) << "boundary " << k;
   EXPECT_EQ(a.neighborListBuilds(), b.neighborListBuilds());
 }
 
@@ -69,7 +83,8 @@ inline void expectResumeIsExact(const CaseDescription& c, int stepsBefore, int s
   // Frictional contacts kept their springs across the checkpoint (else forces differ).
   bool sliding = false;
   for (const Contact& k : straight.grainContacts().contacts()) sliding |= k.tangentialSpring.norm() > 0.0;
-  EXPECT_EQ(sliding, withHistory);
+  EXPECT_EQ(sliding, withHistory) << straight.grainContacts().size() << " grain contacts at the end, "
+                                  << first.grainContacts().size() << " at the checkpoint";
   expectSameState(straight, resumed);
 }
 
