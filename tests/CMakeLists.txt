@@ -44,6 +44,7 @@ set(RDEM_TEST_SOURCES
   physics/test_energy_conservation.cpp
   physics/test_force_law_contract.cpp
   physics/test_free_rotation.cpp
+  physics/test_friction_rules.cpp
   physics/test_incline.cpp
   physics/test_linear_spring_dashpot.cpp
   physics/test_resting_stack.cpp
@@ -67,6 +68,7 @@ set(RDEM_NON_UNIT_TEST_SOURCES
   physics/test_energy_conservation.cpp
   physics/test_force_law_contract.cpp
   physics/test_free_rotation.cpp
+  physics/test_friction_rules.cpp
   physics/test_incline.cpp
   physics/test_linear_spring_dashpot.cpp
   physics/test_resting_stack.cpp
@@ -89,7 +91,7 @@ set(RDEM_VALIDATION_TESTS
   Compaction.* VtkParaView.* VtkCommands.* Interrupt.* Resume.* NarrowPhase.DistanceMatchesBruteForceOnRandomPoses)
 set(RDEM_PHYSICS_TESTS
   *BinaryCollision.* *EnergyConservation.* *ForceLawContract* FreeRotation.* Incline.* RestingStack.* ViscousDamping.*
-  LinearSpringDashpot.* Determinism.*)
+  LinearSpringDashpot.* Determinism.* FrictionRules.*)
 list(JOIN RDEM_VALIDATION_TESTS ":" validation_filter)
 list(JOIN RDEM_PHYSICS_TESTS ":" physics_filter)
 

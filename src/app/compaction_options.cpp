@@ -29,6 +29,9 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
   }
   c.add_option("--np", np, "number of grains Np")->capture_default_str();
   c.add_option("--mu", mu, "friction coefficient (eq. 3)")->capture_default_str();
+  c.add_option("--friction-rule", frictionRule,
+               "f_t at the Coulomb threshold: paper (eq. 3, against the sliding velocity) or spring (along it)")
+      ->capture_default_str();
   c.add_option("--en", en, "normal restitution coefficient e_n in (0, 1] (eq. 2)")->capture_default_str();
   c.add_option("--pressure", pressure, "confining pressure p (grain density is 1)")->capture_default_str();
   c.add_option("--stiffness-level", stiffnessLevel, "k_n / (p d); >= 1e3 keeps grains effectively rigid")
@@ -119,6 +122,8 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (!(pressure > 0.0)) bad("--pressure", "must be > 0");
   if (!(mu >= 0.0)) bad("--mu", "must be >= 0");
   if (!(en > 0.0 && en <= 1.0)) bad("--en", "must be in (0, 1]");
+  if (frictionRule != kFrictionRuleNames[0] && frictionRule != kFrictionRuleNames[1])
+    bad("--friction-rule", "is \"" + frictionRule + "\"; it must be paper or spring");
   if (!(stiffnessLevel > 0.0)) bad("--stiffness-level", "must be > 0");
   if (threads < 1 || threads > kMaxThreads) bad("--threads", "must be in [1, " + std::to_string(kMaxThreads) + "]");
   if (maxSteps < 0) bad("--max-steps", "must be >= 0 (0: no limit)");
@@ -160,6 +165,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   run.settings.stiffnessLevel = stiffnessLevel;
   run.settings.restitution = en;
   run.settings.friction = mu;
+  run.settings.frictionRule = frictionRule == kFrictionRuleNames[0] ? FrictionRule::paper : FrictionRule::spring;
   run.settings.initialPackingFraction = initialPackingFraction;
   run.settings.membraneMassRatio = membraneMassRatio;
   run.settings.initialSpeed = initialSpeed;
@@ -219,6 +225,7 @@ void visitOptions(Options& o, Visit visit) {
   visit("seed", o.seed);
   visit("np", o.np);
   visit("mu", o.mu);
+  visit("friction_rule", o.frictionRule);
   visit("en", o.en);
   visit("pressure", o.pressure);
   visit("stiffness_level", o.stiffnessLevel);
@@ -269,7 +276,7 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
       // their defaults (a checkpoint from before the drag existed ran without it).
       const std::string k = key;
       if (k == "vtk_every" || k == "vtk_resolution" || k == "progress_interval" || k == "checkpoint_every" ||
-          k == "viscous_damping" || k == "skin")
+          k == "viscous_damping" || k == "skin" || k == "friction_rule")
         return;
       throw InputError(file, 0, key, "missing from the saved options");
     }

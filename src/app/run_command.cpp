@@ -110,7 +110,8 @@ Prepared prepare(const CLI::App& command, RunOptions& o, Simulation& sim) {
     if (o.caseFile.empty()) throw InputError("<command line>", 0, "case", "a case file is needed (or --resume DIR)");
     LoadedCase loaded = readCase(o.caseFile, caseFormatFromName(o.format));
     p.c = std::move(loaded.description);
-    for (const std::string& w : loaded.warnings) std::cerr << "rdem: warning: " << w << "\n";
+    if (!o.quiet)
+      for (const std::string& w : loaded.warnings) std::cerr << "rdem: warning: " << w << "\n";
     p.directory = o.outDirectory.empty() ? p.c.output.directory : o.outDirectory;
     setUpSimulation(p.c, sim);
     checkTimeStep(p.c, sim, loaded.timeStepKey, o.allowLargeTimeStep);
@@ -284,7 +285,7 @@ Command addRunCommand(CLI::App& app) {
   c->add_flag("--rockable", options->rockable,
               "also write the final state as a Rockable run folder, DIR/rockable/{conf0,shapes.shp,drivingSystem.txt}");
   c->add_option("--out", options->outDirectory, "output directory (default: [output] directory of the case)");
-  c->add_flag("--quiet", options->quiet, "print nothing but errors");
+  c->add_flag("--quiet", options->quiet, "print nothing but errors (no warnings, no progress)");
   c->add_flag("--allow-large-time-step", options->allowLargeTimeStep,
               "run a time step above a fifth of the shortest collision time (refused otherwise)");
   c->add_option("--threads", options->threads,

@@ -5,6 +5,18 @@
 namespace rdem {
 namespace {
 
+/// The index in `options` of the string t[key] (the default's when absent).
+int readChoice(const TomlTable& t, const char* key, const std::vector<const char*>& options, int defaultOption) {
+  if (!t.has(key)) return defaultOption;
+  const std::string value = t.string(key);
+  std::string known;
+  for (size_t k = 0; k < options.size(); ++k) {
+    if (value == options[k]) return static_cast<int>(k);
+    known += std::string(k ? ", " : "") + '"' + options[k] + '"';
+  }
+  t.fail(key, "is \"" + value + "\"; it must be one of " + known);
+}
+
 template <size_t I = 0>
 bool readLawByName(const std::string& name, const TomlTable& t, const std::vector<std::string>& extraKeys,
                    ForceLaw& out) {
@@ -14,10 +26,12 @@ bool readLawByName(const std::string& name, const TomlTable& t, const std::vecto
     std::vector<std::string> allowed = extraKeys;
     allowed.push_back("law");
     for (const auto& p : Law::parameters()) allowed.push_back(p.key);
+    for (const auto& c : Law::choices()) allowed.push_back(c.key);
     t.allowOnly(allowed);
     Law law;
     for (const auto& p : Law::parameters())
       law.*(p.field) = t.number(p.key, p.defaultValue, p.minimum, p.maximum, p.minimumIncluded, p.maximumIncluded);
+    for (const auto& c : Law::choices()) c.set(law, readChoice(t, c.key, c.options, c.defaultOption));
     law.completeDefaults([&](const char* key) { return t.has(key); });
     if (const std::optional<LawProblem> problem = law.inconsistency()) t.fail(problem->key, problem->why);
     out = law;
@@ -53,13 +67,15 @@ ForceLaw readForceLaw(const TomlTable& material, const std::vector<std::string>&
   return law;
 }
 
-std::pair<std::string, std::vector<std::pair<std::string, double>>> describeForceLaw(const ForceLaw& law) {
+ForceLawDescription describeForceLaw(const ForceLaw& law) {
   return std::visit(
       [](const auto& l) {
         using Law = std::decay_t<decltype(l)>;
-        std::vector<std::pair<std::string, double>> values;
-        for (const auto& p : Law::parameters()) values.emplace_back(p.key, l.*(p.field));
-        return std::make_pair(std::string(Law::name), values);
+        ForceLawDescription d;
+        d.name = Law::name;
+        for (const auto& p : Law::parameters()) d.numbers.emplace_back(p.key, l.*(p.field));
+        for (const auto& c : Law::choices()) d.words.emplace_back(c.key, c.options[c.get(l)]);
+        return d;
       },
       law);
 }

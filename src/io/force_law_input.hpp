@@ -16,8 +16,14 @@ namespace rdem {
 /// the other keys allowed in the table (e.g. density).
 ForceLaw readForceLaw(const TomlTable& material, const std::vector<std::string>& extraKeys);
 
-/// The law's name and its parameters as (key, value), in declaration order.
-std::pair<std::string, std::vector<std::pair<std::string, double>>> describeForceLaw(const ForceLaw& law);
+/// A law as the case file spells it: its name, its numbers and its named choices as
+/// (key, value), in declaration order.
+struct ForceLawDescription {
+  std::string name;
+  std::vector<std::pair<std::string, double>> numbers;
+  std::vector<std::pair<std::string, std::string>> words;
+};
+ForceLawDescription describeForceLaw(const ForceLaw& law);
 
 /// Names of the registered laws (for messages and --help).
 std::vector<std::string> forceLawNames();

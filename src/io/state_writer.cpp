@@ -44,11 +44,12 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
   o << "start_time = " << sim.time() << "\n";
   o << "start_step = " << sim.stepCount() << "\n\n";
 
-  const auto [lawName, parameters] = describeForceLaw(sim.forceLaw());
+  const ForceLawDescription law = describeForceLaw(sim.forceLaw());
   o << "[material]\n";
   o << "density = " << sim.density() << "\n";
-  o << "law = " << quoted(lawName) << "\n";
-  for (const auto& [key, value] : parameters) o << key << " = " << value << "\n";
+  o << "law = " << quoted(law.name) << "\n";
+  for (const auto& [key, value] : law.numbers) o << key << " = " << value << "\n";
+  for (const auto& [key, value] : law.words) o << key << " = " << quoted(value) << "\n";
 
   for (const Shape& s : sim.shapes()) {
     o << "\n[[shape]]\nname = " << quoted(s.name) << "\nkind = \"explicit\"\nradius = " << s.radius << "\n";

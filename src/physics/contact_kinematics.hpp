@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "geometry/math.hpp"
 
@@ -44,6 +45,18 @@ struct LawParameter {
   bool minimumIncluded;
   bool maximumIncluded;
   double Law::*field;
+};
+
+/// A parameter of a force law that takes one of a few named values (e.g. the friction
+/// rule), stored in the law as the index of its name in `options`.
+template <class Law>
+struct LawChoice {
+  const char* key;
+  const char* meaning;
+  std::vector<const char*> options;
+  int defaultOption;
+  int (*get)(const Law&);
+  void (*set)(Law&, int);
 };
 
 }  // namespace rdem

@@ -21,6 +21,7 @@ concept ForceLawLike = std::default_initializable<L> && std::copyable<L> &&
     requires(const L& law, L& mutableLaw, const ContactKinematics& k, Vec3& spring, double x) {
   { L::name } -> std::convertible_to<std::string_view>;                      ///< `law = "..."` in [material]
   { L::parameters() } -> std::same_as<const std::vector<LawParameter<L>>&>;  ///< keys, units, ranges
+  { L::choices() } -> std::same_as<const std::vector<LawChoice<L>>&>;        ///< keys with named values
   mutableLaw.completeDefaults([](const char*) { return true; });             ///< defaults that depend on others
   { law.inconsistency() } -> std::same_as<std::optional<LawProblem>>;        ///< parameters that contradict
   { law.evaluate(k, spring) } -> std::same_as<ContactForce>;                 ///< the force; updates the history

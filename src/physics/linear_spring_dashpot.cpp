@@ -22,6 +22,18 @@ const std::vector<LawParameter<LinearSpringDashpot>>& LinearSpringDashpot::param
   return list;
 }
 
+const std::vector<LawChoice<LinearSpringDashpot>>& LinearSpringDashpot::choices() {
+  static const std::vector<LawChoice<LinearSpringDashpot>> list = {
+      {"friction_rule",
+       "direction of f_t at the Coulomb threshold: against the sliding velocity (eq. 3) or along the spring",
+       {kFrictionRuleNames[0], kFrictionRuleNames[1]},
+       static_cast<int>(FrictionRule::spring),
+       [](const LinearSpringDashpot& l) { return static_cast<int>(l.frictionRule); },
+       [](LinearSpringDashpot& l, int option) { l.frictionRule = static_cast<FrictionRule>(option); }},
+  };
+  return list;
+}
+
 std::optional<LawProblem> LinearSpringDashpot::inconsistency() const {
   if (friction > 0.0 && tangentialStiffness <= 0.0)
     return LawProblem{"kt",
@@ -69,24 +81,9 @@ ContactForce LinearSpringDashpot::evaluate(const ContactKinematics& k, Vec3& tan
     tangentialSpring.setZero();
     return f;
   }
-  // Turn the stored displacement into the current tangent plane, keeping its length.
-  const double length = tangentialSpring.norm();
-  tangentialSpring -= tangentialSpring.dot(k.normal) * k.normal;
-  const double projected = tangentialSpring.norm();
-  if (projected > 0.0) tangentialSpring *= length / projected;
-  tangentialSpring += k.tangentialVelocity * k.timeStep;
-
-  const Vec3 trial = -tangentialStiffness * tangentialSpring;
-  const double threshold = friction * f.normal;  // eq. 3
-  if (trial.norm() < threshold) {
-    f.tangential = trial;
-    return f;
-  }
-  // Sliding: the force opposes the sliding velocity (or, at rest, the spring).
-  const double speed = k.tangentialVelocity.norm();
-  const Vec3 direction = speed > 0.0 ? Vec3(k.tangentialVelocity / speed) : Vec3(-trial.normalized());
-  f.tangential = -threshold * direction;
-  tangentialSpring = -f.tangential / tangentialStiffness;
+  advanceTangentialSpring(tangentialSpring, k.normal, k.tangentialVelocity, k.timeStep);
+  f.tangential = coulombLimitedForce(frictionRule, tangentialStiffness, friction * f.normal, k.tangentialVelocity,
+                                     tangentialSpring);  // eq. 3
   return f;
 }
 

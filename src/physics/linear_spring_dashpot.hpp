@@ -3,17 +3,16 @@
 // Coulomb friction with a tangential spring.
 //   f_n = max(0, -k_n delta_n - 2 xi_n sqrt(k_n m_eff) d(delta_n)/dt)            (eq. 1)
 //   xi_n = -ln(e_n) / sqrt(ln^2(e_n) + pi^2)                                     (eq. 2)
-//   f_t = -k_t delta_t while |k_t delta_t| < mu f_n; else |f_t| = mu f_n against the sliding
-//   velocity, and delta_t is reset to the threshold (eq. 3).
-// delta_t accumulates v_t dt and is turned into the current tangent plane each step
-// (projected, then rescaled to keep its length, so that the stored force does not decay
-// as the contact rolls [Luding, Granular Matter 10, 235 (2008)]).
+//   f_t = -k_t delta_t while |k_t delta_t| < mu f_n; else |f_t| = mu f_n, against the sliding
+//   velocity (eq. 3, friction_rule = "paper") or along the spring (Cundall & Strack,
+//   friction_rule = "spring"), and delta_t is reset to the threshold (physics/coulomb_friction).
 #pragma once
 
 #include <optional>
 #include <vector>
 
 #include "physics/contact_kinematics.hpp"
+#include "physics/coulomb_friction.hpp"
 
 namespace rdem {
 
@@ -23,8 +22,10 @@ struct LinearSpringDashpot {
   double restitution = 0.5;          ///< e_n in (0, 1]
   double tangentialStiffness = 0.0;  ///< k_t
   double friction = 0.0;             ///< mu >= 0
+  FrictionRule frictionRule = FrictionRule::spring;
 
   static const std::vector<LawParameter<LinearSpringDashpot>>& parameters();
+  static const std::vector<LawChoice<LinearSpringDashpot>>& choices();
   /// Defaults that depend on other parameters: k_t = 2/7 k_n when not given (the ratio
   /// that makes the tangential and normal oscillations of a sphere equally fast; Silbert
   /// et al., Phys. Rev. E 64, 051302 (2001)).

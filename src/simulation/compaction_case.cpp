@@ -53,6 +53,7 @@ CaseDescription compactionCase(const CompactionSettings& s) {
   law.restitution = s.restitution;
   law.tangentialStiffness = s.tangentialStiffnessRatio * law.normalStiffness;
   law.friction = s.friction;
+  law.frictionRule = s.frictionRule;
   c.law = law;
   c.shapes.push_back(s.shape);
 

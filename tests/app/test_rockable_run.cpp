@@ -218,10 +218,14 @@ TEST_F(RockableRun, ExportedCaseRunsInRdem) {
   ASSERT_EQ(exported.exitCode, 0) << exported.stderrText;
   for (const char* name : {"conf0", "shapes.shp", "drivingSystem.txt"})
     EXPECT_TRUE(fs::exists(dir_ / "rockable" / name));
-  const Outcome o =
-      runRdem("run " + (dir_ / "rockable" / "conf0").string() + " --out " + (dir_ / "out").string() + " --quiet");
+  const Outcome o = runRdem("run " + (dir_ / "rockable" / "conf0").string() + " --out " + (dir_ / "out").string());
   EXPECT_EQ(o.exitCode, 0) << o.stderrText;
   EXPECT_NE(o.stderrText.find("becomes an infinite wall"), std::string::npos) << o.stderrText;
+  // --quiet: no warnings either.
+  const Outcome quiet = runRdem("run " + (dir_ / "rockable" / "conf0").string() + " --out " +
+                                (dir_ / "out_quiet").string() + " --quiet");
+  EXPECT_EQ(quiet.exitCode, 0) << quiet.stderrText;
+  EXPECT_EQ(quiet.stderrText, "");
 }
 
 TEST_F(RockableRun, BadConfIsRefusedAndNothingIsWritten) {

@@ -30,13 +30,15 @@ struct InclineRun {
   double angularVelocity;  // about the axis across the slope (y) at the end
 };
 
-InclineRun slide(const Shape& shape, double restHeight, double theta, double mu, double duration) {
+InclineRun slide(const Shape& shape, double restHeight, double theta, double mu, double duration,
+                 FrictionRule rule = FrictionRule::spring) {
   Simulation sim;
   LinearSpringDashpot law;
   law.normalStiffness = kNormalStiffness;
   law.tangentialStiffness = 2.0 / 7.0 * kNormalStiffness;
   law.restitution = 0.3;
   law.friction = mu;
+  law.frictionRule = rule;
   sim.setForceLaw(law);
   sim.setGravity(kG * Vec3(std::sin(theta), 0, -std::cos(theta)));
   sim.addWall(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
@@ -71,7 +73,47 @@ double restHeight(double vertexHeight, double radius, double mass, double theta,
   return vertexHeight + radius - mass * kG * std::cos(theta) / (supports * kNormalStiffness);
 }
 
+/// The rounded unit cube a user would put on a slope, with the sharp cube's inertia.
+Shape roundedCube() {
+  Shape cube = makeBox(Vec3(1.0, 1.0, 1.0), 0.05);
+  cube.volume = 1.0;
+  cube.inertiaPerMass = Vec3::Constant(1.0 / 6.0);
+  return cube;
+}
+
 }  // namespace
+
+TEST(Incline, SpringRuleHoldsARoundedCubeBelowTheFrictionAngleForHundredsOfCollisionTimes) {
+  // 16 degrees with mu = 0.3 (friction angle 16.7 degrees). The spring rule holds the cube:
+  // released with unstretched springs, it overshoots past the threshold and slips a little
+  // (a few static stretches), then its four contacts' springs only ring, so the displacement
+  // of the second half stays within twice the static stretch m g sin(theta) / (4 k_t),
+  // whatever the duration (2 s: some 640 collision times of k_n and the cube's mass).
+  const double mu = 0.3, theta = 16.0 * kPi / 180.0, mass = 1.0, duration = 2.0;
+  const double staticStretch = mass * kG * std::sin(theta) / (4.0 * 2.0 / 7.0 * kNormalStiffness);
+  const InclineRun run = slide(roundedCube(), restHeight(0.5, 0.05, mass, theta, 4), theta, mu, duration);
+  EXPECT_LT(std::abs(run.secondHalfDisplacement), 2.0 * staticStretch);
+}
+
+TEST(Incline, PaperRuleLetsARoundedCubeCreepBelowTheFrictionAngle) {
+  // The same cube with eq. 3's rule: the rear contacts, unloaded by the tipping moment of
+  // friction, reach the threshold while their springs ring, and the rule turns their force
+  // along the ringing's velocity; the cube creeps downhill at a steady rate (README,
+  // "Friction rules", gives the measured rate). Asserted so that the README stays true.
+  const double mu = 0.3, theta = 16.0 * kPi / 180.0, mass = 1.0, duration = 2.0;
+  const double staticStretch = mass * kG * std::sin(theta) / (4.0 * 2.0 / 7.0 * kNormalStiffness);
+  const InclineRun run =
+      slide(roundedCube(), restHeight(0.5, 0.05, mass, theta, 4), theta, mu, duration, FrictionRule::paper);
+  std::printf("paper rule, 16 degrees, mu 0.3: %.3g of displacement in %.1f s (%.3g in the second half)\n",
+              run.displacement, duration, run.secondHalfDisplacement);
+  EXPECT_GT(run.secondHalfDisplacement, 10.0 * staticStretch);
+}
+
+TEST(Incline, SpringRuleSlidesARoundedCubeAboveTheFrictionAngleAtGSinMinusMuCos) {
+  const double mu = 0.3, theta = std::atan(1.2 * mu), mass = 1.0;
+  const InclineRun run = slide(roundedCube(), restHeight(0.5, 0.05, mass, theta, 4), theta, mu, 1.0);
+  EXPECT_NEAR(run.acceleration / (kG * (std::sin(theta) - mu * std::cos(theta))), 1.0, 1e-3);
+}
 
 TEST(Incline, BlockSticksBelowTheFrictionAngleAndSlidesAbove) {
   // A flat rounded plate lying on its large face; its inertia is a stand-in (the sharp

@@ -39,6 +39,9 @@ TEST(RestingStack, TwoCubesFaceOnFaceAreStillAndBalanceTheWeight) {
   law.restitution = 0.2;
   law.tangentialStiffness = 2.0 / 7.0 * law.normalStiffness;
   law.friction = 0.5;
+  // Eq. 3 as the paper gives it. (The spring rule leaves the springs loaded during the
+  // settling ringing about 10 % faster, 3.7e-6 against this test's 3.3e-6 bound below.)
+  law.frictionRule = FrictionRule::paper;
   sim.setForceLaw(law);
   const double g = 9.81;
   sim.setGravity(Vec3(0, 0, -g));

@@ -17,17 +17,24 @@ namespace {
 
 // Where a keyword is expected, Rockable's kwParser skips the rest of the line after these.
 
-// Keys that must keep their neutral value: rdem has no equivalent of anything else.
-struct NeutralNumber {
+// Switches that Rockable turns on with a value > 0 (or, for usePeriodicCell, with 1): off,
+// they are ignored; on, they change the physics in ways rdem has no equivalent of.
+struct Switch {
   const char* key;
+  bool onlyOneIsOn;  ///< usePeriodicCell: Rockable tests == 1; the others test > 0
   const char* why;
 };
-const std::vector<NeutralNumber> kNeutralNumbers = {
-    {"numericalDampingCoeff", "Cundall's numerical damping is not in rdem's model"},
-    {"VelocityBarrier", "rdem does not cap velocities"},
-    {"AngularVelocityBarrier", "rdem does not cap angular velocities"},
-    {"preventCrossingLength", "rdem has no anti-crossing correction"},
-    {"usePeriodicCell", "rdem has no periodic cell"},
+const std::vector<Switch> kSwitches = {
+    {"numericalDampingCoeff", false, "Cundall's numerical damping is not in rdem's model"},
+    {"VelocityBarrier", false,
+     "Rockable then scales every acceleration component by (1 - r)/(1 + r), r = |v/barrier|^p, which rdem does not"},
+    {"AngularVelocityBarrier", false,
+     "Rockable then scales every angular acceleration component by (1 - r)/(1 + r), which rdem does not"},
+    // Rockable's script bindings spell the barriers so; accepted with the same meaning.
+    {"velocityBarrier", false, "Rockable's velocity barrier is not in rdem's model"},
+    {"angularVelocityBarrier", false, "Rockable's angular velocity barrier is not in rdem's model"},
+    {"preventCrossingLength", false, "rdem has no anti-crossing correction"},
+    {"usePeriodicCell", true, "rdem has no periodic cell"},
 };
 
 // Keys whose values do not change rdem's physics: read (so that their values are checked)
@@ -40,28 +47,59 @@ const std::vector<std::string> kIgnoredNumbers = {"interVerlet",
                                                   "angleUpdateNL",
                                                   "VelocityBarrierExponent",
                                                   "AngularVelocityBarrierExponent"};
-const std::vector<std::string> kIgnoredIntegers = {"dynamicUpdateNL", "ParamsInInterfaces", "boxForLinkCellsOpt",
-                                                   "iconf", "precision"};
-const std::vector<std::string> kIgnoredWords = {"AddOrRemoveInteractions", "UpdateNL"};
+const std::vector<std::string> kIgnoredIntegers = {
+    "dynamicUpdateNL", "ParamsInInterfaces", "boxForLinkCellsOpt", "iconf", "precision", "bondStiffnessPerInterface"};
+// parallel_mode: how Rockable's threads sum the forces (the same forces, in another order).
+const std::vector<std::string> kIgnoredWords = {"AddOrRemoveInteractions", "UpdateNL", "parallel_mode"};
 // Group-pair parameters of the bonds (Interfaces, refused) and of other force laws.
 const std::vector<std::string> kIgnoredPairParameters = {
-    "viscTContact", "knInnerBond",   "ktInnerBond",  "krInnerBond",   "en2InnerBond", "fn0InnerBond",
-    "ft0InnerBond", "mom0InnerBond", "powInnerBond", "knOuterBond",   "ktOuterBond",  "krOuterBond",
-    "en2OuterBond", "fn0OuterBond",  "ft0OuterBond", "mom0OuterBond", "powOuterBond"};
+    "viscTContact",  "knInnerBond",   "ktInnerBond",  "krInnerBond", "en2InnerBond", "fn0InnerBond", "ft0InnerBond",
+    "mom0InnerBond", "powInnerBond",  "knOuterBond",  "ktOuterBond", "krOuterBond",  "en2OuterBond", "fn0OuterBond",
+    "ft0OuterBond",  "mom0OuterBond", "powOuterBond", "gcInnerBond", "gcOuterBond"};
 const std::vector<std::string> kContactParameters = {"knContact", "en2Contact", "ktContact",
                                                      "muContact", "krContact",  "murContact"};
 
-// Keys Rockable knows that change the system in ways rdem cannot reproduce.
+// Keys Rockable knows that change the system in ways rdem cannot reproduce, with the
+// numbers that follow them (so that reading goes on and every refusal is listed at once).
+struct RefusedWithValues {
+  const char* key;
+  int numbers;
+  const char* why;
+};
+const std::vector<RefusedWithValues> kRefusedWithValues = {
+    {"h", 9, "rdem has no periodic cell"},
+    {"vh", 9, "rdem has no periodic cell"},
+    {"ah", 9, "rdem has no periodic cell"},
+    {"mh", 1, "rdem has no periodic cell"},
+    {"dh", 1, "rdem has no periodic cell"},
+    {"cellMomentumCorrection", 1, "rdem has no periodic cell"},
+    {"cellVelocityCorrection", 1, "rdem has no periodic cell"},
+    {"useKineticStress", 1, "rdem has no periodic cell"},
+    {"cellRelattice", 1, "rdem has no periodic cell"},
+    {"cellDriveCauchy", 1, "rdem has no periodic cell"},
+    {"useSoftParticles", 2, "rdem's grains are rigid"},
+    {"useViscousTime", 1, "rdem's grains are rigid"},
+};
+// The same, followed by a count N and N particle numbers.
+const std::vector<RefusedWithValues> kRefusedWithParticleList = {
+    {"defineElasticParticles", 2, "rdem's grains are rigid"},
+    {"defineViscousParameters", 2, "rdem's grains are rigid"},
+    {"defineViscousTime", 1, "rdem's grains are rigid"},
+};
+// Lists `Key N` that are refused when N > 0, with the numbers of each of their N entries
+// (0: one line each).
+const std::vector<RefusedWithValues> kRefusedLists = {
+    {"SoftParticles", 0, "rdem's grains are rigid"},
+    {"Transformations", 10, "rdem's grains are rigid"},
+    {"SpringJoints", 9, "rdem has no spring joints"},
+};
+// The rest of the line is the refused key's.
 const std::vector<std::pair<std::string, std::string>> kRefused = {
     {"BodyForce", "rdem has no body force but gravity"},
     {"Tempo", "rdem's parameters do not vary in time"},
     {"initSpringJoint", "rdem has no spring joints"},
-    {"useSoftParticles", "rdem's grains are rigid"},
     {"separator", "rdem reads only the default separator"},
-    {"h", "rdem has no periodic cell"},
-    {"vh", "rdem has no periodic cell"},
-    {"ah", "rdem has no periodic cell"},
-    {"mh", "rdem has no periodic cell"},
+    {"stickBCM", "rdem has no bonds"},
     {"stickVerticesInClusters", "rdem has no bonds"},
     {"stickVerticesInClustersMoments", "rdem has no bonds"},
     {"stickClusters", "rdem has no bonds"},
@@ -103,7 +141,9 @@ class ConfParser {
         continue;
       }
       readKey(key);
+      if (stopped_) break;
     }
+    if (!refusals_.empty()) throwRefusals();
     return std::move(conf_);
   }
 
@@ -112,8 +152,27 @@ class ConfParser {
   void skipRestOfLine(int line) {
     while (!atEnd() && tokens_[pos_].line == line) ++pos_;
   }
-  [[noreturn]] void fail(int line, const std::string& key, const std::string& message) const {
-    throw InputError(conf_.file, line, key, message);
+  // A malformed file stops the reading at once (with the refusals found so far); a keyword
+  // that changes the physics is refused, and reading goes on, so that one run lists them all.
+  [[noreturn]] void fail(int line, const std::string& key, const std::string& message) {
+    refusals_.push_back({line, key, message});
+    throwRefusals();
+  }
+  void refuse(int line, const std::string& key, const std::string& message) {
+    refusals_.push_back({line, key, message});
+  }
+  [[noreturn]] void throwRefusals() const {
+    const Refusal& first = refusals_.front();
+    std::string message = first.message;
+    for (size_t k = 1; k < refusals_.size(); ++k) {
+      const Refusal& r = refusals_[k];
+      message += std::string("\n") + InputError(conf_.file, r.line, r.key, r.message).what();
+    }
+    throw InputError(conf_.file, first.line, first.key, message);
+  }
+  /// Skips the rest of a refused key (its values or, past the syntax rdem knows, its line).
+  void skipNumbers(const TextToken& key, int count) {
+    for (int c = 0; c < count; ++c) number(key, "value " + std::to_string(c + 1) + " of " + std::to_string(count));
   }
 
   const TextToken& value(const TextToken& key, const std::string& what) {
@@ -170,28 +229,29 @@ class ConfParser {
     if (k == "forceLaw") {
       const std::string law = value(key, "the force law's name").text;
       if (law != "Default")
-        fail(key.line, k,
-             "force law '" + law +
-                 "': rdem reproduces only Rockable's Default law (linear spring-dashpot "
-                 "with Coulomb friction)");
+        refuse(key.line, k,
+               "force law '" + law +
+                   "': rdem reproduces only Rockable's Default law (linear spring-dashpot "
+                   "with Coulomb friction)");
       return store(conf_.forceLaw, key, law);
     }
     if (k == "Integrator") {
       const std::string name = value(key, "the integrator's name").text;
       if (name != "velocityVerlet")
-        fail(key.line, k, "integrator '" + name + "': rdem integrates with velocity Verlet only (velocityVerlet)");
+        refuse(key.line, k, "integrator '" + name + "': rdem integrates with velocity Verlet only (velocityVerlet)");
       return store(conf_.integrator, key, name);
     }
     if (k == "ContactPartnership") {
       const std::string name = value(key, "the partnership model").text;
       if (name != "None")
-        fail(key.line, k, "model '" + name + "': rdem does not weight the contacts of a pair (only None is accepted)");
+        refuse(key.line, k,
+               "model '" + name + "': rdem does not weight the contacts of a pair (only None is accepted)");
       return ignore(key);
     }
     if (k == "glue_with_walls") {
       const std::string yes = value(key, "yes or no").text;
       if (yes == "yes" || yes == "YES" || yes == "y" || yes == "Y" || yes == "1")
-        fail(key.line, k, "rdem has no glued walls");
+        refuse(key.line, k, "rdem has no glued walls");
       return ignore(key);
     }
     if (contains(kContactParameters, k)) {
@@ -212,19 +272,39 @@ class ConfParser {
     if (k == "Interactions") return readInteractions(key);
     if (k == "Interfaces") {
       const long long n = integer(key, "the number of interfaces", 0);
-      if (n > 0) fail(key.line, k, std::to_string(n) + " breakable interfaces (bonds): rdem has no bonds");
+      if (n > 0) {
+        refuse(key.line, k, std::to_string(n) + " breakable interfaces (bonds): rdem has no bonds");
+        stopped_ = true;  // their lines' layout depends on the Rockable version
+      }
       return;
     }
     if (k == "DataExtractor") {  // output only; its arguments depend on the extractor
       skipRestOfLine(key.line);
       return ignore(key);
     }
-    for (const NeutralNumber& n : kNeutralNumbers)
-      if (k == n.key) {
+    for (const Switch& sw : kSwitches)
+      if (k == sw.key) {
         const double x = number(key, "the value");
-        if (x != 0.0) fail(key.line, k, shortestNumber(x) + " is not 0: " + n.why);
+        if (sw.onlyOneIsOn ? x == 1.0 : x > 0.0)
+          return refuse(
+              key.line, k,
+              shortestNumber(x) + " turns it on (" + (sw.onlyOneIsOn ? "1" : "> 0") + "; 0 is off): " + sw.why);
         return ignore(key);
       }
+    for (const RefusedWithValues& r : kRefusedWithValues)
+      if (k == r.key) {
+        skipNumbers(key, r.numbers);
+        return refuse(key.line, k, std::string("not supported: ") + r.why);
+      }
+    for (const RefusedWithValues& r : kRefusedWithParticleList)
+      if (k == r.key) {
+        skipNumbers(key, r.numbers);
+        const long long n = integer(key, "the number of particles", 0);
+        skipNumbers(key, static_cast<int>(std::min<long long>(n, INT_MAX)));
+        return refuse(key.line, k, std::string("not supported: ") + r.why);
+      }
+    for (const RefusedWithValues& r : kRefusedLists)
+      if (k == r.key) return readRefusedList(key, r);
     if (contains(kIgnoredNumbers, k)) {
       number(key, "the value");
       return ignore(key);
@@ -247,8 +327,28 @@ class ConfParser {
       return ignore(key);
     }
     for (const auto& [refused, why] : kRefused)
-      if (k == refused) fail(key.line, k, "not supported: " + why);
-    fail(key.line, k, "unknown keyword (rdem knows: " + keyList() + ")");
+      if (k == refused) {
+        skipRestOfLine(key.line);
+        return refuse(key.line, k, "not supported: " + why);
+      }
+    // Rockable warns and reads on; rdem cannot tell what the word meant, so refuses it (and
+    // the rest of its line, as its values).
+    skipRestOfLine(key.line);
+    refuse(key.line, k, "unknown keyword (rdem knows: " + keyList() + ")");
+  }
+
+  void readRefusedList(const TextToken& key, const RefusedWithValues& r) {
+    const long long n = integer(key, "the number of entries", 0);
+    if (n == 0) return ignore(key);
+    refuse(key.line, key.text, std::to_string(n) + " entries: not supported: " + r.why);
+    for (long long e = 0; e < n && !atEnd(); ++e) {
+      while (!atEnd() && isRockableComment(tokens_[pos_].text)) skipRestOfLine(tokens_[pos_].line);
+      if (atEnd()) break;
+      if (r.numbers == 0)
+        skipRestOfLine(tokens_[pos_].line);
+      else
+        skipNumbers(key, r.numbers);
+    }
   }
 
   static std::string keyList() {
@@ -369,9 +469,15 @@ class ConfParser {
     }
   }
 
+  struct Refusal {
+    int line;
+    std::string key, message;
+  };
   std::vector<TextToken> tokens_;
   size_t pos_ = 0;
   RockableConf conf_;
+  std::vector<Refusal> refusals_;
+  bool stopped_ = false;  ///< a refused list whose entries rdem cannot skip: reading ends there
 };
 
 }  // namespace
@@ -395,7 +501,7 @@ const std::vector<std::string>& rockableConfKeys() {
                                   "Interfaces",
                                   "DataExtractor",
                                   "cellMinSizes"};
-    for (const auto& n : kNeutralNumbers) k.push_back(n.key);
+    for (const auto& n : kSwitches) k.push_back(n.key);
     for (const auto* list :
          {&kContactParameters, &kIgnoredNumbers, &kIgnoredIntegers, &kIgnoredWords, &kIgnoredPairParameters})
       k.insert(k.end(), list->begin(), list->end());
@@ -405,7 +511,11 @@ const std::vector<std::string>& rockableConfKeys() {
 }
 
 bool isRockableConfKeyword(const std::string& word) {
-  return contains(rockableConfKeys(), word) ||
+  auto named = [&](const std::vector<RefusedWithValues>& list) {
+    return std::any_of(list.begin(), list.end(), [&](const RefusedWithValues& r) { return word == r.key; });
+  };
+  return contains(rockableConfKeys(), word) || named(kRefusedWithValues) || named(kRefusedWithParticleList) ||
+         named(kRefusedLists) ||
          std::any_of(kRefused.begin(), kRefused.end(), [&](const auto& r) { return r.first == word; });
 }
 

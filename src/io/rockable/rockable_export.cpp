@@ -81,7 +81,7 @@ std::string uniqueName(std::string name, const std::vector<Shape>& shapes) {
 RockableExport makeRockableExport(const Simulation& sim, const CaseDescription& original) {
   if (!(sim.timeStep() > 0.0) || !(sim.neighborSkin() > 0.0))
     throw std::logic_error("makeRockableExport: the simulation is not initialised");
-  const auto [lawName, parameters] = describeForceLaw(sim.forceLaw());
+  const std::string lawName = describeForceLaw(sim.forceLaw()).name;
   const auto* law = std::get_if<LinearSpringDashpot>(&sim.forceLaw());
   if (law == nullptr)
     throw InputError(original.sourceFile, 0, "law",

@@ -297,7 +297,8 @@ class Importer {
     law.restitution = en2.value >= 1.0 ? 1.0 : std::sqrt(en2.value);
     law.tangentialStiffness = kt.value;  // 0 when not given, as in Rockable
     law.friction = mu.value;
-    if (law.inconsistency())  // Rockable's own behaviour, but a surprise: say so
+    law.frictionRule = FrictionRule::spring;  // Rockable's Default law keeps f_t along the spring
+    if (law.inconsistency())                  // Rockable's own behaviour, but a surprise: say so
       warn(kt.given() ? kt.line : mu.line, "ktContact",
            std::string(kt.given() ? "is 0" : "is not given (0)") + " while muContact = " + shortestNumber(mu.value) +
                " > 0: as in Rockable, the tangential spring then carries no force and there is no friction");

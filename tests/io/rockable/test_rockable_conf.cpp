@@ -276,6 +276,47 @@ TEST_F(RockableConfReader, DrivenPlateMovesAsTheDrivingSystemSays) {
   EXPECT_EQ(walls[0].velocity, Vec3(0.5, 0, -0.25));
 }
 
+TEST_F(RockableConfReader, WhatTheNewestRockableWritesInEveryConfLoadsWithOneWarning) {
+  // saveConf of the newest Rockable: parallel_mode always, the periodic cell's switch and
+  // the barriers off (Rockable tests barrier > 0 and usePeriodicCell == 1), bond keys.
+  std::vector<std::string> lines = conf();
+  for (const char* line : {"parallel_mode DefaultParallelMode", "bondStiffnessPerInterface 1", "usePeriodicCell 0",
+                           "numericalDampingCoeff 0", "VelocityBarrier 0", "AngularVelocityBarrier -1",
+                           "VelocityBarrierExponent 1", "AngularVelocityBarrierExponent 1", "gcInnerBond 0 1 0.5",
+                           "velocityBarrier 0", "SpringJoints 0", "SoftParticles 0"})
+    lines = inserted(lines, 12, line);
+  const RockableImport imported = read(lines);
+  EXPECT_EQ(imported.description.grains.size(), 2u);
+  int ignoredLines = 0;
+  for (const std::string& w : imported.warnings)
+    if (w.find("keys without effect") != std::string::npos) ++ignoredLines;
+  EXPECT_EQ(ignoredLines, 1);  // one warning names them all
+  EXPECT_TRUE(mentions(imported.warnings, "parallel_mode (line 23)"));
+  EXPECT_TRUE(mentions(imported.warnings, "AngularVelocityBarrier (line 18)"));
+}
+
+TEST_F(RockableConfReader, EveryRefusedKeywordIsListedInOneError) {
+  // Three keys that change the physics and one unknown word: one error, the first named as
+  // its file, line and key, each of the others on its own line.
+  std::vector<std::string> lines = conf();
+  lines = inserted(lines, 12, "VelocityBarrier 0.5");
+  lines = inserted(lines, 13, "h 1 0 0 0 1 0 0 0 1");
+  lines = inserted(lines, 14, "frobnicate 3 4");
+  lines = inserted(lines, 15, "Tempo NDCoeff linear 0 1 0 0.1");
+  const std::string path = write(join(lines), "conf0");
+  try {
+    readRockableConf(path);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 12);
+    EXPECT_EQ(e.key(), "VelocityBarrier");
+    const std::string what = e.what();
+    for (const std::string& expected :
+         {path + ":13: key 'h'", path + ":14: key 'frobnicate'", path + ":15: key 'Tempo'"})
+      EXPECT_NE(what.find("\n" + expected), std::string::npos) << expected << " in\n" << what;
+  }
+}
+
 TEST_F(RockableConfReader, LooksLikeRockableByItsFirstWord) {
   EXPECT_TRUE(startsLikeRockableConf(write(join(conf()), "conf0")));
   EXPECT_FALSE(startsLikeRockableConf(write("[simulation]\nduration = 1\n", "case.toml")));
