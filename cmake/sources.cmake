@@ -10,6 +10,7 @@ set(RDEM_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/geometry/shape_generators.cpp
   ${CMAKE_SOURCE_DIR}/src/geometry/slice_integrator.cpp
   ${CMAKE_SOURCE_DIR}/src/contact/contact_store.cpp
+  ${CMAKE_SOURCE_DIR}/src/contact/contact_curvature.cpp
   ${CMAKE_SOURCE_DIR}/src/contact/contact_weight.cpp
   ${CMAKE_SOURCE_DIR}/src/contact/feature_pair_list.cpp
   ${CMAKE_SOURCE_DIR}/src/contact/feature_pairs.cpp
@@ -19,6 +20,7 @@ set(RDEM_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/physics/energy.cpp
   ${CMAKE_SOURCE_DIR}/src/physics/grain_set.cpp
   ${CMAKE_SOURCE_DIR}/src/physics/integrator.cpp
+  ${CMAKE_SOURCE_DIR}/src/physics/hertz_mindlin.cpp
   ${CMAKE_SOURCE_DIR}/src/physics/linear_spring_dashpot.cpp
   ${CMAKE_SOURCE_DIR}/src/physics/net_motion.cpp
   ${CMAKE_SOURCE_DIR}/src/physics/viscous_damping.cpp

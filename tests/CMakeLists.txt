@@ -21,6 +21,7 @@ set(RDEM_TEST_SOURCES
   boundary/test_boundary_contract.cpp
   boundary/test_pressure_sphere.cpp
   contact/test_candidate_skips.cpp
+  contact/test_contact_curvature.cpp
   contact/test_contact_weight.cpp
   contact/test_feature_pair_list.cpp
   contact/test_narrow_phase.cpp
@@ -30,6 +31,7 @@ set(RDEM_TEST_SOURCES
   geometry/test_rshape_mesh.cpp
   geometry/test_shape.cpp
   io/rockable/test_rockable_conf.cpp
+  io/rockable/test_rockable_equilibrium.cpp
   io/rockable/test_shp_format.cpp
   io/test_checkpoint.cpp
   io/test_compaction_summary.cpp
@@ -45,6 +47,7 @@ set(RDEM_TEST_SOURCES
   physics/test_force_law_contract.cpp
   physics/test_free_rotation.cpp
   physics/test_friction_rules.cpp
+  physics/test_hertz_mindlin.cpp
   physics/test_incline.cpp
   physics/test_linear_spring_dashpot.cpp
   physics/test_resting_stack.cpp
@@ -69,6 +72,7 @@ set(RDEM_NON_UNIT_TEST_SOURCES
   physics/test_force_law_contract.cpp
   physics/test_free_rotation.cpp
   physics/test_friction_rules.cpp
+  physics/test_hertz_mindlin.cpp
   physics/test_incline.cpp
   physics/test_linear_spring_dashpot.cpp
   physics/test_resting_stack.cpp
@@ -91,7 +95,7 @@ set(RDEM_VALIDATION_TESTS
   Compaction.* VtkParaView.* VtkCommands.* Interrupt.* Resume.* NarrowPhase.DistanceMatchesBruteForceOnRandomPoses)
 set(RDEM_PHYSICS_TESTS
   *BinaryCollision.* *EnergyConservation.* *ForceLawContract* FreeRotation.* Incline.* RestingStack.* ViscousDamping.*
-  LinearSpringDashpot.* Determinism.* FrictionRules.*)
+  LinearSpringDashpot.* Determinism.* FrictionRules.* HertzMindlin.*)
 list(JOIN RDEM_VALIDATION_TESTS ":" validation_filter)
 list(JOIN RDEM_PHYSICS_TESTS ":" physics_filter)
 

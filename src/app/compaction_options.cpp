@@ -32,6 +32,9 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
   c.add_option("--friction-rule", frictionRule,
                "f_t at the Coulomb threshold: paper (eq. 3, against the sliding velocity) or spring (along it)")
       ->capture_default_str();
+  c.add_option("--contact-handover", contactHandover,
+               "blend (contacts appear and vanish with zero weight) or paper (eq. 1 on every elementary contact)")
+      ->capture_default_str();
   c.add_option("--en", en, "normal restitution coefficient e_n in (0, 1] (eq. 2)")->capture_default_str();
   c.add_option("--pressure", pressure, "confining pressure p (grain density is 1)")->capture_default_str();
   c.add_option("--stiffness-level", stiffnessLevel, "k_n / (p d); >= 1e3 keeps grains effectively rigid")
@@ -124,6 +127,8 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (!(en > 0.0 && en <= 1.0)) bad("--en", "must be in (0, 1]");
   if (frictionRule != kFrictionRuleNames[0] && frictionRule != kFrictionRuleNames[1])
     bad("--friction-rule", "is \"" + frictionRule + "\"; it must be paper or spring");
+  if (contactHandover != kContactHandoverNames[0] && contactHandover != kContactHandoverNames[1])
+    bad("--contact-handover", "is \"" + contactHandover + "\"; it must be blend or paper");
   if (!(stiffnessLevel > 0.0)) bad("--stiffness-level", "must be > 0");
   if (threads < 1 || threads > kMaxThreads) bad("--threads", "must be in [1, " + std::to_string(kMaxThreads) + "]");
   if (maxSteps < 0) bad("--max-steps", "must be >= 0 (0: no limit)");
@@ -165,6 +170,8 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   run.settings.stiffnessLevel = stiffnessLevel;
   run.settings.restitution = en;
   run.settings.friction = mu;
+  run.settings.contactHandover =
+      contactHandover == kContactHandoverNames[0] ? ContactHandover::blend : ContactHandover::paper;
   run.settings.frictionRule = frictionRule == kFrictionRuleNames[0] ? FrictionRule::paper : FrictionRule::spring;
   run.settings.initialPackingFraction = initialPackingFraction;
   run.settings.membraneMassRatio = membraneMassRatio;
@@ -226,6 +233,7 @@ void visitOptions(Options& o, Visit visit) {
   visit("np", o.np);
   visit("mu", o.mu);
   visit("friction_rule", o.frictionRule);
+  visit("contact_handover", o.contactHandover);
   visit("en", o.en);
   visit("pressure", o.pressure);
   visit("stiffness_level", o.stiffnessLevel);
@@ -276,7 +284,7 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
       // their defaults (a checkpoint from before the drag existed ran without it).
       const std::string k = key;
       if (k == "vtk_every" || k == "vtk_resolution" || k == "progress_interval" || k == "checkpoint_every" ||
-          k == "viscous_damping" || k == "skin" || k == "friction_rule")
+          k == "viscous_damping" || k == "skin" || k == "friction_rule" || k == "contact_handover")
         return;
       throw InputError(file, 0, key, "missing from the saved options");
     }

@@ -23,7 +23,8 @@ struct CompactionOptions {
   std::vector<std::uint64_t> seeds{1};  // sweep
   int np = 500;
   double mu = 0.0, en = 0.1, pressure = 1.0, stiffnessLevel = 1e3;
-  std::string frictionRule = "paper";  ///< eq. 3 (physics/coulomb_friction.hpp)
+  std::string frictionRule = "paper";     ///< eq. 3 (physics/coulomb_friction.hpp)
+  std::string contactHandover = "blend";  ///< contact/handover_blend.hpp
   std::uint64_t seed = 1;
   int threads = 1;
   long maxSteps = 3000000;

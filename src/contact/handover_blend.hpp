@@ -30,6 +30,17 @@
 
 namespace rdem {
 
+/// How the narrow phase hands a contact over from one elementary type to another:
+///  - blend: as above, every contact appearing and vanishing with a zero weight, so that
+///    the contact potential is continuous;
+///  - paper: the exact rules alone, every elementary contact carrying its full force
+///    (eqs. 1-3 on each, as the paper and Rockable do): a contact may appear or vanish
+///    with its energy where a third contact covers the place of a handover.
+enum class ContactHandover { blend, paper };
+
+/// The names as the case file spells them, in enum order.
+inline constexpr const char* kContactHandoverNames[] = {"blend", "paper"};
+
 /// The band width of the blends, as a fraction of the smaller sweeping radius: wide enough
 /// that the blend's force, -E grad(weight) ~ k delta^2 / fade, stays a small fraction
 /// of k delta at the overlaps of a packing (1e-3 d), narrow enough that a contact is

@@ -40,13 +40,15 @@ struct PairContext {
   const PosedShape& a;
   const PosedShape& b;
   double radiusA, radiusB, reach, reach2;
-  double blendWidth;  // contact/handover_blend.hpp
+  double blendWidth;  // contact/handover_blend.hpp; 0: ContactHandover::paper, no blend
   std::vector<ContactGeometry>& out;
   CandidateSkips* skips = nullptr;
   const FeaturePair* firstCandidate = nullptr;
   // Kept off every clearance: far more than the rounding of the rules' distances and of
   // the travel (1e-16 of the coordinates), far less than a skin.
   double skipMargin = 0.0;
+
+  bool blends() const { return blendWidth > 0.0; }
 
   /// Clearance of features at squared distance d2.
   double clearance(double d2) const { return d2 >= reach2 ? std::sqrt(d2) - reach : 0.0; }
@@ -81,12 +83,12 @@ double vertexVertex(PairContext& ctx, int va, int vb) {
   bool blended = false;  // a condition fails on a blended handover: weigh instead of rejecting
   for (int e : ctx.b.shape->vertexEdges[vb])
     if (d.dot(otherEnd(ctx.b, e, vb) - y) > 0.0) {  // x lies over an edge of j
-      if (!blendedVertexEdge(*ctx.a.shape, va, *ctx.b.shape, e)) return 0.0;
+      if (!ctx.blends() || !blendedVertexEdge(*ctx.a.shape, va, *ctx.b.shape, e)) return 0.0;
       blended = true;
     }
   for (int e : ctx.a.shape->vertexEdges[va])
     if (d.dot(otherEnd(ctx.a, e, va) - x) < 0.0) {  // y lies over an edge of i
-      if (!blendedVertexEdge(*ctx.b.shape, vb, *ctx.a.shape, e)) return 0.0;
+      if (!ctx.blends() || !blendedVertexEdge(*ctx.b.shape, vb, *ctx.a.shape, e)) return 0.0;
       blended = true;
     }
   double weight = 1.0;
@@ -119,7 +121,7 @@ bool vertexEdge(const PosedShape& P, int v, const PosedShape& Q, int e, double r
   d2 = d.squaredNorm();
   if (d2 >= reach2) return false;
   // From here on d2 < reach2: a failure leaves a clearance of 0.
-  if (blendedVertexEdge(*P.shape, v, *Q.shape, e)) {
+  if (width > 0.0 && blendedVertexEdge(*P.shape, v, *Q.shape, e)) {
     weight = vertexEdgeWeight(P, v, Q, e, width, pIsI, nullptr);
     return weight > 0.0;
   }
@@ -159,7 +161,7 @@ bool vertexFace(const PosedShape& P, int v, const PosedShape& Q, int f, double r
     return false;
   }
   distance2 = 0.0;
-  weight = vertexFaceWeight(P, v, Q, f, width, pIsI, nullptr);
+  weight = width > 0.0 ? vertexFaceWeight(P, v, Q, f, width, pIsI, nullptr) : 1.0;
   return weight > 0.0;
 }
 
@@ -186,7 +188,7 @@ double edgeEdge(PairContext& ctx, int ea, int eb) {
     if (normal.dot(ctx.a.center - ctx.b.center) < 0.0) normal = -normal;
   }
   double weight = 1.0;
-  if (!(ctx.a.shape->sticksOnly && ctx.b.shape->sticksOnly)) {
+  if (ctx.blends() && !(ctx.a.shape->sticksOnly && ctx.b.shape->sticksOnly)) {
     const double sine2 = u.cross(v).squaredNorm() / (u.squaredNorm() * v.squaredNorm());
     weight = edgeEdgeWeight(ctx.a, ea, ctx.b, eb, s, t, sine2, ctx.blendWidth, nullptr);
     if (!(weight > 0.0)) return 0.0;
@@ -362,7 +364,8 @@ void examineCandidates(PairContext& ctx, const FeaturePair* first, const Feature
 }  // namespace
 
 int findContacts(const PosedShape& a, const PosedShape& b, double range, const FeaturePair* first,
-                 const FeaturePair* last, std::vector<ContactGeometry>& out, CandidateSkips* skips) {
+                 const FeaturePair* last, std::vector<ContactGeometry>& out, CandidateSkips* skips,
+                 ContactHandover handover) {
   const size_t before = out.size();
   PairContext ctx{a,
                   b,
@@ -370,7 +373,7 @@ int findContacts(const PosedShape& a, const PosedShape& b, double range, const F
                   b.shape->radius,
                   a.shape->radius + b.shape->radius + range,
                   0.0,
-                  handoverBlendWidth(a.shape->radius, b.shape->radius),
+                  handover == ContactHandover::blend ? handoverBlendWidth(a.shape->radius, b.shape->radius) : 0.0,
                   out};
   ctx.reach2 = ctx.reach * ctx.reach;
   if (skips) {
@@ -402,11 +405,12 @@ bool pointContact(const PosedShape& a, const PosedShape& b, double range, Contac
   return pointContact(a.vertices[0], a.shape->radius, a.center, b.vertices[0], b.shape->radius, b.center, range, out);
 }
 
-int findContacts(const PosedShape& a, const PosedShape& b, double range, std::vector<ContactGeometry>& out) {
+int findContacts(const PosedShape& a, const PosedShape& b, double range, std::vector<ContactGeometry>& out,
+                 ContactHandover handover) {
   thread_local std::vector<FeaturePair> candidates;
   candidates.clear();
   findFeaturePairs(a, b, range, candidates);
-  return findContacts(a, b, range, candidates.data(), candidates.data() + candidates.size(), out);
+  return findContacts(a, b, range, candidates.data(), candidates.data() + candidates.size(), out, nullptr, handover);
 }
 
 }  // namespace rdem

@@ -34,20 +34,24 @@
 // band of 0.1 R, weighted so that each appears and vanishes with weight 0; the force loop
 // adds the gradient of the weights (contact/contact_weight.hpp). Stick pairs (no face, one
 // edge per vertex) keep the exact rules bit for bit. Each contact's `weight` says how much
-// of it counts (1 outside bands).
+// of it counts (1 outside bands). With ContactHandover::paper the exact rules alone decide,
+// every weight is 1.
 #pragma once
 
 #include <vector>
 
 #include "contact/contact_geometry.hpp"
 #include "contact/feature_pairs.hpp"
+#include "contact/handover_blend.hpp"
 #include "contact/posed_shape.hpp"
 
 namespace rdem {
 
 /// Append every elementary contact between grain i (`a`) and grain j (`b`) with overlap
 /// below `range` (range = 0: the touching ones). Returns how many were appended.
-int findContacts(const PosedShape& a, const PosedShape& b, double range, std::vector<ContactGeometry>& out);
+/// `handover`: blended (default) or the exact rules alone (contact/handover_blend.hpp).
+int findContacts(const PosedShape& a, const PosedShape& b, double range, std::vector<ContactGeometry>& out,
+                 ContactHandover handover = ContactHandover::blend);
 
 /// Skipping candidates that cannot touch yet. When a candidate is examined and its
 /// features are farther apart than reach by a clearance c, no rule can fire for it until
@@ -71,7 +75,8 @@ struct CandidateSkips {
 /// candidates hold every feature pair within reach. With `skips`, candidates that cannot
 /// touch yet are not examined (CandidateSkips), with the same result.
 int findContacts(const PosedShape& a, const PosedShape& b, double range, const FeaturePair* first,
-                 const FeaturePair* last, std::vector<ContactGeometry>& out, CandidateSkips* skips = nullptr);
+                 const FeaturePair* last, std::vector<ContactGeometry>& out, CandidateSkips* skips = nullptr,
+                 ContactHandover handover = ContactHandover::blend);
 
 /// True when a grain is a single point swept by its radius (a sphere: one vertex, no
 /// edge): its contacts with another such grain need no candidate list.

@@ -15,7 +15,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void readSimulation(const TomlTable& t, CaseDescription& c) {
   t.allowOnly({"duration", "time_step", "gravity", "seed", "neighbor_skin", "max_overlap", "viscous_damping",
-               "start_time", "start_step", "allow_large_time_step"});
+               "start_time", "start_step", "allow_large_time_step", "contact_handover"});
   if (!t.has("duration")) t.fail("duration", "is required (simulated time to run)");
   c.duration = t.number("duration", 0.0, 0.0, kInf, false);
   c.timeStep = t.number("time_step", 0.0, 0.0, kInf);
@@ -26,6 +26,8 @@ void readSimulation(const TomlTable& t, CaseDescription& c) {
   c.neighborSkin = t.number("neighbor_skin", 0.0, 0.0, kInf);
   c.maxOverlapFraction = t.number("max_overlap", 0.5, 0.0, 1.0, false, true);
   c.viscousDamping = t.number("viscous_damping", 0.0, 0.0, kInf);
+  c.contactHandover = static_cast<ContactHandover>(
+      t.choice("contact_handover", {kContactHandoverNames[0], kContactHandoverNames[1]}, 0));
   c.startTime = t.number("start_time", 0.0);
   c.startStep = t.integer("start_step", 0, 0, kMaxSteps);
 }

@@ -5,18 +5,6 @@
 namespace rdem {
 namespace {
 
-/// The index in `options` of the string t[key] (the default's when absent).
-int readChoice(const TomlTable& t, const char* key, const std::vector<const char*>& options, int defaultOption) {
-  if (!t.has(key)) return defaultOption;
-  const std::string value = t.string(key);
-  std::string known;
-  for (size_t k = 0; k < options.size(); ++k) {
-    if (value == options[k]) return static_cast<int>(k);
-    known += std::string(k ? ", " : "") + '"' + options[k] + '"';
-  }
-  t.fail(key, "is \"" + value + "\"; it must be one of " + known);
-}
-
 template <size_t I = 0>
 bool readLawByName(const std::string& name, const TomlTable& t, const std::vector<std::string>& extraKeys,
                    ForceLaw& out) {
@@ -31,7 +19,7 @@ bool readLawByName(const std::string& name, const TomlTable& t, const std::vecto
     Law law;
     for (const auto& p : Law::parameters())
       law.*(p.field) = t.number(p.key, p.defaultValue, p.minimum, p.maximum, p.minimumIncluded, p.maximumIncluded);
-    for (const auto& c : Law::choices()) c.set(law, readChoice(t, c.key, c.options, c.defaultOption));
+    for (const auto& c : Law::choices()) c.set(law, t.choice(c.key, c.options, c.defaultOption));
     law.completeDefaults([&](const char* key) { return t.has(key); });
     if (const std::optional<LawProblem> problem = law.inconsistency()) t.fail(problem->key, problem->why);
     out = law;

@@ -41,6 +41,7 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
   o << "neighbor_skin = " << sim.neighborSkin() << "\n";
   o << "max_overlap = " << original.maxOverlapFraction << "\n";
   if (sim.viscousDamping() > 0.0) o << "viscous_damping = " << sim.viscousDamping() << "\n";
+  o << "contact_handover = " << quoted(kContactHandoverNames[static_cast<int>(sim.contactHandover())]) << "\n";
   o << "start_time = " << sim.time() << "\n";
   o << "start_step = " << sim.stepCount() << "\n\n";
 

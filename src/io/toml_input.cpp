@@ -124,6 +124,17 @@ std::string TomlTable::string(const std::string& key, const std::string& default
   return has(key) ? string(key) : defaultValue;
 }
 
+int TomlTable::choice(const std::string& key, const std::vector<const char*>& options, int defaultOption) const {
+  if (!has(key)) return defaultOption;
+  const std::string value = string(key);
+  std::string known;
+  for (size_t k = 0; k < options.size(); ++k) {
+    if (value == options[k]) return static_cast<int>(k);
+    known += std::string(k ? ", " : "") + '"' + options[k] + '"';
+  }
+  fail(key, "is \"" + value + "\"; it must be one of " + known);
+}
+
 std::vector<std::vector<double>> TomlTable::numberRows(const std::string& key, size_t rowLength) const {
   const toml::value& v = at(key);
   if (!v.is_array()) fail(key, "must be an array of arrays of " + std::to_string(rowLength) + " numbers");

@@ -43,6 +43,8 @@ class TomlTable {
   bool boolean(const std::string& key, bool defaultValue) const;
   std::string string(const std::string& key) const;
   std::string string(const std::string& key, const std::string& defaultValue) const;
+  /// The index in `options` of the string value (the default when absent).
+  int choice(const std::string& key, const std::vector<const char*>& options, int defaultOption) const;
   /// Arrays of numbers / integers, e.g. vertex lists.
   std::vector<std::vector<double>> numberRows(const std::string& key, size_t rowLength) const;
   std::vector<std::vector<long>> integerRows(const std::string& key) const;

@@ -63,14 +63,17 @@ struct PairWrench {
 // Blended contacts (weight < 1, contact/handover_blend.hpp) store weight * E and exert the
 // force of that potential: the law's force times the weight, plus -E grad(weight), where
 // weigh(c) gives the weight and its gradient (contact/contact_weight.hpp) at the current
-// poses. Other contacts never call it.
-template <class Law, class Weigh>
+// poses. Other contacts never call it. curvature(c) gives the contact's R*
+// (contact/contact_curvature.hpp), asked only by laws that use it.
+template <class Law, class Weigh, class Curvature>
 void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt,
-                                std::vector<PairWrench>& wrenches, Weigh weigh) {
+                                std::vector<PairWrench>& wrenches, Weigh weigh, Curvature curvature) {
   wrenches.resize(contacts.size());
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
-    ContactForce f = law.evaluate(grainContactKinematics(c, grains, dt), c.tangentialSpring);
+    ContactKinematics kinematics = grainContactKinematics(c, grains, dt);
+    if constexpr (Law::usesCurvature) kinematics.curvatureRadius = curvature(c);
+    ContactForce f = law.evaluate(kinematics, c.tangentialSpring);
     const bool blended = c.geometry.weight < 1.0f;
     ContactWeight blend;
     if (blended) [[unlikely]] {
@@ -83,7 +86,7 @@ void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, 
     w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force);
     w.torqueOnJ = (grains.position[c.j] - c.geometry.point).cross(w.force);
     if (blended) [[unlikely]] {  // -E grad(weight)
-      const double energy = law.elasticEnergy(c.geometry.overlap, c.tangentialSpring);
+      const double energy = law.elasticEnergy(c.geometry.overlap, kinematics.curvatureRadius, c.tangentialSpring);
       w.force -= energy * blend.forceOnI;
       w.torqueOnI -= energy * blend.torqueOnI;
       w.torqueOnJ -= energy * blend.torqueOnJ;
@@ -93,29 +96,33 @@ void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, 
   });
 }
 
-template <class Weigh>
+template <class Weigh, class Curvature>
 void evaluateGrainContactForces(const ForceLaw& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt,
-                                std::vector<PairWrench>& wrenches, Weigh weigh) {
-  std::visit([&](const auto& l) { evaluateGrainContactForces(l, contacts, grains, dt, wrenches, weigh); }, law);
+                                std::vector<PairWrench>& wrenches, Weigh weigh, Curvature curvature) {
+  std::visit([&](const auto& l) { evaluateGrainContactForces(l, contacts, grains, dt, wrenches, weigh, curvature); },
+             law);
 }
 
-/// Boundary contacts: partnerVelocity(c) gives the boundary's velocity at the contact.
-template <class Law, class PartnerVelocity>
+/// Boundary contacts: partnerVelocity(c) gives the boundary's velocity at the contact,
+/// curvature(c) its R*.
+template <class Law, class PartnerVelocity, class Curvature>
 void evaluateBoundaryContactForces(const Law& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt,
-                                   PartnerVelocity partnerVelocity) {
+                                   PartnerVelocity partnerVelocity, Curvature curvature) {
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
-    const ContactForce f =
-        law.evaluate(boundaryContactKinematics(c, grains, partnerVelocity(c), dt), c.tangentialSpring);
+    ContactKinematics kinematics = boundaryContactKinematics(c, grains, partnerVelocity(c), dt);
+    if constexpr (Law::usesCurvature) kinematics.curvatureRadius = curvature(c);
+    const ContactForce f = law.evaluate(kinematics, c.tangentialSpring);
     c.normalForce = f.normal;
     c.tangentialForce = f.tangential;
   });
 }
 
-template <class PartnerVelocity>
+template <class PartnerVelocity, class Curvature>
 void evaluateBoundaryContactForces(const ForceLaw& law, std::vector<Contact>& contacts, const GrainSet& grains,
-                                   double dt, PartnerVelocity partnerVelocity) {
-  std::visit([&](const auto& l) { evaluateBoundaryContactForces(l, contacts, grains, dt, partnerVelocity); }, law);
+                                   double dt, PartnerVelocity partnerVelocity, Curvature curvature) {
+  std::visit([&](const auto& l) { evaluateBoundaryContactForces(l, contacts, grains, dt, partnerVelocity, curvature); },
+             law);
 }
 
 /// Force and torque on every grain: gravity, then its grain contacts' wrenches pair by
@@ -159,13 +166,17 @@ inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std
   });
 }
 
-/// Elastic energy stored in a set of contacts (blended ones with their weight).
-inline double contactElasticEnergy(const ForceLaw& law, const std::vector<Contact>& contacts) {
+/// Elastic energy stored in a set of contacts (blended ones with their weight); curvature(c)
+/// gives a contact's R*, asked only by laws that use it.
+template <class Curvature>
+double contactElasticEnergy(const ForceLaw& law, const std::vector<Contact>& contacts, Curvature curvature) {
   return std::visit(
       [&](const auto& l) {
         return deterministicSum(static_cast<long>(contacts.size()), [&](long k) {
           const Contact& c = contacts[k];
-          const double energy = l.elasticEnergy(c.geometry.overlap, c.tangentialSpring);
+          double radius = 0.0;
+          if constexpr (std::decay_t<decltype(l)>::usesCurvature) radius = curvature(c);
+          const double energy = l.elasticEnergy(c.geometry.overlap, radius, c.tangentialSpring);
           return c.geometry.weight < 1.0f ? c.geometry.weight * energy : energy;
         });
       },

@@ -18,6 +18,9 @@ struct ContactKinematics {
   Vec3 normal = Vec3::UnitZ();
   Vec3 tangentialVelocity = Vec3::Zero();
   double effectiveMass = 0.0;  ///< m_i m_j / (m_i + m_j); m_i against a wall
+  /// R*, the contact's effective radius (contact/contact_curvature.hpp); set only for laws
+  /// whose `usesCurvature` is true.
+  double curvatureRadius = 0.0;
   double timeStep = 0.0;
 };
 

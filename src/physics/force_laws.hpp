@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "physics/contact_kinematics.hpp"
+#include "physics/hertz_mindlin.hpp"
 #include "physics/linear_spring_dashpot.hpp"
 
 namespace rdem {
@@ -25,14 +26,15 @@ concept ForceLawLike = std::default_initializable<L> && std::copyable<L> &&
   mutableLaw.completeDefaults([](const char*) { return true; });             ///< defaults that depend on others
   { law.inconsistency() } -> std::same_as<std::optional<LawProblem>>;        ///< parameters that contradict
   { law.evaluate(k, spring) } -> std::same_as<ContactForce>;                 ///< the force; updates the history
-  { law.elasticEnergy(x, spring) } -> std::same_as<double>;                  ///< the potential of the elastic part
-  { law.collisionTime(x) } -> std::same_as<double>;  ///< of a binary collision of effective mass x
-  { law.normalDamping(x) } -> std::same_as<double>;  ///< -df_n/d(normal velocity), unclamped
-  { law.keepsHistory() } -> std::same_as<bool>;      ///< whether springs carry over steps
-  { L::example() } -> std::same_as<L>;               ///< an instance with every term active, for the contract tests
+  { L::usesCurvature } -> std::convertible_to<bool>;            ///< whether evaluate() reads k.curvatureRadius (R*)
+  { law.elasticEnergy(x, x, spring) } -> std::same_as<double>;  ///< of (overlap, R*, spring): the elastic potential
+  { law.collisionTime(x, x) } -> std::same_as<double>;          ///< of a binary collision of (effective mass, R*)
+  { law.normalDamping(x, x, x) } -> std::same_as<double>;       ///< (m_eff, overlap, R*): -df_n/d(normal velocity)
+  { law.keepsHistory() } -> std::same_as<bool>;                 ///< whether springs carry over steps
+  { L::example() } -> std::same_as<L>;  ///< an instance with every term active, for the contract tests
 };
 
-using ForceLaw = std::variant<LinearSpringDashpot>;
+using ForceLaw = std::variant<LinearSpringDashpot, HertzMindlin>;
 
 template <class V>
 struct EveryAlternativeIsForceLawLike;

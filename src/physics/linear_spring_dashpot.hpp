@@ -18,6 +18,7 @@ namespace rdem {
 
 struct LinearSpringDashpot {
   static constexpr const char* name = "linear_spring_dashpot";
+  static constexpr bool usesCurvature = false;
   double normalStiffness = 1e4;      ///< k_n
   double restitution = 0.5;          ///< e_n in (0, 1]
   double tangentialStiffness = 0.0;  ///< k_t
@@ -48,12 +49,17 @@ struct LinearSpringDashpot {
   /// The dashpot's coefficient 2 xi_n sqrt(k_n m_eff) (eq. 1): -df_n / d(normal velocity)
   /// while the force is not clamped.
   double normalDamping(double effectiveMass) const;
+  double normalDamping(double effectiveMass, double, double) const { return normalDamping(effectiveMass); }
   /// Duration of a binary collision of effective mass m (unclamped spring-dashpot).
   double collisionTime(double effectiveMass) const;
+  double collisionTime(double effectiveMass, double) const { return collisionTime(effectiveMass); }
 
   ContactForce evaluate(const ContactKinematics& k, Vec3& tangentialSpring) const;
   /// Energy stored in the springs of one contact: k_n delta_n^2/2 + k_t |delta_t|^2/2.
   double elasticEnergy(double overlap, const Vec3& tangentialSpring) const;
+  double elasticEnergy(double overlap, double, const Vec3& tangentialSpring) const {
+    return elasticEnergy(overlap, tangentialSpring);
+  }
 };
 
 }  // namespace rdem

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "boundary/boundary.hpp"
+#include "contact/handover_blend.hpp"
 #include "geometry/rshape_mesh.hpp"
 #include "geometry/shape.hpp"
 #include "physics/force_laws.hpp"
@@ -67,6 +68,7 @@ struct CaseDescription {
   double neighborSkin = 0.0;  ///< 0: automatic
   double maxOverlapFraction = 0.5;
   double viscousDamping = 0.0;  ///< background drag rate gamma, 1 / time (physics/viscous_damping)
+  ContactHandover contactHandover = ContactHandover::blend;  ///< contact/handover_blend.hpp
   double startTime = 0.0;
   long startStep = 0;
   // [material]

@@ -47,7 +47,8 @@ CaseDescription compactionCase(const CompactionSettings& s) {
   c.seed = s.seed;
   c.density = 1.0;
   c.viscousDamping = s.viscousDamping * std::sqrt(s.pressure / c.density) / d;
-  c.neighborSkin = s.skinRatio * s.shape.radius;  // 0: the engine's default
+  c.neighborSkin = s.skinRatio * s.shape.radius;
+  c.contactHandover = s.contactHandover;  // 0: the engine's default
   LinearSpringDashpot law;
   law.normalStiffness = s.stiffnessLevel * s.pressure * d;
   law.restitution = s.restitution;

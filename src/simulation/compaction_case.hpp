@@ -15,18 +15,19 @@
 namespace rdem {
 
 struct CompactionSettings {
-  Shape shape;                                      ///< principal frame, mass data set
-  int count = 500;                                  ///< Np
-  double pressure = 1.0;                            ///< p
-  double stiffnessLevel = 1e3;                      ///< k_n / (p d)
-  double restitution = 0.1;                         ///< e_n
-  double friction = 0.0;                            ///< mu
-  FrictionRule frictionRule = FrictionRule::paper;  ///< eq. 3
-  double tangentialStiffnessRatio = 2.0 / 7.0;      ///< k_t / k_n
-  double initialPackingFraction = 0.0;              ///< 0: automatic, see initialPackingFractionFor()
-  double membraneMassRatio = 0.0;                   ///< M / (total grain mass); 0: automatic, see membraneMass()
-  double initialSpeed = 0.1;                        ///< largest initial grain speed, in units of sqrt(p / density)
-  double timeStepFraction = 0.0;  ///< dt / shortest collision time; 0: automatic, see timeStepFractionFor()
+  Shape shape;                                               ///< principal frame, mass data set
+  int count = 500;                                           ///< Np
+  double pressure = 1.0;                                     ///< p
+  double stiffnessLevel = 1e3;                               ///< k_n / (p d)
+  double restitution = 0.1;                                  ///< e_n
+  double friction = 0.0;                                     ///< mu
+  FrictionRule frictionRule = FrictionRule::paper;           ///< eq. 3
+  ContactHandover contactHandover = ContactHandover::blend;  ///< contact/handover_blend.hpp
+  double tangentialStiffnessRatio = 2.0 / 7.0;               ///< k_t / k_n
+  double initialPackingFraction = 0.0;                       ///< 0: automatic, see initialPackingFractionFor()
+  double membraneMassRatio = 0.0;  ///< M / (total grain mass); 0: automatic, see membraneMass()
+  double initialSpeed = 0.1;       ///< largest initial grain speed, in units of sqrt(p / density)
+  double timeStepFraction = 0.0;   ///< dt / shortest collision time; 0: automatic, see timeStepFractionFor()
   /// Membrane terminal speed v* (boundary/pressure_sphere.hpp) in units of
   /// d sqrt(k_n / m): a grain hit at v* overlaps by about v* sqrt(m / k_n) = this x d.
   /// 0: no damping, eq. 6 alone.

@@ -46,6 +46,7 @@ void setUpSimulation(const CaseDescription& c, Simulation& sim) {
   if (c.neighborSkin > 0.0) sim.setNeighborSkin(c.neighborSkin);
   sim.setMaxOverlapFraction(c.maxOverlapFraction);
   sim.setViscousDamping(c.viscousDamping);
+  sim.setContactHandover(c.contactHandover);
   sim.setTime(c.startTime, c.startStep);
   for (const Shape& s : c.shapes) sim.addShape(s);
   for (const Boundary& b : c.boundaries) sim.addBoundary(b);

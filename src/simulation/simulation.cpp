@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "contact/contact_curvature.hpp"
 #include "contact/contact_weight.hpp"
 #include "contact/narrow_phase.hpp"
 #include "physics/contact_forces.hpp"
@@ -63,8 +64,11 @@ double Simulation::shortestCollisionTime() const {
     const double pointMassOverMass = 1.0 / (1.0 + reach * reach / s.inertiaPerMass.minCoeff());
     smallest = std::min(smallest, density_ * s.volume * pointMassOverMass);
   }
-  // Two such grains meeting: effective mass m/2.
-  return std::visit([&](const auto& l) { return l.collisionTime(0.5 * smallest); }, law_);
+  // Two such grains meeting: effective mass m/2; for a Hertzian law, at the vertices of the
+  // smallest sweeping radius (R* = R/2, the smallest of any contact type but line contacts).
+  double smallestRadius = 1e300;
+  for (const Shape& s : shapes_) smallestRadius = std::min(smallestRadius, s.radius);
+  return std::visit([&](const auto& l) { return l.collisionTime(0.5 * smallest, 0.5 * smallestRadius); }, law_);
 }
 
 void Simulation::initialize() {
@@ -172,8 +176,9 @@ void Simulation::restore(const RestartState& s) {
   initialized_ = true;
   poseGrains();
   // The saved contacts' blend weights, as the narrow phase gave them at these poses.
-  for (Contact& c : grainContacts_.contacts())
-    c.geometry.weight = static_cast<float>(contactWeight(posed_.view(c.i), posed_.view(c.j), c.geometry).weight);
+  if (handover_ == ContactHandover::blend)
+    for (Contact& c : grainContacts_.contacts())
+      c.geometry.weight = static_cast<float>(contactWeight(posed_.view(c.i), posed_.view(c.j), c.geometry).weight);
 }
 
 void Simulation::poseGrains() {
@@ -239,10 +244,12 @@ void Simulation::detectContacts() {
           }
           if (!features_.mayTouch(p, i, j)) return;  // every candidate is still out of reach
           if (!features_.skipping()) {
-            findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found);
+            findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found, nullptr,
+                         handover_);
           } else {
             CandidateSkips skips = features_.skipsOf(p, i, j);
-            findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found, &skips);
+            findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found, &skips,
+                         handover_);
             features_.recordSkips(p, skips);
           }
           for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
@@ -272,12 +279,17 @@ void Simulation::detectContacts() {
 
 void Simulation::computeForces() {
   StageTimer timer(times_.forces);
-  evaluateGrainContactForces(law_, grainContacts_.contacts(), grains_, dt_, grainWrenches_, [&](const Contact& c) {
-    return contactWeight(posed_.view(c.i), posed_.view(c.j), c.geometry);
-  });
-  evaluateBoundaryContactForces(law_, boundaryContacts_.contacts(), grains_, dt_, [&](const Contact& c) {
-    return std::visit([&](const auto& boundary) { return boundary.velocityAt(c.geometry.point); }, boundaries_[c.j]);
-  });
+  evaluateGrainContactForces(
+      law_, grainContacts_.contacts(), grains_, dt_, grainWrenches_,
+      [&](const Contact& c) { return contactWeight(posed_.view(c.i), posed_.view(c.j), c.geometry); },
+      [&](const Contact& c) { return grainContactCurvature(c); });
+  evaluateBoundaryContactForces(
+      law_, boundaryContacts_.contacts(), grains_, dt_,
+      [&](const Contact& c) {
+        return std::visit([&](const auto& boundary) { return boundary.velocityAt(c.geometry.point); },
+                          boundaries_[c.j]);
+      },
+      [&](const Contact& c) { return boundaryContactCurvature(c); });
   gatherContactForces(grains_, gravity_, grainWrenches_, grainContacts_.groupBegin(), neighbors_.pairsOfGrainBegin(),
                       neighbors_.pairsOfGrain(), boundaryContacts_.contacts(), boundaryContacts_.groupBegin());
   applyViscousDamping(grains_, viscousDamping_);
@@ -298,7 +310,10 @@ BoundaryLoad Simulation::boundaryLoad(int b) const {
           if (c.j != b) return Sums::Zero();
           const Vec3 onBoundary = -(c.normalForce * c.geometry.normal + c.tangentialForce);
           Sums term;
-          term << c.normalForce, c.normalForce > 0.0 ? law.normalDamping(grains_.mass[c.i]) : 0.0, onBoundary;
+          const double damping = c.normalForce > 0.0 ? law.normalDamping(grains_.mass[c.i], c.geometry.overlap,
+                                                                         boundaryContactCurvature(c))
+                                                     : 0.0;
+          term << c.normalForce, damping, onBoundary;
           return term;
         });
       },
@@ -422,9 +437,17 @@ double Simulation::kineticEnergy() const {
 }
 
 double Simulation::elasticEnergy() const {
-  return contactElasticEnergy(law_, grainContacts_.contacts()) +
-         contactElasticEnergy(law_, boundaryContacts_.contacts());
+  return contactElasticEnergy(law_, grainContacts_.contacts(),
+                              [&](const Contact& c) { return grainContactCurvature(c); }) +
+         contactElasticEnergy(law_, boundaryContacts_.contacts(),
+                              [&](const Contact& c) { return boundaryContactCurvature(c); });
 }
+
+double Simulation::grainContactCurvature(const Contact& c) const {
+  return contactCurvatureRadius(posed_.view(c.i), posed_.view(c.j), c.geometry);
+}
+
+double Simulation::boundaryContactCurvature(const Contact& c) const { return shapes_[grains_.shape[c.i]].radius; }
 
 double Simulation::potentialEnergy() const { return gravitationalPotentialEnergy(grains_, gravity_); }
 

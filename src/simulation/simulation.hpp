@@ -22,6 +22,7 @@
 #include "boundary/boundary.hpp"
 #include "contact/contact_store.hpp"
 #include "contact/feature_pair_list.hpp"
+#include "contact/handover_blend.hpp"
 #include "contact/neighbor_list.hpp"
 #include "contact/posed_shape.hpp"
 #include "geometry/shape.hpp"
@@ -57,6 +58,8 @@ class Simulation {
   /// The pressure-controlled membrane of eq. 6 (at most one: a second replaces the first).
   int setPressureSphere(const PressureSphere& sphere);
   void setForceLaw(const ForceLaw& law) { law_ = law; }
+  /// How contacts hand over between elementary types (contact/handover_blend.hpp).
+  void setContactHandover(ContactHandover handover) { handover_ = handover; }
   void setDensity(double density) { density_ = density; }
   void setGravity(const Vec3& g) { gravity_ = g; }
   void setTimeStep(double dt) { dt_ = dt; }
@@ -116,6 +119,7 @@ class Simulation {
   /// Grain-boundary contacts, grouped by grain; Contact::j is the boundary id.
   const ContactStore& boundaryContacts() const { return boundaryContacts_; }
   const ForceLaw& forceLaw() const { return law_; }
+  ContactHandover contactHandover() const { return handover_; }
   double density() const { return density_; }
   const Vec3& gravity() const { return gravity_; }
   double timeStep() const { return dt_; }
@@ -145,6 +149,9 @@ class Simulation {
 
   double kineticEnergy() const;
   double elasticEnergy() const;
+  /// R* of a grain contact and of a boundary contact (contact/contact_curvature.hpp).
+  double grainContactCurvature(const Contact& c) const;
+  double boundaryContactCurvature(const Contact& c) const;
   double potentialEnergy() const;
 
  private:
@@ -164,6 +171,7 @@ class Simulation {
   GrainSet grains_;
   std::vector<Boundary> boundaries_;
   ForceLaw law_{LinearSpringDashpot{}};
+  ContactHandover handover_ = ContactHandover::blend;
   double density_ = 1.0;
   Vec3 gravity_ = Vec3::Zero();
   double dt_ = 0.0;

@@ -178,7 +178,7 @@ std::vector<std::string> Simulation::validate() const {
       const double reach = a.shape->boundingRadius + b.shape->boundingRadius;
       if ((a.center - b.center).squaredNorm() >= reach * reach) continue;
       found.clear();
-      findContacts(a, b, 0.0, found);
+      findContacts(a, b, 0.0, found, handover_);
       if (found.empty()) continue;
       if (!listed) {
         report("grains " + std::to_string(i) + " and " + std::to_string(j) + " touch but are not a neighbour pair");

@@ -48,6 +48,7 @@ const char* kCollisionToml = R"([simulation]
 duration = 0.05
 time_step = 1e-5
 gravity = [0.0, 0.0, 0.0]
+contact_handover = "paper"
 
 [material]
 density = 2700.0
@@ -222,8 +223,8 @@ TEST_F(RockableRun, ExportedCaseRunsInRdem) {
   EXPECT_EQ(o.exitCode, 0) << o.stderrText;
   EXPECT_NE(o.stderrText.find("becomes an infinite wall"), std::string::npos) << o.stderrText;
   // --quiet: no warnings either.
-  const Outcome quiet = runRdem("run " + (dir_ / "rockable" / "conf0").string() + " --out " +
-                                (dir_ / "out_quiet").string() + " --quiet");
+  const Outcome quiet =
+      runRdem("run " + (dir_ / "rockable" / "conf0").string() + " --out " + (dir_ / "out_quiet").string() + " --quiet");
   EXPECT_EQ(quiet.exitCode, 0) << quiet.stderrText;
   EXPECT_EQ(quiet.stderrText, "");
 }

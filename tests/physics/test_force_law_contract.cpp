@@ -5,7 +5,8 @@
 //    gradient of elasticEnergy, f_n = -dE/d(delta_n) and f_t = -dE/d(delta_t) while the
 //    contact sticks. Central differences of step h = 1e-4 |x| have a truncation error of
 //    (h/x)^2 E'''/E'' x ~ 1e-8 relative for a power law of x, and a rounding error of
-//    eps E / h ~ 1e-12 relative: the tolerance is 1e-7 of the force.
+//    eps E / h: the tolerance is 1e-7 of the force plus that rounding (which matters for the
+//    tangential force of a stiff law, small beside the normal part of E).
 //  - symmetry i <-> j: the same contact seen from j (normal, tangential velocity and spring
 //    reversed; overlap and normal velocity unchanged) gives the same f_n and the opposite
 //    f_t and spring, exactly (sign changes are exact in IEEE arithmetic);
@@ -15,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <variant>
 
 #include "physics/force_laws.hpp"
@@ -29,6 +31,8 @@ template <class Law>
 class ForceLawContract : public ::testing::Test {};
 TYPED_TEST_SUITE(ForceLawContract, support::VariantTypes<ForceLaw>);
 
+constexpr double kCurvatureRadius = 0.05;  ///< R* of the test contacts
+
 /// A contact of overlap `overlap` along z, at rest, between grains of effective mass 0.5.
 ContactKinematics restingContact(double overlap) {
   ContactKinematics k;
@@ -36,6 +40,7 @@ ContactKinematics restingContact(double overlap) {
   k.normal = Vec3::UnitZ();
   k.effectiveMass = 0.5;
   k.timeStep = 1e-4;
+  k.curvatureRadius = kCurvatureRadius;
   return k;
 }
 
@@ -45,14 +50,15 @@ TYPED_TEST(ForceLawContract, NormalForceAtRestIsMinusTheGradientOfTheElasticEner
     Vec3 spring = Vec3::Zero();
     const double force = law.evaluate(restingContact(overlap), spring).normal;
     const double h = 1e-4 * std::abs(overlap);
-    const double gradient =
-        (law.elasticEnergy(overlap + h, Vec3::Zero()) - law.elasticEnergy(overlap - h, Vec3::Zero())) / (2 * h);
+    const double gradient = (law.elasticEnergy(overlap + h, kCurvatureRadius, Vec3::Zero()) -
+                             law.elasticEnergy(overlap - h, kCurvatureRadius, Vec3::Zero())) /
+                            (2 * h);
     EXPECT_GT(force, 0.0) << "an overlapping contact at rest must push";
     EXPECT_NEAR(force, -gradient, 1e-7 * std::abs(force)) << "overlap " << overlap;
   }
   Vec3 spring = Vec3::Zero();
   EXPECT_EQ(law.evaluate(restingContact(1e-3), spring).normal, 0.0) << "apart, no force";
-  EXPECT_EQ(law.elasticEnergy(1e-3, Vec3::Zero()), 0.0);
+  EXPECT_EQ(law.elasticEnergy(1e-3, kCurvatureRadius, Vec3::Zero()), 0.0);
 }
 
 TYPED_TEST(ForceLawContract, StickingTangentialForceIsMinusTheGradientOfTheElasticEnergy) {
@@ -74,9 +80,13 @@ TYPED_TEST(ForceLawContract, StickingTangentialForceIsMinusTheGradientOfTheElast
   for (int axis = 0; axis < 2; ++axis) {
     const double h = 1e-4 * spring.norm();
     const Vec3 step = h * Vec3::Unit(axis);
-    const double gradient =
-        (law.elasticEnergy(overlap, spring + step) - law.elasticEnergy(overlap, spring - step)) / (2 * h);
-    EXPECT_NEAR(f.tangential[axis], -gradient, 1e-7 * f.tangential.norm()) << "axis " << axis;
+    const double gradient = (law.elasticEnergy(overlap, kCurvatureRadius, spring + step) -
+                             law.elasticEnergy(overlap, kCurvatureRadius, spring - step)) /
+                            (2 * h);
+    // The normal part of E cancels in the difference but sets its rounding: eps E / h.
+    const double rounding =
+        4.0 * std::numeric_limits<double>::epsilon() * law.elasticEnergy(overlap, kCurvatureRadius, spring) / h;
+    EXPECT_NEAR(f.tangential[axis], -gradient, 1e-7 * f.tangential.norm() + rounding) << "axis " << axis;
   }
 }
 
@@ -106,8 +116,8 @@ TYPED_TEST(ForceLawContract, AContactKeepsASpringOnlyUnderALawWithHistory) {
   Vec3 spring = Vec3::Zero();
   for (int n = 0; n < 10; ++n) law.evaluate(k, spring);
   EXPECT_EQ(spring.norm() > 0.0, law.keepsHistory());
-  EXPECT_GT(law.collisionTime(0.5), 0.0);
-  EXPECT_GE(law.normalDamping(0.5), 0.0);
+  EXPECT_GT(law.collisionTime(0.5, kCurvatureRadius), 0.0);
+  EXPECT_GE(law.normalDamping(0.5, -1e-3, kCurvatureRadius), 0.0);
   EXPECT_FALSE(law.inconsistency().has_value()) << "the example must be a valid law";
 }
 

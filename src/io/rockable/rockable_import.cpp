@@ -83,6 +83,7 @@ class Importer {
     const double tmax = conf_.tmax.given() ? conf_.tmax.value : kDefaultTmax;
     c.timeStep = conf_.dt.given() ? conf_.dt.value : kDefaultTimeStep;
     c.timeStepLine = conf_.dt.line;
+    c.contactHandover = ContactHandover::paper;  // Rockable's rules: eq. 1 on every elementary contact
     if (!conf_.tmax.given())
       warn(0, "tmax", "not given: Rockable's default " + shortestNumber(kDefaultTmax) + " is used");
     if (!conf_.dt.given())
