@@ -43,6 +43,7 @@ set(RDEM_TEST_SOURCES
   io/vtk/test_vtk_paraview.cpp
   io/vtk/test_vtk_xml_appended.cpp
   physics/test_binary_collision.cpp
+  physics/test_cohesion.cpp
   physics/test_energy_conservation.cpp
   physics/test_force_law_contract.cpp
   physics/test_free_rotation.cpp
@@ -68,6 +69,7 @@ set(RDEM_NON_UNIT_TEST_SOURCES
   app/test_vtk_commands.cpp
   io/vtk/test_vtk_paraview.cpp
   physics/test_binary_collision.cpp
+  physics/test_cohesion.cpp
   physics/test_energy_conservation.cpp
   physics/test_force_law_contract.cpp
   physics/test_free_rotation.cpp
@@ -95,7 +97,7 @@ set(RDEM_VALIDATION_TESTS
   Compaction.* VtkParaView.* VtkCommands.* Interrupt.* Resume.* NarrowPhase.DistanceMatchesBruteForceOnRandomPoses)
 set(RDEM_PHYSICS_TESTS
   *BinaryCollision.* *EnergyConservation.* *ForceLawContract* FreeRotation.* Incline.* RestingStack.* ViscousDamping.*
-  LinearSpringDashpot.* Determinism.* FrictionRules.* HertzMindlin.*)
+  LinearSpringDashpot.* Determinism.* FrictionRules.* HertzMindlin.* Cohesion.*)
 list(JOIN RDEM_VALIDATION_TESTS ":" validation_filter)
 list(JOIN RDEM_PHYSICS_TESTS ":" physics_filter)
 

@@ -42,7 +42,7 @@ void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const
     counts.clear();
     for (long p = sliceBegin(count, t, threads); p < sliceBegin(count, t + 1, threads); ++p) {
       const size_t before = mine.size();
-      findFeaturePairs(posed.view(pairs[p].first), posed.view(pairs[p].second), skin_, mine);
+      findFeaturePairs(posed.view(pairs[p].first), posed.view(pairs[p].second), skin_ + range_, mine);
       counts.push_back(mine.size() - before);
     }
   });

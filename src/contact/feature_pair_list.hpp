@@ -22,7 +22,11 @@ namespace rdem {
 
 class FeaturePairList {
  public:
-  void setSkin(double skin) { skin_ = skin; }
+  /// Candidates within skin + range, valid while displacements stay below the skin.
+  void setSkin(double skin, double range = 0.0) {
+    skin_ = skin;
+    range_ = range;
+  }
   double skin() const { return skin_; }
 
   /// True when the skeletons may have moved enough since the last build to bring a
@@ -56,7 +60,7 @@ class FeaturePairList {
   long rebuildCount() const { return rebuilds_; }
 
  private:
-  double skin_ = 0.0;
+  double skin_ = 0.0, range_ = 0.0;
   bool skipping_ = true;
   long rebuilds_ = 0;
   std::vector<double> travel_;     // per grain, since the build

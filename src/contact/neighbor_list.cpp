@@ -40,7 +40,7 @@ void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<d
   // 27 surrounding cells. Cap the number of cells for dilute systems.
   // The counts are taken in floating point before any conversion: grains far apart (or a
   // blown-up state) would overflow an integer count of tiny cells.
-  double cell = 2.0 * maxRadius + skin_;
+  double cell = 2.0 * maxRadius + skin_ + range_;
   const Vec3 extent = hi - lo;
   auto cellsAlong = [&](double length) { return std::floor(length / cell) + 1.0; };
   while (cellsAlong(extent.x()) * cellsAlong(extent.y()) * cellsAlong(extent.z()) > 8.0 * n + 64) cell *= 1.5;
@@ -81,7 +81,7 @@ void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<d
           for (int k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
             const int j = grainsByCell_[k];
             if (j <= i) continue;
-            const double reach = boundingRadii[i] + boundingRadii[j] + skin_;
+            const double reach = boundingRadii[i] + boundingRadii[j] + skin_ + range_;
             if ((positions[j] - p).squaredNorm() < reach * reach) candidates_.push_back(j);
           }
         }

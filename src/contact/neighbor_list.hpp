@@ -13,7 +13,12 @@ namespace rdem {
 
 class NeighborList {
  public:
-  void setSkin(double skin) { skin_ = skin; }
+  /// Lists the pairs within skin + range, valid while displacements stay below the skin
+  /// (range: the largest gap at which contacts act, e.g. a cohesion's cut-off).
+  void setSkin(double skin, double range = 0.0) {
+    skin_ = skin;
+    range_ = range;
+  }
   double skin() const { return skin_; }
 
   /// True when grains may have moved enough since the last build to miss a contact.
@@ -33,7 +38,7 @@ class NeighborList {
 
  private:
   void indexPairsByGrain(int grains);
-  double skin_ = 0.0;
+  double skin_ = 0.0, range_ = 0.0;
   long rebuilds_ = 0;
   std::vector<std::pair<int, int>> pairs_;
   std::vector<Vec3> positionsAtBuild_;

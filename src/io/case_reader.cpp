@@ -58,7 +58,9 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
   readSimulation(simulation, c);
 
   const TomlTable material = root.table("material");
-  c.law = readForceLaw(material, {"density"});
+  c.law = readForceLaw(material, {"density", "cohesion", "cohesion_range"});
+  c.cohesion.force = material.number("cohesion", 0.0, 0.0, kInf);
+  c.cohesion.range = material.number("cohesion_range", 0.0, 0.0, kInf);
   c.density = material.number("density", 1.0, 0.0, kInf, false);
 
   std::map<std::string, int> names;

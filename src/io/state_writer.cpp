@@ -51,6 +51,8 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
   o << "law = " << quoted(law.name) << "\n";
   for (const auto& [key, value] : law.numbers) o << key << " = " << value << "\n";
   for (const auto& [key, value] : law.words) o << key << " = " << quoted(value) << "\n";
+  if (sim.cohesion().active())
+    o << "cohesion = " << sim.cohesion().force << "\ncohesion_range = " << sim.cohesion().range << "\n";
 
   for (const Shape& s : sim.shapes()) {
     o << "\n[[shape]]\nname = " << quoted(s.name) << "\nkind = \"explicit\"\nradius = " << s.radius << "\n";

@@ -9,11 +9,28 @@
 
 #include "contact/contact_store.hpp"
 #include "contact/contact_weight.hpp"
+#include "physics/cohesion.hpp"
 #include "physics/force_laws.hpp"
 #include "physics/grain_set.hpp"
 #include "support/parallel.hpp"
 
 namespace rdem {
+
+/// The law's force plus the cohesive pull. With cohesion, contacts are found up to its
+/// range, and the law acts only on those that touch (overlap < 0).
+template <class Law>
+ContactForce lawForce(const Law& law, const Cohesion& cohesion, const ContactKinematics& k, Vec3& tangentialSpring) {
+  if (!cohesion.active()) [[likely]]
+    return law.evaluate(k, tangentialSpring);
+  ContactForce f;
+  if (k.overlap < 0.0) {
+    f = law.evaluate(k, tangentialSpring);
+  } else {
+    tangentialSpring.setZero();
+  }
+  f.normal += cohesion.normalForce(k.overlap);
+  return f;
+}
 
 /// Kinematics of the grain contact c between grains c.i and c.j.
 inline ContactKinematics grainContactKinematics(const Contact& c, const GrainSet& grains, double dt) {
@@ -66,14 +83,15 @@ struct PairWrench {
 // poses. Other contacts never call it. curvature(c) gives the contact's R*
 // (contact/contact_curvature.hpp), asked only by laws that use it.
 template <class Law, class Weigh, class Curvature>
-void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt,
-                                std::vector<PairWrench>& wrenches, Weigh weigh, Curvature curvature) {
+void evaluateGrainContactForces(const Law& law, const Cohesion& cohesion, std::vector<Contact>& contacts,
+                                const GrainSet& grains, double dt, std::vector<PairWrench>& wrenches, Weigh weigh,
+                                Curvature curvature) {
   wrenches.resize(contacts.size());
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
     ContactKinematics kinematics = grainContactKinematics(c, grains, dt);
     if constexpr (Law::usesCurvature) kinematics.curvatureRadius = curvature(c);
-    ContactForce f = law.evaluate(kinematics, c.tangentialSpring);
+    ContactForce f = lawForce(law, cohesion, kinematics, c.tangentialSpring);
     const bool blended = c.geometry.weight < 1.0f;
     ContactWeight blend;
     if (blended) [[unlikely]] {
@@ -86,7 +104,8 @@ void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, 
     w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force);
     w.torqueOnJ = (grains.position[c.j] - c.geometry.point).cross(w.force);
     if (blended) [[unlikely]] {  // -E grad(weight)
-      const double energy = law.elasticEnergy(c.geometry.overlap, kinematics.curvatureRadius, c.tangentialSpring);
+      const double energy = law.elasticEnergy(c.geometry.overlap, kinematics.curvatureRadius, c.tangentialSpring) +
+                            cohesion.potential(c.geometry.overlap);
       w.force -= energy * blend.forceOnI;
       w.torqueOnI -= energy * blend.torqueOnI;
       w.torqueOnJ -= energy * blend.torqueOnJ;
@@ -97,32 +116,39 @@ void evaluateGrainContactForces(const Law& law, std::vector<Contact>& contacts, 
 }
 
 template <class Weigh, class Curvature>
-void evaluateGrainContactForces(const ForceLaw& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt,
-                                std::vector<PairWrench>& wrenches, Weigh weigh, Curvature curvature) {
-  std::visit([&](const auto& l) { evaluateGrainContactForces(l, contacts, grains, dt, wrenches, weigh, curvature); },
-             law);
+void evaluateGrainContactForces(const ForceLaw& law, const Cohesion& cohesion, std::vector<Contact>& contacts,
+                                const GrainSet& grains, double dt, std::vector<PairWrench>& wrenches, Weigh weigh,
+                                Curvature curvature) {
+  std::visit(
+      [&](const auto& l) { evaluateGrainContactForces(l, cohesion, contacts, grains, dt, wrenches, weigh, curvature); },
+      law);
 }
 
 /// Boundary contacts: partnerVelocity(c) gives the boundary's velocity at the contact,
 /// curvature(c) its R*.
 template <class Law, class PartnerVelocity, class Curvature>
-void evaluateBoundaryContactForces(const Law& law, std::vector<Contact>& contacts, const GrainSet& grains, double dt,
-                                   PartnerVelocity partnerVelocity, Curvature curvature) {
+void evaluateBoundaryContactForces(const Law& law, const Cohesion& cohesion, std::vector<Contact>& contacts,
+                                   const GrainSet& grains, double dt, PartnerVelocity partnerVelocity,
+                                   Curvature curvature) {
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
     ContactKinematics kinematics = boundaryContactKinematics(c, grains, partnerVelocity(c), dt);
     if constexpr (Law::usesCurvature) kinematics.curvatureRadius = curvature(c);
-    const ContactForce f = law.evaluate(kinematics, c.tangentialSpring);
+    const ContactForce f = lawForce(law, cohesion, kinematics, c.tangentialSpring);
     c.normalForce = f.normal;
     c.tangentialForce = f.tangential;
   });
 }
 
 template <class PartnerVelocity, class Curvature>
-void evaluateBoundaryContactForces(const ForceLaw& law, std::vector<Contact>& contacts, const GrainSet& grains,
-                                   double dt, PartnerVelocity partnerVelocity, Curvature curvature) {
-  std::visit([&](const auto& l) { evaluateBoundaryContactForces(l, contacts, grains, dt, partnerVelocity, curvature); },
-             law);
+void evaluateBoundaryContactForces(const ForceLaw& law, const Cohesion& cohesion, std::vector<Contact>& contacts,
+                                   const GrainSet& grains, double dt, PartnerVelocity partnerVelocity,
+                                   Curvature curvature) {
+  std::visit(
+      [&](const auto& l) {
+        evaluateBoundaryContactForces(l, cohesion, contacts, grains, dt, partnerVelocity, curvature);
+      },
+      law);
 }
 
 /// Force and torque on every grain: gravity, then its grain contacts' wrenches pair by
@@ -169,14 +195,16 @@ inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std
 /// Elastic energy stored in a set of contacts (blended ones with their weight); curvature(c)
 /// gives a contact's R*, asked only by laws that use it.
 template <class Curvature>
-double contactElasticEnergy(const ForceLaw& law, const std::vector<Contact>& contacts, Curvature curvature) {
+double contactElasticEnergy(const ForceLaw& law, const Cohesion& cohesion, const std::vector<Contact>& contacts,
+                            Curvature curvature) {
   return std::visit(
       [&](const auto& l) {
         return deterministicSum(static_cast<long>(contacts.size()), [&](long k) {
           const Contact& c = contacts[k];
           double radius = 0.0;
           if constexpr (std::decay_t<decltype(l)>::usesCurvature) radius = curvature(c);
-          const double energy = l.elasticEnergy(c.geometry.overlap, radius, c.tangentialSpring);
+          const double energy =
+              l.elasticEnergy(c.geometry.overlap, radius, c.tangentialSpring) + cohesion.potential(c.geometry.overlap);
           return c.geometry.weight < 1.0f ? c.geometry.weight * energy : energy;
         });
       },

@@ -11,6 +11,7 @@
 #include "contact/handover_blend.hpp"
 #include "geometry/rshape_mesh.hpp"
 #include "geometry/shape.hpp"
+#include "physics/cohesion.hpp"
 #include "physics/force_laws.hpp"
 #include "simulation/random_insertion.hpp"
 
@@ -74,6 +75,7 @@ struct CaseDescription {
   // [material]
   double density = 1.0;
   ForceLaw law{LinearSpringDashpot{}};
+  Cohesion cohesion;  ///< `cohesion`, `cohesion_range` (physics/cohesion.hpp)
   // [[shape]]: in their principal frames, mass data set.
   std::vector<Shape> shapes;
   // [[grain]], [[insert]]

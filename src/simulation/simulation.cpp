@@ -85,8 +85,8 @@ void Simulation::initialize() {
 }
 
 void Simulation::prepareCaches() {
-  neighbors_.setSkin(skin_);
-  features_.setSkin(skin_);
+  neighbors_.setSkin(skin_, cohesion_.range);
+  features_.setSkin(skin_, cohesion_.range);
   std::vector<const Shape*> grainShapes;
   boundingRadii_.clear();
   for (int g = 0; g < grains_.size(); ++g) {
@@ -226,7 +226,7 @@ void Simulation::detectContacts() {
         __builtin_prefetch(r + ahead);
       }
       ContactGeometry g;
-      if (pointContact(x[i], r[i], centre[i], x[j], r[j], centre[j], 0.0, g))
+      if (pointContact(x[i], r[i], centre[i], x[j], r[j], centre[j], cohesion_.range, g))
         out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
     });
   } else {
@@ -244,12 +244,12 @@ void Simulation::detectContacts() {
           }
           if (!features_.mayTouch(p, i, j)) return;  // every candidate is still out of reach
           if (!features_.skipping()) {
-            findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found, nullptr,
-                         handover_);
+            findContacts(posed_.view(i), posed_.view(j), cohesion_.range, features_.begin(p), features_.end(p), found,
+                         nullptr, handover_);
           } else {
             CandidateSkips skips = features_.skipsOf(p, i, j);
-            findContacts(posed_.view(i), posed_.view(j), 0.0, features_.begin(p), features_.end(p), found, &skips,
-                         handover_);
+            findContacts(posed_.view(i), posed_.view(j), cohesion_.range, features_.begin(p), features_.end(p), found,
+                         &skips, handover_);
             features_.recordSkips(p, skips);
           }
           for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
@@ -270,7 +270,7 @@ void Simulation::detectContacts() {
     const PosedShape grain = posed_.view(g);
     for (int b = 0; b < static_cast<int>(boundaries_.size()); ++b) {
       found.clear();
-      std::visit([&](const auto& boundary) { boundary.findContacts(grain, 0.0, found); }, boundaries_[b]);
+      std::visit([&](const auto& boundary) { boundary.findContacts(grain, cohesion_.range, found); }, boundaries_[b]);
       for (const ContactGeometry& c : found) out.push_back(Contact{g, b, c, Vec3::Zero(), 0.0, Vec3::Zero()});
     }
   });
@@ -280,11 +280,11 @@ void Simulation::detectContacts() {
 void Simulation::computeForces() {
   StageTimer timer(times_.forces);
   evaluateGrainContactForces(
-      law_, grainContacts_.contacts(), grains_, dt_, grainWrenches_,
+      law_, cohesion_, grainContacts_.contacts(), grains_, dt_, grainWrenches_,
       [&](const Contact& c) { return contactWeight(posed_.view(c.i), posed_.view(c.j), c.geometry); },
       [&](const Contact& c) { return grainContactCurvature(c); });
   evaluateBoundaryContactForces(
-      law_, boundaryContacts_.contacts(), grains_, dt_,
+      law_, cohesion_, boundaryContacts_.contacts(), grains_, dt_,
       [&](const Contact& c) {
         return std::visit([&](const auto& boundary) { return boundary.velocityAt(c.geometry.point); },
                           boundaries_[c.j]);
@@ -437,9 +437,9 @@ double Simulation::kineticEnergy() const {
 }
 
 double Simulation::elasticEnergy() const {
-  return contactElasticEnergy(law_, grainContacts_.contacts(),
+  return contactElasticEnergy(law_, cohesion_, grainContacts_.contacts(),
                               [&](const Contact& c) { return grainContactCurvature(c); }) +
-         contactElasticEnergy(law_, boundaryContacts_.contacts(),
+         contactElasticEnergy(law_, cohesion_, boundaryContacts_.contacts(),
                               [&](const Contact& c) { return boundaryContactCurvature(c); });
 }
 

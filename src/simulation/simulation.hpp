@@ -58,6 +58,8 @@ class Simulation {
   /// The pressure-controlled membrane of eq. 6 (at most one: a second replaces the first).
   int setPressureSphere(const PressureSphere& sphere);
   void setForceLaw(const ForceLaw& law) { law_ = law; }
+  /// A pull added to the force law within a cut-off gap (physics/cohesion.hpp).
+  void setCohesion(const Cohesion& cohesion) { cohesion_ = cohesion; }
   /// How contacts hand over between elementary types (contact/handover_blend.hpp).
   void setContactHandover(ContactHandover handover) { handover_ = handover; }
   void setDensity(double density) { density_ = density; }
@@ -120,6 +122,7 @@ class Simulation {
   const ContactStore& boundaryContacts() const { return boundaryContacts_; }
   const ForceLaw& forceLaw() const { return law_; }
   ContactHandover contactHandover() const { return handover_; }
+  const Cohesion& cohesion() const { return cohesion_; }
   double density() const { return density_; }
   const Vec3& gravity() const { return gravity_; }
   double timeStep() const { return dt_; }
@@ -172,6 +175,7 @@ class Simulation {
   std::vector<Boundary> boundaries_;
   ForceLaw law_{LinearSpringDashpot{}};
   ContactHandover handover_ = ContactHandover::blend;
+  Cohesion cohesion_;
   double density_ = 1.0;
   Vec3 gravity_ = Vec3::Zero();
   double dt_ = 0.0;

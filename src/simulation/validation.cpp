@@ -178,7 +178,7 @@ std::vector<std::string> Simulation::validate() const {
       const double reach = a.shape->boundingRadius + b.shape->boundingRadius;
       if ((a.center - b.center).squaredNorm() >= reach * reach) continue;
       found.clear();
-      findContacts(a, b, 0.0, found, handover_);
+      findContacts(a, b, cohesion_.range, found, handover_);
       if (found.empty()) continue;
       if (!listed) {
         report("grains " + std::to_string(i) + " and " + std::to_string(j) + " touch but are not a neighbour pair");
@@ -197,7 +197,8 @@ std::vector<std::string> Simulation::validate() const {
   for (int g = 0; g < n; ++g)
     for (int b = 0; b < static_cast<int>(boundaries_.size()); ++b) {
       found.clear();
-      std::visit([&](const auto& bound) { bound.findContacts(posed_.view(g), 0.0, found); }, boundaries_[b]);
+      std::visit([&](const auto& bound) { bound.findContacts(posed_.view(g), cohesion_.range, found); },
+                 boundaries_[b]);
       size_t listed = 0;
       for (size_t k = boundaryGroups[g]; k < boundaryGroups[g + 1]; ++k) listed += boundary[k].j == b;
       if (listed != found.size())
