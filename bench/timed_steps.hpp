@@ -1,9 +1,12 @@
 // Shared by the step benchmarks: set a case up, warm it, time the benchmark's steps and
 // report grain-steps per second, contacts and Verlet pairs per grain, and the share of
-// each stage of the step (Simulation's stage timers) over the timed steps only.
+// each stage of the step (Simulation's stage timers) over the timed steps only, and the
+// force stage's time per contact and step.
 #pragma once
 
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
 
 #include "analysis/contact_counts.hpp"
 #include "simulation/case_description.hpp"
@@ -32,6 +35,8 @@ inline void timeSteps(benchmark::State& state, const CaseDescription& c, Simulat
   state.counters["broad_%"] = 100.0 * (after.broadPhase - before.broadPhase) / total;
   state.counters["narrow_%"] = 100.0 * (after.narrowPhase - before.narrowPhase) / total;
   state.counters["forces_%"] = 100.0 * (after.forces - before.forces) / total;
+  state.counters["force_ns_per_contact"] =
+      1e9 * (after.forces - before.forces) / (double(steps) * double(std::max(1L, n.grainGrain + n.grainWall)));
   state.counters["integrate_%"] = 100.0 * (after.integration - before.integration + after.pose - before.pose) / total;
 }
 

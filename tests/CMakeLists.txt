@@ -36,6 +36,7 @@ set(RDEM_TEST_SOURCES
   io/test_checkpoint.cpp
   io/test_compaction_summary.cpp
   io/test_earlier_run.cpp
+  io/test_example_cases.cpp
   io/test_obj_reader.cpp
   io/test_state_writer.cpp
   io/test_timeseries_writer.cpp

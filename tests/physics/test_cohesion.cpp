@@ -14,6 +14,8 @@
 
 #include "simulation/simulation.hpp"
 #include "support/analytic_shapes.hpp"
+#include "support/frictional_pour.hpp"
+#include "support/resume_check.hpp"
 
 using namespace rdem;
 
@@ -98,4 +100,13 @@ TEST(Cohesion, AnElasticImpactGivesBackTheWorkOfThePull) {
     const double budget = 2.0 * force * fastest * dt + std::pow(kPi * dt / contactTime, 2) * e0;
     EXPECT_NEAR(sim.kineticEnergy(), e0, budget) << "pull " << pull;
   }
+}
+
+TEST(Cohesion, ACohesivePourRestartsBitForBitOnAnotherThreadCount) {
+  // Contacts within the range that do not touch are saved and restored like the others.
+  CaseDescription c = support::frictionalPentagonPour(5);
+  c.cohesion = Cohesion{0.02, 0.005};
+  support::expectResumeIsExact(c, 3000, 2000, 2);
+  c.contactHandover = ContactHandover::paper;
+  support::expectResumeIsExact(c, 3000, 2000, 2);
 }
