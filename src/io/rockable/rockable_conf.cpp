@@ -286,9 +286,9 @@ class ConfParser {
       if (k == sw.key) {
         const double x = number(key, "the value");
         if (sw.onlyOneIsOn ? x == 1.0 : x > 0.0)
-          return refuse(
-              key.line, k,
-              shortestNumber(x) + " turns it on (" + (sw.onlyOneIsOn ? "1" : "> 0") + "; 0 is off): " + sw.why);
+          return refuse(key.line, k,
+                        shortestNumber(x) + (sw.onlyOneIsOn ? " turns it on" : " > 0 turns it on (0 or less is off)") +
+                            ": " + sw.why);
         return ignore(key);
       }
     for (const RefusedWithValues& r : kRefusedWithValues)
