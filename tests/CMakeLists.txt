@@ -37,6 +37,7 @@ set(RDEM_TEST_SOURCES
   io/test_compaction_summary.cpp
   io/test_earlier_run.cpp
   io/test_example_cases.cpp
+  io/test_materials.cpp
   io/test_obj_reader.cpp
   io/test_state_writer.cpp
   io/test_timeseries_writer.cpp

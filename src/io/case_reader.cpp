@@ -32,6 +32,70 @@ void readSimulation(const TomlTable& t, CaseDescription& c) {
   c.startStep = t.integer("start_step", 0, 0, kMaxSteps);
 }
 
+const std::vector<std::string> kMaterialKeys = {"density", "cohesion", "cohesion_range", "name"};
+
+/// One material table: its law and density, and the cohesion (one for the whole case).
+void readMaterial(const TomlTable& t, ForceLaw& law, double& density, Cohesion& cohesion) {
+  law = readForceLaw(t, kMaterialKeys);
+  density = t.number("density", 1.0, 0.0, kInf, false);
+  cohesion.force = t.number("cohesion", 0.0, 0.0, kInf);
+  cohesion.range = t.number("cohesion_range", 0.0, 0.0, kInf);
+}
+
+/// [material], or [[material]] tables with names, and [[material_pair]]; returns the index
+/// of each name.
+std::map<std::string, int> readMaterials(const TomlTable& root, CaseDescription& c) {
+  std::map<std::string, int> names;
+  if (!root.isArray("material")) {
+    const TomlTable t = root.table("material");
+    readMaterial(t, c.law, c.density, c.cohesion);
+    if (t.has("name")) names[t.string("name")] = 0;
+    if (root.has("material_pair")) root.fail("material_pair", "needs several [[material]] tables");
+    return names;
+  }
+  const std::vector<TomlTable> tables = root.tables("material");
+  if (tables.empty()) root.fail("material", "an empty array: give at least one [[material]]");
+  if (static_cast<int>(tables.size()) > kMaxMaterials)
+    root.fail("material", "at most " + std::to_string(kMaxMaterials) + " materials");
+  for (size_t k = 0; k < tables.size(); ++k) {
+    const TomlTable& t = tables[k];
+    if (!t.has("name")) t.fail("name", "is required: shapes and walls name their material");
+    const std::string name = t.string("name");
+    if (names.count(name)) t.fail("name", "material name '" + name + "' is used twice");
+    names[name] = static_cast<int>(k);
+    c.materialNames.push_back(name);
+    if (k == 0) {
+      readMaterial(t, c.law, c.density, c.cohesion);
+      continue;
+    }
+    MaterialDescription m;
+    Cohesion cohesion;
+    readMaterial(t, m.law, m.density, cohesion);
+    if (m.law.index() != c.law.index())
+      t.fail("law", "differs from the first material's: every material of a case has the same law");
+    if (cohesion.force != c.cohesion.force || cohesion.range != c.cohesion.range)
+      t.fail("cohesion", "differs from the first material's: the cohesion is one for the whole case");
+    c.moreMaterials.push_back(m);
+  }
+  if (tables.size() == 1) c.materialNames.clear();  // one material, named: as [material]
+  for (const TomlTable& t : root.tables("material_pair")) {
+    std::vector<std::string> allowed = {"materials"};
+    const std::vector<std::string> pair = t.strings("materials");
+    if (pair.size() != 2) t.fail("materials", "must name two materials");
+    MaterialPairDescription p;
+    int* index[2] = {&p.a, &p.b};
+    for (int k = 0; k < 2; ++k) {
+      const auto it = names.find(pair[k]);
+      if (it == names.end()) t.fail("materials", "no [[material]] is named '" + pair[k] + "'");
+      *index[k] = it->second;
+    }
+    p.law = readForceLaw(t, allowed);
+    if (p.law.index() != c.law.index()) t.fail("law", "differs from the materials' law");
+    c.materialPairs.push_back(p);
+  }
+  return names;
+}
+
 int shapeIndex(const TomlTable& t, const std::map<std::string, int>& names) {
   const std::string name = t.string("shape");
   const auto it = names.find(name);
@@ -48,7 +112,7 @@ int shapeIndex(const TomlTable& t, const std::map<std::string, int>& names) {
 namespace {
 
 CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
-  root.allowOnly({"simulation", "material", "shape", "grain", "insert", "wall", "sphere", "output"});
+  root.allowOnly({"simulation", "material", "material_pair", "shape", "grain", "insert", "wall", "sphere", "output"});
   CaseDescription c;
   c.sourceFile = path;
   const std::string base = std::filesystem::path(path).parent_path().string();
@@ -57,16 +121,24 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
   if (!root.has("simulation")) throw InputError(path, 0, "simulation", "the [simulation] table is required");
   readSimulation(simulation, c);
 
-  const TomlTable material = root.table("material");
-  c.law = readForceLaw(material, {"density", "cohesion", "cohesion_range"});
-  c.cohesion.force = material.number("cohesion", 0.0, 0.0, kInf);
-  c.cohesion.range = material.number("cohesion_range", 0.0, 0.0, kInf);
-  c.density = material.number("density", 1.0, 0.0, kInf, false);
+  const std::map<std::string, int> materials = readMaterials(root, c);
+  auto materialIndex = [&](const TomlTable& t) {
+    if (!t.has("material")) return 0;
+    const std::string name = t.string("material");
+    const auto it = materials.find(name);
+    if (it == materials.end()) {
+      std::string known;
+      for (const auto& [n, i] : materials) known += (known.empty() ? "" : ", ") + n;
+      t.fail("material", "no [[material]] is named '" + name + "' (known: " + (known.empty() ? "none" : known) + ")");
+    }
+    return it->second;
+  };
 
   std::map<std::string, int> names;
   for (const TomlTable& t : root.tables("shape")) {
     Shape s = readShapeTable(t, base);
     if (names.count(s.name)) t.fail("name", "shape name '" + s.name + "' is used twice");
+    c.shapeMaterial.push_back(materialIndex(t));
     names[s.name] = static_cast<int>(c.shapes.size());
     c.shapes.push_back(std::move(s));
   }
@@ -106,7 +178,8 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
     c.insertions.push_back(in);
   }
   for (const TomlTable& t : root.tables("wall")) {
-    t.allowOnly({"point", "normal", "velocity"});
+    t.allowOnly({"point", "normal", "velocity", "material"});
+    c.boundaryMaterial.push_back(materialIndex(t));
     Wall w;
     w.point = t.vector3("point");
     const Vec3 n = t.vector3("normal");
@@ -117,7 +190,8 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
   }
   if (root.has("sphere")) {
     const TomlTable t = root.table("sphere");
-    t.allowOnly({"center", "radius", "radial_velocity", "mass", "pressure", "terminal_speed"});
+    t.allowOnly({"center", "radius", "radial_velocity", "mass", "pressure", "terminal_speed", "material"});
+    c.boundaryMaterial.push_back(materialIndex(t));
     PressureSphere p;
     p.center = t.vector3("center", Vec3::Zero());
     if (!t.has("radius")) t.fail("radius", "is required");

@@ -17,23 +17,9 @@ std::string resolve(const std::string& path, const std::string& base) {
 }  // namespace
 
 const std::vector<std::string>& shapeTableKeys() {
-  static const std::vector<std::string> keys = {"name",
-                                                "kind",
-                                                "alpha",
-                                                "L",
-                                                "d",
-                                                "radius",
-                                                "edge",
-                                                "size",
-                                                "file",
-                                                "scale",
-                                                "library_name",
-                                                "vertices",
-                                                "edges",
-                                                "faces",
-                                                "surface",
-                                                "volume",
-                                                "inertia_per_mass"};
+  static const std::vector<std::string> keys = {
+      "name", "material", "kind",         "alpha",    "L",     "d",     "radius",  "edge",   "size",
+      "file", "scale",    "library_name", "vertices", "edges", "faces", "surface", "volume", "inertia_per_mass"};
   return keys;
 }
 

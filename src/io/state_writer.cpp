@@ -45,17 +45,42 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
   o << "start_time = " << sim.time() << "\n";
   o << "start_step = " << sim.stepCount() << "\n\n";
 
-  const ForceLawDescription law = describeForceLaw(sim.forceLaw());
-  o << "[material]\n";
-  o << "density = " << sim.density() << "\n";
-  o << "law = " << quoted(law.name) << "\n";
-  for (const auto& [key, value] : law.numbers) o << key << " = " << value << "\n";
-  for (const auto& [key, value] : law.words) o << key << " = " << quoted(value) << "\n";
-  if (sim.cohesion().active())
-    o << "cohesion = " << sim.cohesion().force << "\ncohesion_range = " << sim.cohesion().range << "\n";
+  auto writeLaw = [&](const ForceLaw& l) {
+    const ForceLawDescription law = describeForceLaw(l);
+    o << "law = " << quoted(law.name) << "\n";
+    for (const auto& [key, value] : law.numbers) o << key << " = " << value << "\n";
+    for (const auto& [key, value] : law.words) o << key << " = " << quoted(value) << "\n";
+    if (sim.cohesion().active())
+      o << "cohesion = " << sim.cohesion().force << "\ncohesion_range = " << sim.cohesion().range << "\n";
+  };
+  const int materials = sim.materials().count;
+  if (materials == 1) {
+    o << "[material]\n";
+    o << "density = " << sim.density() << "\n";
+    writeLaw(sim.forceLaw());
+  } else {
+    for (int m = 0; m < materials; ++m) {
+      o << (m ? "\n" : "") << "[[material]]\nname = " << quoted(original.materialNames[m]) << "\n";
+      o << "density = " << (m == 0 ? sim.density() : original.moreMaterials[m - 1].density) << "\n";
+      writeLaw(m == 0 ? sim.forceLaw() : original.moreMaterials[m - 1].law);
+    }
+    for (const MaterialPairDescription& pair : original.materialPairs) {
+      o << "\n[[material_pair]]\nmaterials = [" << quoted(original.materialNames[pair.a]) << ", "
+        << quoted(original.materialNames[pair.b]) << "]\n";
+      const ForceLawDescription law = describeForceLaw(pair.law);
+      o << "law = " << quoted(law.name) << "\n";
+      for (const auto& [key, value] : law.numbers) o << key << " = " << value << "\n";
+      for (const auto& [key, value] : law.words) o << key << " = " << quoted(value) << "\n";
+    }
+  }
+  auto materialLine = [&](int m) {
+    return materials == 1 ? std::string() : "material = " + quoted(original.materialNames[m]) + "\n";
+  };
 
-  for (const Shape& s : sim.shapes()) {
-    o << "\n[[shape]]\nname = " << quoted(s.name) << "\nkind = \"explicit\"\nradius = " << s.radius << "\n";
+  for (size_t k = 0; k < sim.shapes().size(); ++k) {
+    const Shape& s = sim.shapes()[k];
+    o << "\n[[shape]]\nname = " << quoted(s.name) << "\n"
+      << materialLine(sim.materials().shapeMaterial[k]) << "kind = \"explicit\"\nradius = " << s.radius << "\n";
     o << "vertices = [";
     for (int v = 0; v < s.vertexCount(); ++v) o << (v ? ", " : "") << vec(s.vertices[v]);
     o << "]\n";
@@ -78,15 +103,18 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
     }
     o << "volume = " << s.volume << "\ninertia_per_mass = " << vec(s.inertiaPerMass) << "\n";
   }
-  for (const Boundary& b : sim.boundaries())
-    if (const Wall* w = std::get_if<Wall>(&b))
-      o << "\n[[wall]]\npoint = " << vec(w->point) << "\nnormal = " << vec(w->normal)
-        << "\nvelocity = " << vec(w->velocity) << "\n";
-  for (const Boundary& b : sim.boundaries())
-    if (const PressureSphere* p = std::get_if<PressureSphere>(&b))
-      o << "\n[sphere]\ncenter = " << vec(p->center) << "\nradius = " << p->radius
-        << "\nradial_velocity = " << p->radialVelocity << "\nmass = " << p->mass << "\npressure = " << p->pressure
-        << "\nterminal_speed = " << p->terminalSpeed << "\n";
+  const std::vector<Boundary>& boundaries = sim.boundaries();
+  for (size_t b = 0; b < boundaries.size(); ++b)
+    if (const Wall* w = std::get_if<Wall>(&boundaries[b]))
+      o << "\n[[wall]]\n"
+        << materialLine(sim.materials().boundaryMaterial[b]) << "point = " << vec(w->point)
+        << "\nnormal = " << vec(w->normal) << "\nvelocity = " << vec(w->velocity) << "\n";
+  for (size_t b = 0; b < boundaries.size(); ++b)
+    if (const PressureSphere* p = std::get_if<PressureSphere>(&boundaries[b]))
+      o << "\n[sphere]\n"
+        << materialLine(sim.materials().boundaryMaterial[b]) << "center = " << vec(p->center)
+        << "\nradius = " << p->radius << "\nradial_velocity = " << p->radialVelocity << "\nmass = " << p->mass
+        << "\npressure = " << p->pressure << "\nterminal_speed = " << p->terminalSpeed << "\n";
   const GrainSet& g = sim.grains();
   for (int k = 0; k < g.size(); ++k) {
     const Quat& q = g.orientation[k];

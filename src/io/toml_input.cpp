@@ -200,6 +200,19 @@ TomlTable TomlTable::table(const std::string& key) const {
   return TomlTable(&v, root_, file_, keyPath(key));
 }
 
+bool TomlTable::isArray(const std::string& key) const { return has(key) && at(key).is_array(); }
+
+std::vector<std::string> TomlTable::strings(const std::string& key) const {
+  const toml::value& v = at(key);
+  if (!v.is_array()) fail(key, "must be an array of strings");
+  std::vector<std::string> out;
+  for (const toml::value& item : v.as_array()) {
+    if (!item.is_string()) fail(key, "must be an array of strings");
+    out.push_back(item.as_string());
+  }
+  return out;
+}
+
 std::vector<TomlTable> TomlTable::tables(const std::string& key) const {
   std::vector<TomlTable> out;
   if (!has(key)) return out;

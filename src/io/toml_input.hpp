@@ -55,6 +55,10 @@ class TomlTable {
 
   /// Sub-table (an empty table when absent).
   TomlTable table(const std::string& key) const;
+  /// Whether key holds an array (e.g. [[key]] tables) rather than one table.
+  bool isArray(const std::string& key) const;
+  /// An array of strings.
+  std::vector<std::string> strings(const std::string& key) const;
   /// Array of tables ([[key]]); empty when absent.
   std::vector<TomlTable> tables(const std::string& key) const;
 

@@ -4,6 +4,7 @@
 // that no virtual call happens per contact; dispatched once per step from the variant.
 #pragma once
 
+#include <array>
 #include <variant>
 #include <vector>
 
@@ -15,6 +16,53 @@
 #include "support/parallel.hpp"
 
 namespace rdem {
+
+/// Which law acts on a contact: with one material, `single` everywhere; with M, the law of
+/// the pair (material of grain i, material of grain j or of the boundary), from a table of
+/// M x M laws of one type (symmetric).
+template <class Law>
+struct PairLaws {
+  const Law* single = nullptr;
+  int materials = 1;
+  std::array<const Law*, kMaxMaterials * kMaxMaterials> table{};
+  const int* materialOfShape = nullptr;
+  const int* shapeOfGrain = nullptr;
+  const int* materialOfBoundary = nullptr;
+
+  const Law& betweenGrains(int i, int j) const {
+    if (materials == 1) [[likely]]
+      return *single;
+    return *table[materialOfShape[shapeOfGrain[i]] * materials + materialOfShape[shapeOfGrain[j]]];
+  }
+  const Law& againstBoundary(int i, int boundary) const {
+    if (materials == 1) [[likely]]
+      return *single;
+    return *table[materialOfShape[shapeOfGrain[i]] * materials + materialOfBoundary[boundary]];
+  }
+};
+
+/// The materials of a simulation: M, the M x M pair laws (empty for one material: the
+/// simulation's law), each shape's and each boundary's material.
+struct MaterialSet {
+  int count = 1;
+  std::vector<ForceLaw> pairLaws;
+  std::vector<int> shapeMaterial, boundaryMaterial;
+
+  /// The pair table for the law type of `law` (the alternative every pair law holds).
+  template <class Law>
+  PairLaws<Law> lawsFor(const Law& law, const GrainSet& grains) const {
+    PairLaws<Law> p;
+    p.single = &law;
+    p.materials = count;
+    if (count > 1) {
+      for (int k = 0; k < count * count; ++k) p.table[k] = std::get_if<Law>(&pairLaws[k]);
+      p.materialOfShape = shapeMaterial.data();
+      p.shapeOfGrain = grains.shape.data();
+      p.materialOfBoundary = boundaryMaterial.data();
+    }
+    return p;
+  }
+};
 
 /// The law's force plus the cohesive pull. With cohesion, contacts are found up to its
 /// range, and the law acts only on those that touch (overlap < 0).
@@ -83,12 +131,13 @@ struct PairWrench {
 // poses. Other contacts never call it. curvature(c) gives the contact's R*
 // (contact/contact_curvature.hpp), asked only by laws that use it.
 template <class Law, class Weigh, class Curvature>
-void evaluateGrainContactForces(const Law& law, const Cohesion& cohesion, std::vector<Contact>& contacts,
+void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohesion, std::vector<Contact>& contacts,
                                 const GrainSet& grains, double dt, std::vector<PairWrench>& wrenches, Weigh weigh,
                                 Curvature curvature) {
   wrenches.resize(contacts.size());
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
+    const Law& law = laws.betweenGrains(c.i, c.j);
     ContactKinematics kinematics = grainContactKinematics(c, grains, dt);
     if constexpr (Law::usesCurvature) kinematics.curvatureRadius = curvature(c);
     ContactForce f = lawForce(law, cohesion, kinematics, c.tangentialSpring);
@@ -116,22 +165,26 @@ void evaluateGrainContactForces(const Law& law, const Cohesion& cohesion, std::v
 }
 
 template <class Weigh, class Curvature>
-void evaluateGrainContactForces(const ForceLaw& law, const Cohesion& cohesion, std::vector<Contact>& contacts,
-                                const GrainSet& grains, double dt, std::vector<PairWrench>& wrenches, Weigh weigh,
-                                Curvature curvature) {
+void evaluateGrainContactForces(const ForceLaw& law, const MaterialSet& materials, const Cohesion& cohesion,
+                                std::vector<Contact>& contacts, const GrainSet& grains, double dt,
+                                std::vector<PairWrench>& wrenches, Weigh weigh, Curvature curvature) {
   std::visit(
-      [&](const auto& l) { evaluateGrainContactForces(l, cohesion, contacts, grains, dt, wrenches, weigh, curvature); },
+      [&](const auto& l) {
+        evaluateGrainContactForces(materials.lawsFor(l, grains), cohesion, contacts, grains, dt, wrenches, weigh,
+                                   curvature);
+      },
       law);
 }
 
 /// Boundary contacts: partnerVelocity(c) gives the boundary's velocity at the contact,
 /// curvature(c) its R*.
 template <class Law, class PartnerVelocity, class Curvature>
-void evaluateBoundaryContactForces(const Law& law, const Cohesion& cohesion, std::vector<Contact>& contacts,
+void evaluateBoundaryContactForces(const PairLaws<Law>& laws, const Cohesion& cohesion, std::vector<Contact>& contacts,
                                    const GrainSet& grains, double dt, PartnerVelocity partnerVelocity,
                                    Curvature curvature) {
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
+    const Law& law = laws.againstBoundary(c.i, c.j);
     ContactKinematics kinematics = boundaryContactKinematics(c, grains, partnerVelocity(c), dt);
     if constexpr (Law::usesCurvature) kinematics.curvatureRadius = curvature(c);
     const ContactForce f = lawForce(law, cohesion, kinematics, c.tangentialSpring);
@@ -141,12 +194,13 @@ void evaluateBoundaryContactForces(const Law& law, const Cohesion& cohesion, std
 }
 
 template <class PartnerVelocity, class Curvature>
-void evaluateBoundaryContactForces(const ForceLaw& law, const Cohesion& cohesion, std::vector<Contact>& contacts,
-                                   const GrainSet& grains, double dt, PartnerVelocity partnerVelocity,
-                                   Curvature curvature) {
+void evaluateBoundaryContactForces(const ForceLaw& law, const MaterialSet& materials, const Cohesion& cohesion,
+                                   std::vector<Contact>& contacts, const GrainSet& grains, double dt,
+                                   PartnerVelocity partnerVelocity, Curvature curvature) {
   std::visit(
       [&](const auto& l) {
-        evaluateBoundaryContactForces(l, cohesion, contacts, grains, dt, partnerVelocity, curvature);
+        evaluateBoundaryContactForces(materials.lawsFor(l, grains), cohesion, contacts, grains, dt, partnerVelocity,
+                                      curvature);
       },
       law);
 }
@@ -195,12 +249,15 @@ inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std
 /// Elastic energy stored in a set of contacts (blended ones with their weight); curvature(c)
 /// gives a contact's R*, asked only by laws that use it.
 template <class Curvature>
-double contactElasticEnergy(const ForceLaw& law, const Cohesion& cohesion, const std::vector<Contact>& contacts,
+double contactElasticEnergy(const ForceLaw& law, const MaterialSet& materials, const GrainSet& grains,
+                            const Cohesion& cohesion, const std::vector<Contact>& contacts, bool onBoundaries,
                             Curvature curvature) {
   return std::visit(
-      [&](const auto& l) {
+      [&](const auto& single) {
+        const auto laws = materials.lawsFor(single, grains);
         return deterministicSum(static_cast<long>(contacts.size()), [&](long k) {
           const Contact& c = contacts[k];
+          const auto& l = onBoundaries ? laws.againstBoundary(c.i, c.j) : laws.betweenGrains(c.i, c.j);
           double radius = 0.0;
           if constexpr (std::decay_t<decltype(l)>::usesCurvature) radius = curvature(c);
           const double energy =

@@ -31,10 +31,14 @@ concept ForceLawLike = std::default_initializable<L> && std::copyable<L> &&
   { law.collisionTime(x, x) } -> std::same_as<double>;          ///< of a binary collision of (effective mass, R*)
   { law.normalDamping(x, x, x) } -> std::same_as<double>;       ///< (m_eff, overlap, R*): -df_n/d(normal velocity)
   { law.keepsHistory() } -> std::same_as<bool>;                 ///< whether springs carry over steps
+  { L::mixed(law, law) } -> std::same_as<L>;                    ///< the law between two materials' laws (README)
   { L::example() } -> std::same_as<L>;  ///< an instance with every term active, for the contract tests
 };
 
 using ForceLaw = std::variant<LinearSpringDashpot, HertzMindlin>;
+
+/// The most materials a case may have (the contact loop's pair table holds kMaxMaterials^2 laws).
+inline constexpr int kMaxMaterials = 16;
 
 template <class V>
 struct EveryAlternativeIsForceLawLike;

@@ -1,5 +1,6 @@
 #include "physics/hertz_mindlin.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string_view>
@@ -42,11 +43,29 @@ HertzMindlin HertzMindlin::example() {
   return law;
 }
 
-double HertzMindlin::effectiveModulus() const { return youngModulus / (2.0 * (1.0 - poissonRatio * poissonRatio)); }
+double HertzMindlin::effectiveModulus() const {
+  if (pairModulus > 0.0) return pairModulus;
+  return youngModulus / (2.0 * (1.0 - poissonRatio * poissonRatio));
+}
 
 double HertzMindlin::effectiveShearModulus() const {
+  if (pairShearModulus > 0.0) return pairShearModulus;
   const double shear = youngModulus / (2.0 * (1.0 + poissonRatio));
   return shear / (2.0 * (2.0 - poissonRatio));
+}
+
+HertzMindlin HertzMindlin::mixed(const HertzMindlin& a, const HertzMindlin& b) {
+  auto compliance = [](const HertzMindlin& m) { return (1.0 - m.poissonRatio * m.poissonRatio) / m.youngModulus; };
+  auto shearCompliance = [](const HertzMindlin& m) {
+    return (2.0 - m.poissonRatio) / (m.youngModulus / (2.0 * (1.0 + m.poissonRatio)));
+  };
+  HertzMindlin law = a;
+  law.pairModulus = 1.0 / (compliance(a) + compliance(b));
+  law.pairShearModulus = 1.0 / (shearCompliance(a) + shearCompliance(b));
+  law.restitution = std::sqrt(a.restitution * b.restitution);
+  law.friction = std::min(a.friction, b.friction);
+  law.referenceSpeed = std::min(a.referenceSpeed, b.referenceSpeed);
+  return law;
 }
 
 double tsujiRestitution(double alpha) {

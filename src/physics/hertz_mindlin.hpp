@@ -29,6 +29,8 @@ struct HertzMindlin {
   double friction = 0.0;        ///< mu >= 0
   double referenceSpeed = 1.0;  ///< impact speed the automatic time step resolves (collisionTime)
   FrictionRule frictionRule = FrictionRule::spring;
+  /// E* and G* of a pair of two materials (mixed()); 0: those of two grains of (E, nu).
+  double pairModulus = 0.0, pairShearModulus = 0.0;
 
   static const std::vector<LawParameter<HertzMindlin>>& parameters();
   static const std::vector<LawChoice<HertzMindlin>>& choices();
@@ -36,6 +38,9 @@ struct HertzMindlin {
   void completeDefaults(Has) {}
   std::optional<LawProblem> inconsistency() const { return std::nullopt; }
   static HertzMindlin example();
+  /// Between materials a and b: Hertz's 1/E* = (1 - nu_a^2)/E_a + (1 - nu_b^2)/E_b and
+  /// 1/G* = (2 - nu_a)/G_a + (2 - nu_b)/G_b, e_n = sqrt(e_a e_b), mu = min, v_ref = min.
+  static HertzMindlin mixed(const HertzMindlin& a, const HertzMindlin& b);
 
   double effectiveModulus() const;       ///< E*
   double effectiveShearModulus() const;  ///< G*

@@ -1,5 +1,6 @@
 #include "physics/linear_spring_dashpot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string_view>
@@ -40,6 +41,16 @@ std::optional<LawProblem> LinearSpringDashpot::inconsistency() const {
                       "is 0 while mu > 0: the tangential spring carries the friction force (eq. 3), so there "
                       "would be no friction; give kt > 0 (its default is 2/7 kn) or mu = 0"};
   return std::nullopt;
+}
+
+LinearSpringDashpot LinearSpringDashpot::mixed(const LinearSpringDashpot& a, const LinearSpringDashpot& b) {
+  auto series = [](double x, double y) { return x + y > 0.0 ? 2.0 * x * y / (x + y) : 0.0; };
+  LinearSpringDashpot law = a;
+  law.normalStiffness = series(a.normalStiffness, b.normalStiffness);
+  law.tangentialStiffness = series(a.tangentialStiffness, b.tangentialStiffness);
+  law.restitution = std::sqrt(a.restitution * b.restitution);
+  law.friction = std::min(a.friction, b.friction);
+  return law;
 }
 
 LinearSpringDashpot LinearSpringDashpot::example() {

@@ -38,6 +38,10 @@ struct LinearSpringDashpot {
   /// mu > 0 with k_t = 0: the tangential spring carries the friction force, so there would
   /// be none.
   std::optional<LawProblem> inconsistency() const;
+  /// Between a grain of material a and one of material b: the stiffnesses in series
+  /// (2 k_a k_b / (k_a + k_b), k for equal ones), e_n = sqrt(e_a e_b), mu = min(mu_a, mu_b),
+  /// a's friction rule.
+  static LinearSpringDashpot mixed(const LinearSpringDashpot& a, const LinearSpringDashpot& b);
   /// Damped, frictional, with its default k_t: every term of the law active.
   static LinearSpringDashpot example();
 

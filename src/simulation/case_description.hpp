@@ -17,6 +17,18 @@
 
 namespace rdem {
 
+/// A material after the first: its density and its own law (of the first's type).
+struct MaterialDescription {
+  double density = 1.0;
+  ForceLaw law{LinearSpringDashpot{}};
+};
+
+/// The law between materials a and b (indices), given instead of the mixing rule.
+struct MaterialPairDescription {
+  int a = 0, b = 0;
+  ForceLaw law{LinearSpringDashpot{}};
+};
+
 /// A grain given explicitly.
 struct GrainPlacement {
   int shape = 0;
@@ -72,10 +84,16 @@ struct CaseDescription {
   ContactHandover contactHandover = ContactHandover::blend;  ///< contact/handover_blend.hpp
   double startTime = 0.0;
   long startStep = 0;
-  // [material]
+  // [material], or the first [[material]]
   double density = 1.0;
   ForceLaw law{LinearSpringDashpot{}};
-  Cohesion cohesion;  ///< `cohesion`, `cohesion_range` (physics/cohesion.hpp)
+  // [[material]] beyond the first: several materials (README, "Materials").
+  std::vector<std::string> materialNames;  ///< all of them, the first's included; empty: one
+  std::vector<MaterialDescription> moreMaterials;
+  std::vector<MaterialPairDescription> materialPairs;  ///< [[material_pair]]
+  std::vector<int> shapeMaterial;                      ///< per shape (empty: all of the first material)
+  std::vector<int> boundaryMaterial;                   ///< per boundary (empty: all of the first)
+  Cohesion cohesion;                                   ///< `cohesion`, `cohesion_range` (physics/cohesion.hpp)
   // [[shape]]: in their principal frames, mass data set.
   std::vector<Shape> shapes;
   // [[grain]], [[insert]]

@@ -36,6 +36,37 @@ void refuseWhatWouldNotFitInMemory(const CaseDescription& c) {
                        c.insertions.empty() ? 0 : c.insertions[biggest].sourceLine, *shortfall);
 }
 
+/// Several materials: the pair laws (given, or mixed from the two materials' laws), each
+/// shape's and boundary's material and density.
+void setUpMaterials(const CaseDescription& c, Simulation& sim) {
+  if (c.moreMaterials.empty()) return;
+  const int count = 1 + static_cast<int>(c.moreMaterials.size());
+  auto lawOf = [&](int m) -> const ForceLaw& { return m == 0 ? c.law : c.moreMaterials[m - 1].law; };
+  auto densityOf = [&](int m) { return m == 0 ? c.density : c.moreMaterials[m - 1].density; };
+  std::vector<ForceLaw> pairs;
+  for (int a = 0; a < count; ++a)
+    for (int b = 0; b < count; ++b) {
+      ForceLaw law = lawOf(a);
+      std::visit(
+          [&](auto& mine) {
+            using Law = std::decay_t<decltype(mine)>;
+            if (const Law* other = std::get_if<Law>(&lawOf(b))) mine = Law::mixed(mine, *other);
+          },
+          law);
+      if (a == b) law = lawOf(a);
+      for (const MaterialPairDescription& given : c.materialPairs)
+        if ((given.a == a && given.b == b) || (given.a == b && given.b == a)) law = given.law;
+      pairs.push_back(law);
+    }
+  sim.setMaterials(count, pairs);
+  for (int s = 0; s < static_cast<int>(c.shapes.size()); ++s) {
+    const int m = s < static_cast<int>(c.shapeMaterial.size()) ? c.shapeMaterial[s] : 0;
+    sim.setShapeMaterial(s, m, densityOf(m));
+  }
+  for (int b = 0; b < static_cast<int>(c.boundaries.size()); ++b)
+    sim.setBoundaryMaterial(b, b < static_cast<int>(c.boundaryMaterial.size()) ? c.boundaryMaterial[b] : 0);
+}
+
 }  // namespace
 
 void setUpSimulation(const CaseDescription& c, Simulation& sim) {
@@ -51,6 +82,7 @@ void setUpSimulation(const CaseDescription& c, Simulation& sim) {
   sim.setTime(c.startTime, c.startStep);
   for (const Shape& s : c.shapes) sim.addShape(s);
   for (const Boundary& b : c.boundaries) sim.addBoundary(b);
+  setUpMaterials(c, sim);
 
   // Explicit grains come first in the numbering, then each insertion's grains in order.
   std::vector<PlacedGrain> placed;

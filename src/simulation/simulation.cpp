@@ -34,18 +34,48 @@ class StageTimer {
 int Simulation::addShape(const Shape& shape) {
   if (!(shape.volume > 0.0)) throw std::invalid_argument("shape '" + shape.name + "' has no mass properties");
   shapes_.push_back(shape);
+  materials_.shapeMaterial.push_back(0);
+  shapeDensity_.push_back(0.0);
   return static_cast<int>(shapes_.size()) - 1;
 }
+
+void Simulation::setMaterials(int count, const std::vector<ForceLaw>& pairLaws) {
+  if (count < 1 || count > kMaxMaterials)
+    throw std::invalid_argument("between 1 and " + std::to_string(kMaxMaterials) + " materials");
+  if (static_cast<int>(pairLaws.size()) != count * count)
+    throw std::invalid_argument("the pair laws of " + std::to_string(count) + " materials are count^2");
+  for (int a = 0; a < count; ++a)
+    for (int b = 0; b < count; ++b)
+      if (pairLaws[a * count + b].index() != pairLaws[0].index())
+        throw std::invalid_argument("every pair of materials must have the same force law");
+  materials_.count = count;
+  materials_.pairLaws = count > 1 ? pairLaws : std::vector<ForceLaw>{};
+  law_ = pairLaws[0];
+}
+
+void Simulation::setShapeMaterial(int shape, int material, double density) {
+  if (material < 0 || material >= materials_.count) throw std::invalid_argument("no such material");
+  materials_.shapeMaterial.at(shape) = material;
+  shapeDensity_.at(shape) = density;
+}
+
+void Simulation::setBoundaryMaterial(int boundary, int material) {
+  if (material < 0 || material >= materials_.count) throw std::invalid_argument("no such material");
+  materials_.boundaryMaterial.at(boundary) = material;
+}
+
+double Simulation::shapeDensity(int s) const { return shapeDensity_.at(s) > 0.0 ? shapeDensity_[s] : density_; }
 
 int Simulation::addGrain(int shape, const Vec3& position, const Quat& orientation, const Vec3& velocity,
                          const Vec3& angularVelocity) {
   const Shape& s = shapes_.at(shape);
-  const double mass = density_ * s.volume;
+  const double mass = shapeDensity(shape) * s.volume;
   return grains_.add(shape, mass, mass * s.inertiaPerMass, position, orientation, velocity, angularVelocity);
 }
 
 int Simulation::addBoundary(const Boundary& boundary) {
   boundaries_.push_back(boundary);
+  materials_.boundaryMaterial.push_back(0);
   return static_cast<int>(boundaries_.size()) - 1;
 }
 
@@ -58,17 +88,24 @@ int Simulation::setPressureSphere(const PressureSphere& sphere) {
 
 double Simulation::shortestCollisionTime() const {
   double smallest = 1e300;
-  for (const Shape& s : shapes_) {
+  for (size_t k = 0; k < shapes_.size(); ++k) {
+    const Shape& s = shapes_[k];
     double reach = 0.0;
     for (const Vec3& v : s.vertices) reach = std::max(reach, v.norm() + s.radius);
     const double pointMassOverMass = 1.0 / (1.0 + reach * reach / s.inertiaPerMass.minCoeff());
-    smallest = std::min(smallest, density_ * s.volume * pointMassOverMass);
+    smallest = std::min(smallest, shapeDensity(static_cast<int>(k)) * s.volume * pointMassOverMass);
   }
   // Two such grains meeting: effective mass m/2; for a Hertzian law, at the vertices of the
   // smallest sweeping radius (R* = R/2, the smallest of any contact type but line contacts).
   double smallestRadius = 1e300;
   for (const Shape& s : shapes_) smallestRadius = std::min(smallestRadius, s.radius);
-  return std::visit([&](const auto& l) { return l.collisionTime(0.5 * smallest, 0.5 * smallestRadius); }, law_);
+  double shortest =
+      std::visit([&](const auto& l) { return l.collisionTime(0.5 * smallest, 0.5 * smallestRadius); }, law_);
+  for (const ForceLaw& pair : materials_.pairLaws)
+    shortest = std::min(
+        shortest,
+        std::visit([&](const auto& l) { return l.collisionTime(0.5 * smallest, 0.5 * smallestRadius); }, pair));
+  return shortest;
 }
 
 void Simulation::initialize() {
@@ -138,7 +175,7 @@ void Simulation::restore(const RestartState& s) {
   const auto close = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); };
   for (int g = 0; g < n; ++g) {
     const Shape& shape = shapes_[s.grains.shape[g]];
-    const double mass = density_ * shape.volume;
+    const double mass = shapeDensity(s.grains.shape[g]) * shape.volume;
     const Vec3 inertia = mass * shape.inertiaPerMass;
     if (!close(s.grains.mass[g], mass) || !close(s.grains.principalInertia[g].x(), inertia.x()) ||
         !close(s.grains.principalInertia[g].y(), inertia.y()) || !close(s.grains.principalInertia[g].z(), inertia.z()))
@@ -263,7 +300,9 @@ void Simulation::detectContacts() {
   }
   // A law without tangential history (frictionless) leaves every spring at zero: nothing
   // to carry over.
-  const bool keepsHistory = std::visit([](const auto& law) { return law.keepsHistory(); }, law_);
+  bool keepsHistory = std::visit([](const auto& law) { return law.keepsHistory(); }, law_);
+  for (const ForceLaw& pair : materials_.pairLaws)
+    keepsHistory = keepsHistory || std::visit([](const auto& law) { return law.keepsHistory(); }, pair);
   if (keepsHistory) grainContacts_.carryOverHistory(!rebuilt);
   boundaryContacts_.fill(grains_.size(), [&](int g, std::vector<Contact>& out) {
     thread_local std::vector<ContactGeometry> found;
@@ -280,11 +319,11 @@ void Simulation::detectContacts() {
 void Simulation::computeForces() {
   StageTimer timer(times_.forces);
   evaluateGrainContactForces(
-      law_, cohesion_, grainContacts_.contacts(), grains_, dt_, grainWrenches_,
+      law_, materials_, cohesion_, grainContacts_.contacts(), grains_, dt_, grainWrenches_,
       [&](const Contact& c) { return contactWeight(posed_.view(c.i), posed_.view(c.j), c.geometry); },
       [&](const Contact& c) { return grainContactCurvature(c); });
   evaluateBoundaryContactForces(
-      law_, cohesion_, boundaryContacts_.contacts(), grains_, dt_,
+      law_, materials_, cohesion_, boundaryContacts_.contacts(), grains_, dt_,
       [&](const Contact& c) {
         return std::visit([&](const auto& boundary) { return boundary.velocityAt(c.geometry.point); },
                           boundaries_[c.j]);
@@ -304,10 +343,12 @@ BoundaryLoad Simulation::boundaryLoad(int b) const {
   using Sums = Eigen::Matrix<double, 5, 1>;
   const std::vector<Contact>& contacts = boundaryContacts_.contacts();
   const Sums sums = std::visit(
-      [&](const auto& law) {
+      [&](const auto& single) {
+        const auto laws = materials_.lawsFor(single, grains_);
         return deterministicSum(static_cast<long>(contacts.size()), [&](long k) -> Sums {
           const Contact& c = contacts[k];
           if (c.j != b) return Sums::Zero();
+          const auto& law = laws.againstBoundary(c.i, c.j);
           const Vec3 onBoundary = -(c.normalForce * c.geometry.normal + c.tangentialForce);
           Sums term;
           const double damping = c.normalForce > 0.0 ? law.normalDamping(grains_.mass[c.i], c.geometry.overlap,
@@ -437,9 +478,9 @@ double Simulation::kineticEnergy() const {
 }
 
 double Simulation::elasticEnergy() const {
-  return contactElasticEnergy(law_, cohesion_, grainContacts_.contacts(),
+  return contactElasticEnergy(law_, materials_, grains_, cohesion_, grainContacts_.contacts(), false,
                               [&](const Contact& c) { return grainContactCurvature(c); }) +
-         contactElasticEnergy(law_, cohesion_, boundaryContacts_.contacts(),
+         contactElasticEnergy(law_, materials_, grains_, cohesion_, boundaryContacts_.contacts(), true,
                               [&](const Contact& c) { return boundaryContactCurvature(c); });
 }
 

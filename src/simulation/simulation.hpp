@@ -58,6 +58,14 @@ class Simulation {
   /// The pressure-controlled membrane of eq. 6 (at most one: a second replaces the first).
   int setPressureSphere(const PressureSphere& sphere);
   void setForceLaw(const ForceLaw& law) { law_ = law; }
+  /// Several materials: `pairLaws` holds the law of every pair of the `count` materials
+  /// (count x count, symmetric, one law type; entry a * count + b), and setForceLaw is the
+  /// pair (0, 0)'s. Shapes and boundaries are of material 0 unless set otherwise. Throws
+  /// std::invalid_argument on a table of the wrong size, asymmetric or of mixed law types.
+  void setMaterials(int count, const std::vector<ForceLaw>& pairLaws);
+  /// The material of a shape, and its density (0: the simulation's density).
+  void setShapeMaterial(int shape, int material, double density);
+  void setBoundaryMaterial(int boundary, int material);
   /// A pull added to the force law within a cut-off gap (physics/cohesion.hpp).
   void setCohesion(const Cohesion& cohesion) { cohesion_ = cohesion; }
   /// How contacts hand over between elementary types (contact/handover_blend.hpp).
@@ -124,6 +132,9 @@ class Simulation {
   ContactHandover contactHandover() const { return handover_; }
   const Cohesion& cohesion() const { return cohesion_; }
   double density() const { return density_; }
+  /// The density of the grains of shape s.
+  double shapeDensity(int s) const;
+  const MaterialSet& materials() const { return materials_; }
   const Vec3& gravity() const { return gravity_; }
   double timeStep() const { return dt_; }
   double neighborSkin() const { return skin_; }
@@ -175,6 +186,8 @@ class Simulation {
   std::vector<Boundary> boundaries_;
   ForceLaw law_{LinearSpringDashpot{}};
   ContactHandover handover_ = ContactHandover::blend;
+  MaterialSet materials_;
+  std::vector<double> shapeDensity_;  ///< per shape; 0: density_
   Cohesion cohesion_;
   double density_ = 1.0;
   Vec3 gravity_ = Vec3::Zero();

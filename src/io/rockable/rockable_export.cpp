@@ -81,6 +81,11 @@ std::string uniqueName(std::string name, const std::vector<Shape>& shapes) {
 RockableExport makeRockableExport(const Simulation& sim, const CaseDescription& original) {
   if (!(sim.timeStep() > 0.0) || !(sim.neighborSkin() > 0.0))
     throw std::logic_error("makeRockableExport: the simulation is not initialised");
+  if (sim.materials().count > 1)
+    throw InputError(original.sourceFile, 0, "material",
+                     std::to_string(sim.materials().count) +
+                         " materials: the export writes one set of contact parameters (Rockable's groups are not "
+                         "written)");
   const std::string lawName = describeForceLaw(sim.forceLaw()).name;
   const auto* law = std::get_if<LinearSpringDashpot>(&sim.forceLaw());
   if (law == nullptr)
