@@ -1,6 +1,7 @@
 #include "physics/hertz_mindlin.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string_view>
@@ -94,8 +95,15 @@ double tsujiRestitution(double alpha) {
 }
 
 double HertzMindlin::tsujiDamping() const {
-  thread_local double lastRestitution = std::numeric_limits<double>::quiet_NaN(), lastAlpha = 0.0;
-  if (restitution == lastRestitution) return lastAlpha;
+  // Solving takes about 0.1 s: each thread keeps the alphas of the restitutions it has met
+  // (one per pair of materials at most), so that a table of laws does not solve again.
+  struct Solved {
+    double restitution, alpha;
+  };
+  thread_local std::array<Solved, 32> solved;
+  thread_local int count = 0;
+  for (int k = 0; k < count; ++k)
+    if (solved[k].restitution == restitution) return solved[k].alpha;
   double alpha = 0.0;
   if (restitution < 1.0) {
     // tsujiRestitution falls from 1 (alpha = 0) as alpha grows: bracket, then bisect.
@@ -107,8 +115,7 @@ double HertzMindlin::tsujiDamping() const {
     }
     alpha = 0.5 * (lo + hi);
   }
-  lastRestitution = restitution;
-  lastAlpha = alpha;
+  if (count < static_cast<int>(solved.size())) solved[count++] = {restitution, alpha};
   return alpha;
 }
 

@@ -139,6 +139,18 @@ TEST(HertzMindlin, RestitutionIsTheRequestedOneAtEverySpeed) {
   }
 }
 
+TEST(HertzMindlin, EachLawKeepsItsOwnDampingWhenLawsAlternate) {
+  // A table of pair laws evaluates laws of several restitutions in turn on one thread.
+  const HertzMindlin soft = alumina(0.3, 0.0), hard = alumina(0.9, 0.0);
+  const double a = soft.tsujiDamping(), b = hard.tsujiDamping();
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(soft.tsujiDamping(), a);
+    EXPECT_EQ(hard.tsujiDamping(), b);
+  }
+  EXPECT_NEAR(tsujiRestitution(a), 0.3, 1e-6);
+  EXPECT_NEAR(tsujiRestitution(b), 0.9, 1e-6);
+}
+
 TEST(HertzMindlin, GrossSlipOfAnObliqueImpactGivesTheCoulombImpulse) {
   // Incidence far beyond the stick limit: the contact slides throughout.
   const double mu = 0.1, en = 0.5, vn = 1.0, vt = 3.0;
