@@ -113,8 +113,10 @@ foreach(label IN ITEMS unit physics validation)
   else()
     set(filter "${validation_filter}")
   endif()
+  # The longest validation test (Np = 1 000 pentagons to the stop criterion) takes 520-900 s
+  # on the 2-core CI machine while the sanitizer build runs beside it: the limit leaves room.
   gtest_discover_tests(rdem_tests TEST_FILTER "${filter}" DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 900 LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1)
+    PROPERTIES TIMEOUT 1500 LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
 
 # Installing rdem and building a program against it (find_package(rdem)).
