@@ -25,6 +25,7 @@ set(RDEM_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/physics/net_motion.cpp
   ${CMAKE_SOURCE_DIR}/src/physics/viscous_damping.cpp
   ${CMAKE_SOURCE_DIR}/src/boundary/mesh_wall.cpp
+  ${CMAKE_SOURCE_DIR}/src/boundary/periodic_cell.cpp
   ${CMAKE_SOURCE_DIR}/src/boundary/pressure_sphere.cpp
   ${CMAKE_SOURCE_DIR}/src/boundary/servo_wall.cpp
   ${CMAKE_SOURCE_DIR}/src/boundary/wall_box.cpp

@@ -36,7 +36,7 @@ StressAndFabric stressAndFabric(const Simulation& sim, double volume) {
   for (size_t k = 0; k < contacts.size(); ++k) {
     const Contact& c = contacts[k];
     const Vec3 f = haveWrenches ? wrenches[k].force : Vec3(c.normalForce * c.geometry.normal + c.tangentialForce);
-    contact += symmetricProduct(g.position[c.i] - g.position[c.j], f);
+    contact += symmetricProduct(g.position[c.i] - sim.partnerCentre(c), f);
     if (c.normalForce > 0.0) {
       fabric += c.geometry.normal * c.geometry.normal.transpose();
       ++out.fabricContacts;

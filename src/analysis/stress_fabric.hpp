@@ -33,7 +33,7 @@ struct StressAndFabric {
 
 /// The volume the grains' stress is averaged over: the membrane's ball; else, for walls
 /// (fixed, moving or servo) that bound a box (two opposite axis-aligned walls along each
-/// axis), the box; else 0.
+/// axis, or a periodic cell's period), the box; else 0.
 double averagingVolume(const Simulation& sim);
 
 /// Stress over `volume` (> 0; else only the fabric) and fabric of the current step.

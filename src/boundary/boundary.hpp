@@ -1,5 +1,6 @@
 // The registry of boundaries: what grains touch besides each other (plane walls, servo walls,
-// mesh walls, the pressure-controlled membrane of eq. 6). A boundary is a value type with the members of
+// mesh walls, the pressure-controlled membrane of eq. 6), and the periodic cell, which they
+// cross instead. A boundary is a value type with the members of
 // BoundaryLike below; the simulation keeps them in one list, and boundary contact c has
 // c.j = the boundary's index in it. To add one: write its file, then add it to the variant
 // (the one registration line); the contact search, the force loop, the integrator's stages
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "boundary/mesh_wall.hpp"
+#include "boundary/periodic_cell.hpp"
 #include "boundary/pressure_sphere.hpp"
 #include "boundary/servo_wall.hpp"
 #include "boundary/wall.hpp"
@@ -61,13 +63,23 @@ concept BoundaryLike = std::default_initializable<B> && std::copyable<B> &&
   b.archive(archive);
 };
 
-using Boundary = std::variant<Wall, PressureSphere, ServoWall, MeshWall>;
+using Boundary = std::variant<Wall, PressureSphere, ServoWall, MeshWall, PeriodicCell>;
 
 template <class V>
 struct EveryAlternativeIsBoundaryLike;
 template <class... Bs>
 struct EveryAlternativeIsBoundaryLike<std::variant<Bs...>> : std::bool_constant<(BoundaryLike<Bs> && ...)> {};
 static_assert(EveryAlternativeIsBoundaryLike<Boundary>::value, "a boundary lacks a member of BoundaryLike");
+
+/// Whether grains touch a boundary of type B: all but those that say otherwise (the periodic
+/// cell, which they cross).
+template <class B>
+constexpr bool touchesGrains() {
+  if constexpr (requires { B::touchesGrains; })
+    return B::touchesGrains;
+  else
+    return true;
+}
 
 /// How messages name boundary `id` ("wall 2", "the pressure sphere").
 inline std::string boundaryLabel(const Boundary& b, int id) {

@@ -21,6 +21,14 @@ double WallBox::volume() const { return extent().prod(); }
 WallBox wallBoxOf(const std::vector<Boundary>& boundaries) {
   WallBox box;
   for (const Boundary& b : boundaries) {
+    if (const PeriodicCell* cell = std::get_if<PeriodicCell>(&b)) {
+      for (int axis = 0; axis < 3; ++axis)
+        if (cell->lattice.periodic[axis]) {
+          box.low[axis] = cell->lattice.origin[axis];
+          box.high[axis] = cell->lattice.origin[axis] + cell->lattice.size[axis];
+        }
+      continue;
+    }
     Wall plane;
     if (const Wall* w = std::get_if<Wall>(&b))
       plane = *w;

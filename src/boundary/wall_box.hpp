@@ -1,5 +1,6 @@
 // The box that axis-aligned plane walls (fixed, moving or servo) close around the grains:
-// along each axis, the nearest wall facing +e and the nearest facing -e. It is the volume of
+// along each axis, the nearest wall facing +e and the nearest facing -e; along a periodic
+// cell's periodic axis, one period of the cell (walls are not expected there). It is the volume of
 // the grains' average stress (analysis/stress_fabric) and gives a stress-controlled servo
 // wall its face area (boundary/servo_wall).
 #pragma once
@@ -21,7 +22,8 @@ struct WallBox {
   double volume() const;
 };
 
-/// The box of the walls among `boundaries` whose normal is exactly a coordinate axis.
+/// The box of the walls among `boundaries` whose normal is exactly a coordinate axis, and of
+/// the periodic cell's periods.
 WallBox wallBoxOf(const std::vector<Boundary>& boundaries);
 
 }  // namespace rdem

@@ -3,6 +3,7 @@
 // Signs: `normal` is a unit vector pointing from j to i; overlap (delta_n) = distance
 // between the two skeleton features minus (R_i + R_j), so overlap < 0 means the grains
 // interpenetrate. `point` lies midway between the two surfaces along the normal.
+// In a periodic cell, j is the image of grain j named by `image` (geometry/periodic_lattice).
 // `weight` (in [0, 1]) scales the contact's force and energy where the narrow phase blends
 // one contact into the next (contact/handover_blend.hpp); 1 everywhere else.
 #pragma once
@@ -11,6 +12,7 @@
 #include <string_view>
 
 #include "geometry/math.hpp"
+#include "geometry/periodic_lattice.hpp"
 
 namespace rdem {
 
@@ -69,6 +71,10 @@ inline std::string_view kindName(ContactKind k) {
 
 struct ContactGeometry {
   ContactType type = ContactType::VertexVertex;
+  /// In a periodic cell, the image of j touched: j's skeleton shifted by the lattice's
+  /// shift(image) (fills the padding after `type`; all 0 without periodic axes and for
+  /// boundary contacts). `point` and `normal` are in i's frame.
+  LatticeImage image{0, 0, 0};
   int featureI = -1;    ///< vertex, edge or face id in grain i's shape (per `type`)
   int featureJ = -1;    ///< vertex, edge or face id in grain j's shape (or the boundary's own feature)
   float weight = 1.0f;  ///< handover blend weight (fills the padding before `normal`)

@@ -24,7 +24,8 @@ bool FeaturePairList::needsRebuild(const PosedShapeCache& posed) {
   return twoLargestDisplacements(n, [&](long g) { return displacement_[g]; }) >= skin_;
 }
 
-void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const PosedShapeCache& posed) {
+void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const PosedShapeCache& posed,
+                            const std::vector<LatticeImage>& images, const PeriodicLattice& lattice) {
   ++rebuilds_;
   verticesAtBuild_ = posed.allVertices();
   centersAtBuild_ = posed.centers();
@@ -42,7 +43,11 @@ void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const
     counts.clear();
     for (long p = sliceBegin(count, t, threads); p < sliceBegin(count, t + 1, threads); ++p) {
       const size_t before = mine.size();
-      findFeaturePairs(posed.view(pairs[p].first), posed.view(pairs[p].second), skin_ + range_, mine);
+      thread_local std::vector<Vec3> imageVertices;
+      const PosedShape j = images.empty() || isOrigin(images[p])
+                               ? posed.view(pairs[p].second)
+                               : translated(posed.view(pairs[p].second), lattice.shift(images[p]), imageVertices);
+      findFeaturePairs(posed.view(pairs[p].first), j, skin_ + range_, mine);
       counts.push_back(mine.size() - before);
     }
   });

@@ -34,8 +34,10 @@ class FeaturePairList {
   bool needsRebuild(const PosedShapeCache& posed);
 
   /// Candidates of every pair (i, j) of `pairs` at the current poses, on threads; the
-  /// result does not depend on the thread count.
-  void build(const std::vector<std::pair<int, int>>& pairs, const PosedShapeCache& posed);
+  /// result does not depend on the thread count. In a periodic cell, pair p is i with the
+  /// image images[p] of j (empty `images`: no periodic axis).
+  void build(const std::vector<std::pair<int, int>>& pairs, const PosedShapeCache& posed,
+             const std::vector<LatticeImage>& images = {}, const PeriodicLattice& lattice = {});
 
   /// Whether the list was built for `grains` grains (and keeps their travel).
   bool builtFor(int grains) const { return static_cast<int>(travel_.size()) == grains; }

@@ -4,6 +4,7 @@
 #include "support/assert.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -16,7 +17,8 @@ bool NeighborList::needsRebuild(const std::vector<Vec3>& positions) const {
                                  [&](long g) { return (positions[g] - positionsAtBuild_[g]).squaredNorm(); }) >= skin_;
 }
 
-void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<double>& boundingRadii) {
+void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<double>& boundingRadii,
+                         const PeriodicLattice& lattice) {
   for (size_t g = 0; g < positions.size(); ++g)
     if (!positions[g].allFinite())
       throw std::domain_error("grain " + std::to_string(g) +
@@ -24,41 +26,64 @@ void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<d
   ++rebuilds_;
   positionsAtBuild_ = positions;
   pairs_.clear();
+  images_.clear();
   const int n = static_cast<int>(positions.size());
+  double maxRadius = 0.0;
+  for (int g = 0; g < n; ++g) maxRadius = std::max(maxRadius, boundingRadii[g]);
+  const double largestReach = 2.0 * maxRadius + skin_ + range_;
+  for (int a = 0; a < 3; ++a)
+    if (lattice.periodic[a] && !(lattice.size[a] >= 2.0 * largestReach))
+      throw std::domain_error("the periodic cell is " + std::to_string(lattice.size[a]) + " wide along " + "xyz"[a] +
+                              ", less than twice the largest reach of a pair (2 x " + std::to_string(largestReach) +
+                              ": two bounding radii plus the skin)");
   if (n < 2) {
     indexPairsByGrain(n);
     return;
   }
-  Vec3 lo = positions[0], hi = positions[0];
-  double maxRadius = 0.0;
+  // Grid coordinates: along a periodic axis, of the wrapped position in the cell.
+  auto binned = [&](const Vec3& p) { return lattice.any() ? lattice.wrap(p) : p; };
+  Vec3 lo = binned(positions[0]), hi = lo;
   for (int g = 0; g < n; ++g) {
-    lo = lo.cwiseMin(positions[g]);
-    hi = hi.cwiseMax(positions[g]);
-    maxRadius = std::max(maxRadius, boundingRadii[g]);
+    lo = lo.cwiseMin(binned(positions[g]));
+    hi = hi.cwiseMax(binned(positions[g]));
   }
+  for (int a = 0; a < 3; ++a)
+    if (lattice.periodic[a]) {
+      lo[a] = lattice.origin[a];
+      hi[a] = lattice.origin[a] + lattice.size[a];
+    }
   // A cell at least as wide as the largest interaction distance: neighbours are in the
-  // 27 surrounding cells. Cap the number of cells for dilute systems.
-  // The counts are taken in floating point before any conversion: grains far apart (or a
-  // blown-up state) would overflow an integer count of tiny cells.
-  double cell = 2.0 * maxRadius + skin_ + range_;
+  // 27 surrounding cells (fewer when a periodic axis has less than three). Cap the number
+  // of cells for dilute systems. The counts are taken in floating point before any
+  // conversion: grains far apart (or a blown-up state) would overflow an integer count.
+  double cell = largestReach;
   const Vec3 extent = hi - lo;
-  auto cellsAlong = [&](double length) { return std::floor(length / cell) + 1.0; };
-  while (cellsAlong(extent.x()) * cellsAlong(extent.y()) * cellsAlong(extent.z()) > 8.0 * n + 64) cell *= 1.5;
-  const int nx = static_cast<int>(cellsAlong(extent.x())), ny = static_cast<int>(cellsAlong(extent.y())),
-            nz = static_cast<int>(cellsAlong(extent.z()));
-  auto cellIndex = [&](int cx, int cy, int cz) { return (cz * ny + cy) * nx + cx; };
-  auto coordinate = [&](double x, double origin, int count) {
-    return static_cast<int>(std::min(count - 1.0, std::floor((x - origin) / cell)));
+  auto cellsAlong = [&](int a, double width) {
+    return lattice.periodic[a] ? std::max(1.0, std::floor(extent[a] / width)) : std::floor(extent[a] / width) + 1.0;
+  };
+  while (cellsAlong(0, cell) * cellsAlong(1, cell) * cellsAlong(2, cell) > 8.0 * n + 64) cell *= 1.5;
+  const std::array<int, 3> count{static_cast<int>(cellsAlong(0, cell)), static_cast<int>(cellsAlong(1, cell)),
+                                 static_cast<int>(cellsAlong(2, cell))};
+  // Along a periodic axis the cells tile the period exactly (each at least `cell` wide).
+  const Vec3 width(lattice.periodic[0] ? extent.x() / count[0] : cell,
+                   lattice.periodic[1] ? extent.y() / count[1] : cell,
+                   lattice.periodic[2] ? extent.z() / count[2] : cell);
+  auto cellIndex = [&](int cx, int cy, int cz) { return (cz * count[1] + cy) * count[0] + cx; };
+  auto coordinates = [&](const Vec3& position) {
+    const Vec3 p = binned(position);
+    std::array<int, 3> c;
+    for (int a = 0; a < 3; ++a)
+      c[a] = static_cast<int>(std::clamp(std::floor((p[a] - lo[a]) / width[a]), 0.0, count[a] - 1.0));
+    return c;
   };
 
   // Counting sort of the grains by cell.
-  const int cells = nx * ny * nz;
+  const int cells = count[0] * count[1] * count[2];
   cellOfGrain_.resize(n);
   cellStart_.assign(cells + 1, 0);
   for (int g = 0; g < n; ++g) {
-    const Vec3& p = positions[g];
-    cellOfGrain_[g] =
-        cellIndex(coordinate(p.x(), lo.x(), nx), coordinate(p.y(), lo.y(), ny), coordinate(p.z(), lo.z(), nz));
+    const auto c = coordinates(positions[g]);
+    cellOfGrain_[g] = cellIndex(c[0], c[1], c[2]);
     ++cellStart_[cellOfGrain_[g] + 1];
   }
   for (int c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
@@ -69,26 +94,55 @@ void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<d
     for (int g = 0; g < n; ++g) grainsByCell_[fill[cellOfGrain_[g]]++] = g;
   }
 
+  // The cells next to c along one axis: c - 1, c, c + 1, wrapped on a periodic axis (each
+  // once when the axis has fewer than three cells), clipped on an open one.
+  auto around = [&](int a, int c, std::array<int, 3>& out) {
+    int k = 0;
+    for (int o = -1; o <= 1; ++o) {
+      int x = c + o;
+      if (lattice.periodic[a]) {
+        x = (x + count[a]) % count[a];
+        bool seen = false;
+        for (int m = 0; m < k; ++m) seen = seen || out[m] == x;
+        if (seen) continue;
+      } else if (x < 0 || x >= count[a]) {
+        continue;
+      }
+      out[k++] = x;
+    }
+    return k;
+  };
   for (int i = 0; i < n; ++i) {
     const Vec3& p = positions[i];
-    const int cx = coordinate(p.x(), lo.x(), nx), cy = coordinate(p.y(), lo.y(), ny),
-              cz = coordinate(p.z(), lo.z(), nz);
-    candidates_.clear();
-    for (int z = std::max(0, cz - 1); z <= std::min(nz - 1, cz + 1); ++z)
-      for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y)
-        for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1); ++x) {
-          const int c = cellIndex(x, y, z);
-          for (int k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
+    const auto c = coordinates(p);
+    std::array<int, 3> xs, ys, zs;
+    const int nxs = around(0, c[0], xs), nys = around(1, c[1], ys), nzs = around(2, c[2], zs);
+    partners_.clear();
+    for (int z = 0; z < nzs; ++z)
+      for (int y = 0; y < nys; ++y)
+        for (int x = 0; x < nxs; ++x) {
+          const int cellId = cellIndex(xs[x], ys[y], zs[z]);
+          for (int k = cellStart_[cellId]; k < cellStart_[cellId + 1]; ++k) {
             const int j = grainsByCell_[k];
             if (j <= i) continue;
             const double reach = boundingRadii[i] + boundingRadii[j] + skin_ + range_;
-            if ((positions[j] - p).squaredNorm() < reach * reach) candidates_.push_back(j);
+            Vec3 d = p - positions[j];
+            LatticeImage image{0, 0, 0};
+            if (lattice.any()) {
+              image = lattice.nearestImage(d);
+              d -= lattice.shift(image);
+            }
+            if (d.squaredNorm() < reach * reach) partners_.emplace_back(j, image);
           }
         }
-    std::sort(candidates_.begin(), candidates_.end());
-    for (int j : candidates_) pairs_.emplace_back(i, j);
+    std::sort(partners_.begin(), partners_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [j, image] : partners_) {
+      pairs_.emplace_back(i, j);
+      images_.push_back(image);
+    }
   }
   RDEM_ASSERT(std::is_sorted(pairs_.begin(), pairs_.end()), "neighbour pairs out of (i, j) order");
+  RDEM_ASSERT(std::adjacent_find(pairs_.begin(), pairs_.end()) == pairs_.end(), "a neighbour pair listed twice");
   indexPairsByGrain(n);
 }
 

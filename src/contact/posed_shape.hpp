@@ -23,6 +23,14 @@ inline const Vec3& otherEnd(const PosedShape& s, int edge, int vertex) {
   return s.vertices[e[0] == vertex ? e[1] : e[0]];
 }
 
+/// `s` translated by `shift` (a periodic image): its vertices copied, shifted, into `buffer`,
+/// which the view points into (valid until the buffer changes); normals are shared.
+inline PosedShape translated(const PosedShape& s, const Vec3& shift, std::vector<Vec3>& buffer) {
+  buffer.resize(s.shape->vertexCount());
+  for (int k = 0; k < s.shape->vertexCount(); ++k) buffer[k] = s.vertices[k] + shift;
+  return {s.shape, buffer.data(), s.faceNormals, s.center + shift};
+}
+
 /// World vertices and normals of all grains in two contiguous arrays, indexed by per-grain
 /// offsets that depend only on the grains' shapes (set once by reserve()).
 class PosedShapeCache {

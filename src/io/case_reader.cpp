@@ -173,9 +173,40 @@ ServoWall servoWall(const TomlTable& t, const Vec3& point, const Vec3& n) {
 
 namespace {
 
+/// [periodic_cell]: origin, size, axes (the periodic ones, "xyz" by default). The cell must
+/// hold twice the reach of a pair of the largest grains along each periodic axis (the
+/// neighbour list's condition, contact/neighbor_list.hpp).
+PeriodicCell readPeriodicCell(const TomlTable& t, const CaseDescription& c) {
+  t.allowOnly({"origin", "size", "axes"});
+  PeriodicCell cell;
+  cell.lattice.origin = t.vector3("origin", Vec3::Zero());
+  if (!t.has("size")) t.fail("size", "is required (the cell's edge lengths [Lx, Ly, Lz])");
+  cell.lattice.size = t.vector3("size");
+  const std::string axes = t.string("axes", "xyz");
+  if (axes.empty() || axes.find_first_not_of("xyz") != std::string::npos)
+    t.fail("axes", "lists the periodic axes among x, y and z (e.g. \"xyz\" or \"xy\"), not '" + axes + "'");
+  double largest = 0.0, smallest = kInf;
+  for (const Shape& s : c.shapes) {
+    largest = std::max(largest, s.boundingRadius);
+    smallest = std::min(smallest, s.radius);
+  }
+  const double skin = c.neighborSkin > 0.0 ? c.neighborSkin : 0.5 * smallest;
+  const double reach = 2.0 * largest + skin + c.cohesion.range;
+  for (int a = 0; a < 3; ++a) {
+    cell.lattice.periodic[a] = axes.find("xyz"[a]) != std::string::npos;
+    if (!cell.lattice.periodic[a]) continue;
+    if (!(cell.lattice.size[a] > 0.0)) t.fail("size", std::string("must be > 0 along ") + "xyz"[a]);
+    if (!c.shapes.empty() && cell.lattice.size[a] < 2.0 * reach)
+      t.fail("size", std::string("along ") + "xyz"[a] + " is " + std::to_string(cell.lattice.size[a]) +
+                         ", less than twice the reach of two of the largest grains (2 x " + std::to_string(reach) +
+                         ": two bounding radii plus the neighbour skin)");
+  }
+  return cell;
+}
+
 CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
-  root.allowOnly(
-      {"simulation", "material", "material_pair", "shape", "grain", "insert", "wall", "mesh_wall", "sphere", "output"});
+  root.allowOnly({"simulation", "material", "material_pair", "shape", "grain", "insert", "wall", "mesh_wall", "sphere",
+                  "periodic_cell", "output"});
   CaseDescription c;
   c.sourceFile = path;
   const std::string base = std::filesystem::path(path).parent_path().string();
@@ -206,6 +237,10 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
     c.shapes.push_back(std::move(s));
   }
 
+  if (root.has("periodic_cell")) {  // first among the boundaries: insertion sees it
+    c.boundaryMaterial.push_back(0);
+    c.boundaries.push_back(readPeriodicCell(root.table("periodic_cell"), c));
+  }
   for (const TomlTable& t : root.tables("grain")) {
     t.allowOnly({"shape", "position", "orientation", "velocity", "angular_velocity"});
     GrainPlacement g;

@@ -77,6 +77,13 @@ ContactForce repulsiveForce(const Law& law, const Cohesion& cohesion, const Cont
   return law.evaluate(k, tangentialSpring);
 }
 
+/// Grain c.j's centre as contact c sees it: that of its image c.geometry.image (the grain's
+/// own centre but in a periodic cell, geometry/periodic_lattice.hpp).
+inline Vec3 partnerCentre(const Contact& c, const GrainSet& grains, const PeriodicLattice& lattice) {
+  const Vec3& x = grains.position[c.j];
+  return isOrigin(c.geometry.image) ? x : Vec3(x + lattice.shift(c.geometry.image));
+}
+
 /// The moment of inertia of grain g about the unit axis through `point`:
 /// a.(I a) + m |r x a|^2 (r from the centre of mass to the point).
 inline double inertiaAboutAxis(const GrainSet& grains, int g, const Vec3& point, const Vec3& axis) {
@@ -87,11 +94,11 @@ inline double inertiaAboutAxis(const GrainSet& grains, int g, const Vec3& point,
 
 /// The rolling and twisting springs of a contact with repulsive normal force f_n (the law's
 /// stiffness and R* as in `k`): the torque on i (physics/rolling_resistance.hpp). j < 0: a
-/// boundary (not rotating, of infinite inertia).
+/// boundary (not rotating, of infinite inertia). `jShift`: the periodic image of j touched.
 template <class Law>
 Vec3 resistanceTorque(const Law& law, const RollingResistance& rolling, const ContactKinematics& k, double normalForce,
                       const Vec3& relativeAngularVelocity, const GrainSet& grains, int i, int j, const Vec3& point,
-                      AngularSprings& springs) {
+                      AngularSprings& springs, const Vec3& jShift = Vec3::Zero()) {
   AngularKinematics a;
   a.normal = k.normal;
   a.relativeAngularVelocity = relativeAngularVelocity;
@@ -102,16 +109,17 @@ Vec3 resistanceTorque(const Law& law, const RollingResistance& rolling, const Co
   return angularSpringTorque(rolling, a, springs, [&](const Vec3& axis) {
     const double ii = inertiaAboutAxis(grains, i, point, axis);
     if (j < 0) return ii;
-    const double ij = inertiaAboutAxis(grains, j, point, axis);
+    const double ij = inertiaAboutAxis(grains, j, point - jShift, axis);
     return ii * ij / (ii + ij);
   });
 }
 
-/// Kinematics of the grain contact c between grains c.i and c.j.
-inline ContactKinematics grainContactKinematics(const Contact& c, const GrainSet& grains, double dt) {
+/// Kinematics of the grain contact c between grains c.i and c.j (its periodic image).
+inline ContactKinematics grainContactKinematics(const Contact& c, const GrainSet& grains, double dt,
+                                                const PeriodicLattice& lattice) {
   const ContactGeometry& g = c.geometry;
   const Vec3 ri = g.point - grains.position[c.i];
-  const Vec3 rj = g.point - grains.position[c.j];
+  const Vec3 rj = g.point - partnerCentre(c, grains, lattice);
   const Vec3 relative = (grains.velocity[c.i] + grains.angularVelocity[c.i].cross(ri)) -
                         (grains.velocity[c.j] + grains.angularVelocity[c.j].cross(rj));
   ContactKinematics k;
@@ -161,21 +169,21 @@ struct PairWrench {
 template <class Law, class Weigh, class Curvature>
 void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohesion, const RollingResistance& rolling,
                                 std::vector<Contact>& contacts, std::vector<AngularSprings>& angular,
-                                const GrainSet& grains, double dt, std::vector<PairWrench>& wrenches, Weigh weigh,
-                                Curvature curvature) {
+                                const GrainSet& grains, double dt, const PeriodicLattice& lattice,
+                                std::vector<PairWrench>& wrenches, Weigh weigh, Curvature curvature) {
   wrenches.resize(contacts.size());
   const bool resists = rolling.active();
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
     const Law& law = laws.betweenGrains(c.i, c.j);
-    ContactKinematics kinematics = grainContactKinematics(c, grains, dt);
+    ContactKinematics kinematics = grainContactKinematics(c, grains, dt, lattice);
     if (Law::usesCurvature || resists) kinematics.curvatureRadius = curvature(c);
     ContactForce f = repulsiveForce(law, cohesion, kinematics, c.tangentialSpring);
     Vec3 couple = Vec3::Zero();
     if (resists) [[unlikely]]
       couple = resistanceTorque(law, rolling, kinematics, f.normal,
                                 grains.angularVelocity[c.i] - grains.angularVelocity[c.j], grains, c.i, c.j,
-                                c.geometry.point, angular[k]);
+                                c.geometry.point, angular[k], lattice.shift(c.geometry.image));
     if (cohesion.active()) [[unlikely]]
       f.normal += cohesion.normalForce(kinematics.overlap);
     const bool blended = c.geometry.weight < 1.0f;
@@ -192,7 +200,7 @@ void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohes
     PairWrench& w = wrenches[k];
     w.force = f.normal * c.geometry.normal + f.tangential;
     w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force);
-    w.torqueOnJ = (grains.position[c.j] - c.geometry.point).cross(w.force);
+    w.torqueOnJ = (partnerCentre(c, grains, lattice) - c.geometry.point).cross(w.force);
     if (resists) [[unlikely]] {
       w.torqueOnI += couple;
       w.torqueOnJ -= couple;
@@ -217,11 +225,12 @@ template <class Weigh, class Curvature>
 void evaluateGrainContactForces(const ForceLaw& law, const MaterialSet& materials, const Cohesion& cohesion,
                                 const RollingResistance& rolling, std::vector<Contact>& contacts,
                                 std::vector<AngularSprings>& angular, const GrainSet& grains, double dt,
-                                std::vector<PairWrench>& wrenches, Weigh weigh, Curvature curvature) {
+                                const PeriodicLattice& lattice, std::vector<PairWrench>& wrenches, Weigh weigh,
+                                Curvature curvature) {
   std::visit(
       [&](const auto& l) {
         evaluateGrainContactForces(materials.lawsFor(l, grains), cohesion, rolling, contacts, angular, grains, dt,
-                                   wrenches, weigh, curvature);
+                                   lattice, wrenches, weigh, curvature);
       },
       law);
 }

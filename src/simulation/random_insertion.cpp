@@ -84,6 +84,27 @@ int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const
     grid[keyOf(g.position)].push_back(static_cast<int>(posed.size()) - 1);
   }
 
+  // In a periodic cell a candidate must miss the images of the grains too: it is tested at
+  // each of its own images that comes within reach of the cell (geometry/periodic_lattice).
+  PeriodicLattice lattice;
+  for (const Boundary& b : boundaries)
+    if (const PeriodicCell* c = std::get_if<PeriodicCell>(&b)) lattice = c->lattice;
+  std::vector<Vec3> imageShifts{Vec3::Zero()};
+  for (std::int8_t nz = -1; nz <= 1; ++nz)
+    for (std::int8_t ny = -1; ny <= 1; ++ny)
+      for (std::int8_t nx = -1; nx <= 1; ++nx) {
+        const LatticeImage n{nx, ny, nz};
+        bool valid = !isOrigin(n);
+        for (int a = 0; a < 3; ++a) valid = valid && (n[a] == 0 || lattice.periodic[a]);
+        if (valid) imageShifts.push_back(lattice.shift(n));
+      }
+  const auto nearTheCell = [&](const Vec3& x) {
+    for (int a = 0; a < 3; ++a)
+      if (lattice.periodic[a] && (x[a] < lattice.origin[a] - cell || x[a] > lattice.origin[a] + lattice.size[a] + cell))
+        return false;
+    return true;
+  };
+
   const Shape& s = shapes[shape];
   const double r = s.boundingRadius;
   // Centres are drawn in [lo, hi] (the box, or the ball's bounding cube), then kept inside
@@ -96,7 +117,7 @@ int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const
     hi = region.center + Vec3::Constant(ballRadius);
   } else {
     for (int k = 0; k < 3; ++k)
-      if (hi[k] - lo[k] > 2.0 * r) {
+      if (hi[k] - lo[k] > 2.0 * r && !lattice.periodic[k]) {  // a periodic axis has no side to keep off
         lo[k] += r;
         hi[k] -= r;
       }
@@ -119,23 +140,30 @@ int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const
         ok = std::visit([&](const auto& boundary) { return boundary.findContacts(candidate.view(), 0.0, contacts); },
                         boundaries[b]) == 0;
       }
-      const CellKey key = keyOf(x);
-      for (long dz = -1; dz <= 1 && ok; ++dz)
-        for (long dy = -1; dy <= 1 && ok; ++dy)
-          for (long dx = -1; dx <= 1 && ok; ++dx) {
-            const auto it = grid.find(CellKey{key.x + dx, key.y + dy, key.z + dz});
-            if (it == grid.end()) continue;
-            for (int other : it->second) {
-              const PosedCopy& o = posed[other];
-              if ((o.center - x).norm() >= o.shape->boundingRadius + r) continue;
-              contacts.clear();
-              if (findContacts(candidate.view(), o.view(), 0.0, contacts) > 0 || insideConvexCore(o, x) ||
-                  insideConvexCore(candidate, o.center)) {
-                ok = false;
-                break;
+      for (size_t image = 0; image < imageShifts.size() && ok; ++image) {
+        const Vec3 xi = x + imageShifts[image];
+        if (image > 0 && !nearTheCell(xi)) continue;
+        const PosedCopy shifted = image > 0 ? pose(s, xi, q) : PosedCopy{};
+        const PosedCopy& probe = image > 0 ? shifted : candidate;
+        const CellKey key = keyOf(xi);
+        for (long dz = -1; dz <= 1 && ok; ++dz)
+          for (long dy = -1; dy <= 1 && ok; ++dy)
+            for (long dx = -1; dx <= 1 && ok; ++dx) {
+              const auto it = grid.find(CellKey{key.x + dx, key.y + dy, key.z + dz});
+              if (it == grid.end()) continue;
+              for (int other : it->second) {
+                const PosedCopy& o = posed[other];
+                if ((o.center - xi).norm() >= o.shape->boundingRadius + r) continue;
+                contacts.clear();
+                if (findContacts(probe.view(), o.view(), 0.0, contacts) > 0 || insideConvexCore(o, xi) ||
+                    insideConvexCore(probe, o.center)) {
+                  ok = false;
+                  break;
+                }
               }
             }
-          }
+      }
+      const CellKey key = keyOf(x);
       if (ok) {
         placed.push_back({shape, x, q});
         posed.push_back(std::move(candidate));

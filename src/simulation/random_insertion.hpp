@@ -1,6 +1,7 @@
 // Random placement of grains without overlap: candidate positions and orientations are
 // drawn uniformly in a box or a ball; a candidate is kept when it touches no grain placed before and
-// no wall (exact R-shape test with the narrow phase, candidates found through a cell grid).
+// no wall (exact R-shape test with the narrow phase, candidates found through a cell grid),
+// nor, in a periodic cell, the images of the grains placed before.
 // Reproducible: the same generator state gives the same grains.
 #pragma once
 

@@ -149,7 +149,30 @@ void Simulation::initialize() {
   initialized_ = true;
 }
 
+void Simulation::refreshLattice() {
+  const int cell = firstBoundaryOf<PeriodicCell>();
+  lattice_ = cell >= 0 ? std::get<PeriodicCell>(boundaries_[cell]).lattice : PeriodicLattice{};
+}
+
+PosedShape Simulation::partnerView(const Contact& c, std::vector<Vec3>& buffer) const {
+  return isOrigin(c.geometry.image) ? posed_.view(c.j)
+                                    : translated(posed_.view(c.j), lattice_.shift(c.geometry.image), buffer);
+}
+
+Vec3 Simulation::partnerCentre(const Contact& c) const { return rdem::partnerCentre(c, grains_, lattice_); }
+
+void Simulation::wrapIntoCell() {
+  if (!lattice_.any()) return;
+  parallelFor(grains_.size(), [&](long g) {
+    const Vec3 wrapped = lattice_.wrap(grains_.position[g]);
+    if (wrapped == grains_.position[g]) return;
+    grains_.position[g] = wrapped;
+    posed_.update(static_cast<int>(g), wrapped, grains_.orientation[g]);
+  });
+}
+
 void Simulation::prepareCaches() {
+  refreshLattice();
   grainContacts_.setKeepsAngularSprings(rolling_.active());
   boundaryContacts_.setKeepsAngularSprings(rolling_.active());
   neighbors_.setSkin(skin_, cohesion_.range);
@@ -232,8 +255,8 @@ void Simulation::restore(const RestartState& s) {
   prepareCaches();
   // Both Verlet lists as they were built: from the poses of that step.
   for (int g = 0; g < n; ++g) posed_.update(g, s.positionsAtListBuild[g], s.orientationsAtListBuild[g]);
-  neighbors_.build(s.positionsAtListBuild, boundingRadii_);
-  features_.build(neighbors_.pairs(), posed_);
+  neighbors_.build(s.positionsAtListBuild, boundingRadii_, lattice_);
+  features_.build(neighbors_.pairs(), posed_, neighbors_.images(), lattice_);
   positionsAtListBuild_ = s.positionsAtListBuild;
   orientationsAtListBuild_ = s.orientationsAtListBuild;
   listBuildOffset_ = s.listBuilds - neighbors_.rebuildCount();
@@ -243,13 +266,20 @@ void Simulation::restore(const RestartState& s) {
       s.boundaryContactGroups.back() != s.boundaryContacts.size())
     throw std::invalid_argument("restart state: the saved contacts do not match the rebuilt neighbour list");
   grainContacts_.restore(s.grainContacts, s.grainContactGroups, s.grainAngularSprings);
+  // Each contact is with the image of j its pair was built with.
+  if (lattice_.any())
+    for (size_t p = 0; p < neighbors_.pairs().size(); ++p)
+      for (size_t k = grainContacts_.groupBegin()[p]; k < grainContacts_.groupBegin()[p + 1]; ++k)
+        grainContacts_.contacts()[k].geometry.image = neighbors_.images()[p];
   boundaryContacts_.restore(s.boundaryContacts, s.boundaryContactGroups, s.boundaryAngularSprings);
   initialized_ = true;
   poseGrains();
   // The saved contacts' blend weights, as the narrow phase gave them at these poses.
-  if (handover_ == ContactHandover::blend)
+  if (handover_ == ContactHandover::blend) {
+    std::vector<Vec3> image;
     for (Contact& c : grainContacts_.contacts())
-      c.geometry.weight = static_cast<float>(contactWeight(posed_.view(c.i), posed_.view(c.j), c.geometry).weight);
+      c.geometry.weight = static_cast<float>(contactWeight(posed_.view(c.i), partnerView(c, image), c.geometry).weight);
+  }
 }
 
 void Simulation::poseGrains() {
@@ -268,12 +298,13 @@ void Simulation::detectContacts() {
     // The feature-pair list's criterion (vertex and centre displacements) implies the
     // neighbour list's (centre displacements, same skin): both are rebuilt together.
     if (features_.needsRebuild(posed_)) {
+      wrapIntoCell();  // grains that left the periodic cell come back through the opposite face
       try {
-        neighbors_.build(grains_.position, boundingRadii_);
+        neighbors_.build(grains_.position, boundingRadii_, lattice_);
       } catch (const std::domain_error& e) {
         fail(e.what());
       }
-      features_.build(neighbors_.pairs(), posed_);
+      features_.build(neighbors_.pairs(), posed_, neighbors_.images(), lattice_);
       positionsAtListBuild_ = grains_.position;
       orientationsAtListBuild_ = grains_.orientation;
       rebuilt = true;
@@ -281,6 +312,8 @@ void Simulation::detectContacts() {
   }
   StageTimer timer(times_.narrowPhase);
   const auto& pairs = neighbors_.pairs();
+  const auto& images = neighbors_.images();
+  const bool periodic = lattice_.any();
   if (pointsOnly_) {
     // Spheres only: every pair has one possible contact, found without the candidates.
     // A point grain has one posed vertex, so grain g's is allVertices()[g]; its radius is
@@ -297,8 +330,15 @@ void Simulation::detectContacts() {
         __builtin_prefetch(r + ahead);
       }
       ContactGeometry g;
-      if (pointContact(x[i], r[i], centre[i], x[j], r[j], centre[j], cohesion_.range, g))
-        out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+      if (periodic && !isOrigin(images[p])) [[unlikely]] {
+        const Vec3 shift = lattice_.shift(images[p]);
+        if (!pointContact(x[i], r[i], centre[i], Vec3(x[j] + shift), r[j], Vec3(centre[j] + shift), cohesion_.range, g))
+          return;
+        g.image = images[p];
+      } else if (!pointContact(x[i], r[i], centre[i], x[j], r[j], centre[j], cohesion_.range, g)) {
+        return;
+      }
+      out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
     });
   } else {
     grainContacts_.fill(
@@ -314,16 +354,23 @@ void Simulation::detectContacts() {
             if (features_.mayTouch(p + kAhead, iAhead, jAhead)) posed_.prefetch(jAhead);
           }
           if (!features_.mayTouch(p, i, j)) return;  // every candidate is still out of reach
+          thread_local std::vector<Vec3> imageVertices;
+          const bool image = periodic && !isOrigin(images[p]);
+          const PosedShape b =
+              image ? translated(posed_.view(j), lattice_.shift(images[p]), imageVertices) : posed_.view(j);
           if (!features_.skipping()) {
-            findContacts(posed_.view(i), posed_.view(j), cohesion_.range, features_.begin(p), features_.end(p), found,
-                         nullptr, handover_);
+            findContacts(posed_.view(i), b, cohesion_.range, features_.begin(p), features_.end(p), found, nullptr,
+                         handover_);
           } else {
             CandidateSkips skips = features_.skipsOf(p, i, j);
-            findContacts(posed_.view(i), posed_.view(j), cohesion_.range, features_.begin(p), features_.end(p), found,
-                         &skips, handover_);
+            findContacts(posed_.view(i), b, cohesion_.range, features_.begin(p), features_.end(p), found, &skips,
+                         handover_);
             features_.recordSkips(p, skips);
           }
-          for (const ContactGeometry& g : found) out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+          for (ContactGeometry& g : found) {
+            if (image) g.image = images[p];
+            out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+          }
         },
         [&](long p) {
           // Work of the pairs before p: their candidates, and a fixed cost per pair. Slices of
@@ -354,7 +401,11 @@ void Simulation::computeForces() {
   StageTimer timer(times_.forces);
   evaluateGrainContactForces(
       law_, materials_, cohesion_, rolling_, grainContacts_.contacts(), grainContacts_.angularSprings(), grains_, dt_,
-      grainWrenches_, [&](const Contact& c) { return contactWeight(posed_.view(c.i), posed_.view(c.j), c.geometry); },
+      lattice_, grainWrenches_,
+      [&](const Contact& c) {
+        thread_local std::vector<Vec3> image;
+        return contactWeight(posed_.view(c.i), partnerView(c, image), c.geometry);
+      },
       [&](const Contact& c) { return grainContactCurvature(c); });
   evaluateBoundaryContactForces(
       law_, materials_, cohesion_, rolling_, boundaryContacts_.contacts(), boundaryContacts_.angularSprings(), grains_,
@@ -498,6 +549,7 @@ void Simulation::step() {
             boundary.drift(dt_);
           },
           b);
+    refreshLattice();
   }
   time_ += dt_;
   ++step_;
@@ -528,7 +580,8 @@ double Simulation::elasticEnergy() const {
 }
 
 double Simulation::grainContactCurvature(const Contact& c) const {
-  return contactCurvatureRadius(posed_.view(c.i), posed_.view(c.j), c.geometry);
+  thread_local std::vector<Vec3> image;
+  return contactCurvatureRadius(posed_.view(c.i), partnerView(c, image), c.geometry);
 }
 
 double Simulation::boundaryContactCurvature(const Contact& c) const { return shapes_[grains_.shape[c.i]].radius; }

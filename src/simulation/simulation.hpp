@@ -130,6 +130,13 @@ class Simulation {
   int pressureSphereId() const { return firstBoundaryOf<PressureSphere>(); }
   /// Grain g's skeleton in the world at the current step (valid after initialize()).
   PosedShape posedGrain(int g) const { return posed_.view(g); }
+  /// The lattice of the periodic cell (boundary/periodic_cell.hpp); no periodic axis without one.
+  const PeriodicLattice& lattice() const { return lattice_; }
+  /// Grain contact c's partner as c sees it: the image of grain c.j it touches (grain c.j
+  /// itself but across a periodic cell's face), its skeleton copied into `buffer` if shifted.
+  PosedShape partnerView(const Contact& c, std::vector<Vec3>& buffer) const;
+  /// The centre of that image.
+  Vec3 partnerCentre(const Contact& c) const;
   const ContactStore& grainContacts() const { return grainContacts_; }
   /// What each grain contact exerted this step (physics/contact_forces.hpp), in the order of
   /// grainContacts(): the force on i, blended contacts' -E grad(weight) included.
@@ -179,6 +186,8 @@ class Simulation {
 
  private:
   void prepareCaches();
+  void refreshLattice();
+  void wrapIntoCell();
   void poseGrains();
   void detectContacts();
   void computeForces();
@@ -208,6 +217,7 @@ class Simulation {
   double time_ = 0.0;
   long step_ = 0;
 
+  PeriodicLattice lattice_;  // of the periodic cell among the boundaries, refreshed after each drift
   PosedShapeCache posed_;
   NeighborList neighbors_;
   std::vector<double> boundingRadii_;

@@ -195,7 +195,15 @@ std::vector<std::string> Simulation::validate() const {
     for (int j = i + 1; j < n; ++j) {
       while (p < pairs.size() && pairs[p] < std::make_pair(i, j)) ++p;
       const bool listed = p < pairs.size() && pairs[p] == std::make_pair(i, j);
-      const PosedShape a = posed_.view(i), b = posed_.view(j);
+      // Across a periodic cell's faces: the image of j nearest to i, and the pair's own.
+      const LatticeImage image = lattice_.nearestImage(grains_.position[i] - grains_.position[j]);
+      if (listed && neighbors_.images()[p] != image)
+        report("grains " + std::to_string(i) + " and " + std::to_string(j) + " are paired with an image of j that is " +
+               "not the nearest");
+      std::vector<Vec3> imageVertices;
+      const PosedShape a = posed_.view(i), b = isOrigin(image)
+                                                   ? posed_.view(j)
+                                                   : translated(posed_.view(j), lattice_.shift(image), imageVertices);
       const double reach = a.shape->boundingRadius + b.shape->boundingRadius;
       if ((a.center - b.center).squaredNorm() >= reach * reach) continue;
       found.clear();
@@ -207,7 +215,8 @@ std::vector<std::string> Simulation::validate() const {
       }
       for (const ContactGeometry& c : found) {
         bool present = false;
-        for (size_t k = groups[p]; k < groups[p + 1] && !present; ++k) present = sameIdentity(grain[k].geometry, c);
+        for (size_t k = groups[p]; k < groups[p + 1] && !present; ++k)
+          present = sameIdentity(grain[k].geometry, c) && grain[k].geometry.image == image;
         if (!present)
           report("grains " + std::to_string(i) + " and " + std::to_string(j) + ": a contact of type " +
                  std::to_string(static_cast<int>(c.type)) + " (features " + std::to_string(c.featureI) + ", " +

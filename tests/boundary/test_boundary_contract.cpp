@@ -16,6 +16,9 @@
 //  - restart: a run of frictional balls pressed on it, checkpointed and restored, goes on
 //    bit for bit on another thread count (tests/support/resume_check.hpp);
 //  - names: every alternative has its own checkpoint name, and boundaryNamed finds it.
+// A boundary that grains do not touch (touchesGrains(): the periodic cell) has no surface to
+// probe: it is held to the archive and the names only (tests/boundary/test_periodic_cell.cpp
+// covers its runs and their restart).
 #include <gtest/gtest.h>
 
 #include <set>
@@ -84,6 +87,7 @@ struct Replayer {  // archive(): the fields written back
 };
 
 TYPED_TEST(BoundaryContract, NormalPointsIntoTheGrainAndOverlapIsTheSignedGap) {
+  if constexpr (!touchesGrains<TypeParam>()) GTEST_SKIP() << "grains do not touch it";
   const TypeParam boundary = TypeParam::example();
   const Vec3 x = probeCentre(boundary);
   const ContactGeometry c = ballContact(boundary, x);
@@ -97,6 +101,7 @@ TYPED_TEST(BoundaryContract, NormalPointsIntoTheGrainAndOverlapIsTheSignedGap) {
 }
 
 TYPED_TEST(BoundaryContract, TheSurfaceMovesWithTheVelocityItReports) {
+  if constexpr (!touchesGrains<TypeParam>()) GTEST_SKIP() << "grains do not touch it";
   TypeParam boundary = TypeParam::example();
   const Vec3 x = probeCentre(boundary);
   const ContactGeometry before = ballContact(boundary, x);
@@ -117,13 +122,15 @@ TYPED_TEST(BoundaryContract, ArchiveRestoresEverythingTheStepsUse) {
   EXPECT_EQ(replay.next, saved.size());
   EXPECT_EQ(archivedFields(restored), saved);
 
-  const Vec3 x = probeCentre(original);
+  const Vec3 x = touchesGrains<TypeParam>() ? probeCentre(original) : Vec3::Zero();
   for (int step = 0; step < 3; ++step) {
-    const ContactGeometry a = ballContact(original, x), b = ballContact(restored, x);
-    EXPECT_EQ(a.overlap, b.overlap);
-    EXPECT_EQ(a.normal, b.normal);
-    EXPECT_EQ(a.point, b.point);
-    EXPECT_EQ(original.velocityAt(a.point), restored.velocityAt(b.point));
+    if constexpr (touchesGrains<TypeParam>()) {
+      const ContactGeometry a = ballContact(original, x), b = ballContact(restored, x);
+      EXPECT_EQ(a.overlap, b.overlap);
+      EXPECT_EQ(a.normal, b.normal);
+      EXPECT_EQ(a.point, b.point);
+      EXPECT_EQ(original.velocityAt(a.point), restored.velocityAt(b.point));
+    }
     BoundaryLoad load;
     load.force = Vec3(0.1, 0.2, 0.3);
     load.normalForce = 2.0;
@@ -134,6 +141,7 @@ TYPED_TEST(BoundaryContract, ArchiveRestoresEverythingTheStepsUse) {
       if (TypeParam::takesLoad) b->takeLoad(load);
       b->halfKick(1e-3);
     }
+    EXPECT_EQ(archivedFields(original), archivedFields(restored));
   }
   EXPECT_EQ(original.failure(), restored.failure());
 }
@@ -145,6 +153,7 @@ TYPED_TEST(BoundaryContract, ArchiveRestoresEverythingTheStepsUse) {
 // topples the columns) and restored, the run goes on bit for bit on another thread count,
 // the boundary's own state included.
 TYPED_TEST(BoundaryContract, ARunAgainstItRestartsBitForBit) {
+  if constexpr (!touchesGrains<TypeParam>()) GTEST_SKIP() << "grains do not touch it";
   const TypeParam boundary = TypeParam::example();
   const Vec3 x = probeCentre(boundary);
   const Vec3 n = ballContact(boundary, x).normal;

@@ -92,7 +92,7 @@ VtkPolyData contactNetwork(const Simulation& sim) {
   const auto add = [&](const Contact& c, bool betweenGrains) {
     out.connectivity.push_back(out.addPoint(sim.posedGrain(c.i).center));
     out.connectivity.push_back(out.addPoint(c.geometry.point));
-    if (betweenGrains) out.connectivity.push_back(out.addPoint(sim.posedGrain(c.j).center));
+    if (betweenGrains) out.connectivity.push_back(out.addPoint(sim.partnerCentre(c)));
     out.endCell();
     normalForce.push_back(static_cast<float>(c.normalForce));
     tangentialForce.push_back(static_cast<float>(c.tangentialForce.norm()));
@@ -158,6 +158,22 @@ void appendBoundarySurface(const MeshWall& wall, const GrainExtent&, int, Triang
   for (const Vec3& v : s.vertices) out.points.push_back(rotation * v + wall.origin);
   for (const Face& f : s.faces)
     for (size_t k = 1; k + 1 < f.loop.size(); ++k) out.triangles.push_back({f.loop[0], f.loop[k], f.loop[k + 1]});
+}
+
+/// A periodic cell: the faces of its box (along an open axis, the box spans the grains), each
+/// seen from inside; ParaView shows it best as a wireframe or with some opacity.
+void appendBoundarySurface(const PeriodicCell& cell, const GrainExtent& extent, int, TriangleMesh& out) {
+  Vec3 low, high;
+  for (int a = 0; a < 3; ++a) {
+    low[a] = cell.lattice.periodic[a] ? cell.lattice.origin[a] : extent.centroid[a] - extent.halfSide;
+    high[a] =
+        cell.lattice.periodic[a] ? cell.lattice.origin[a] + cell.lattice.size[a] : extent.centroid[a] + extent.halfSide;
+  }
+  for (int k = 0; k < 8; ++k)
+    out.points.emplace_back(k & 1 ? high.x() : low.x(), k & 2 ? high.y() : low.y(), k & 4 ? high.z() : low.z());
+  // Two triangles per face, counter-clockwise seen from inside (corner k: bit a set = high along a).
+  out.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                   {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
 }
 
 /// The membrane: a UV sphere at its current radius.

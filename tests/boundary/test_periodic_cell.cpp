@@ -1,0 +1,243 @@
+// The periodic cell (boundary/periodic_cell.hpp): grains cross its faces and touch the nearest
+// image of each other across them. Closed forms:
+//  - a head-on collision of two equal spheres through a face is the clamped spring-dashpot
+//    collision of tests/physics/test_binary_collision.cpp: effective restitution
+//    e_eff = exp(-beta (pi - 2 arctan beta)), beta = xi / sqrt(1 - xi^2), within w0 dt;
+//  - a free grain moves by v t and is found at x0 + v t wrapped into the cell (to rounding);
+//  - a simple cubic lattice of n^3 spheres of radius R at spacing l = 2R - d fills a cell of
+//    side n l with six contacts per sphere, each of overlap -d; the net force on every sphere
+//    vanishes and the grains' stress is sigma_aa = f l / l^3 = k_n d / l^2 on each axis,
+//    sigma_ab = 0 (one contact per axis per sphere, branch vector l);
+//  - a frictionless elastic gas keeps its total momentum (pair forces cancel across faces as
+//    inside) to rounding;
+//  - hexapods in a periodic cell: every elementary contact the full narrow phase finds between
+//    a grain and the nearest image of another is present (Simulation::validate);
+//  - insertion into the cell leaves no two spheres closer than 2R through a face;
+//  - a frictional run restarts bit for bit on another thread count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "analysis/stress_fabric.hpp"
+#include "geometry/mass_properties.hpp"
+#include "geometry/shape_generators.hpp"
+#include "io/case_reader.hpp"
+#include "simulation/setup.hpp"
+#include "support/analytic_shapes.hpp"
+#include "support/resume_check.hpp"
+
+namespace rdem {
+namespace {
+
+constexpr double kRadius = 0.5, kStiffness = 1e4;
+
+PeriodicCell cubicCell(double side, std::array<bool, 3> axes = {true, true, true}) {
+  PeriodicCell cell;
+  cell.lattice.periodic = axes;
+  cell.lattice.size = Vec3::Constant(side);
+  return cell;
+}
+
+LinearSpringDashpot law(double restitution, double friction = 0.0) {
+  LinearSpringDashpot l;
+  l.normalStiffness = kStiffness;
+  l.restitution = restitution;
+  l.friction = friction;
+  l.tangentialStiffness = friction > 0.0 ? 0.5 * kStiffness : 0.0;
+  return l;
+}
+
+TEST(PeriodicCell, AHeadOnCollisionThroughAFaceHasTheClampedRestitution) {
+  const double en = 0.5;
+  LinearSpringDashpot l = law(en);
+  const double m = 4.0 / 3.0 * kPi * std::pow(kRadius, 3), effectiveMass = 0.5 * m;
+  const double xi = l.dampingRatio(), beta = xi / std::sqrt(1.0 - xi * xi);
+  const double w0 = std::sqrt(kStiffness / effectiveMass);
+  const double expected = std::exp(-beta * (kPi - 2.0 * std::atan(beta)));
+  const double side = 10.0;
+  Simulation sim;
+  sim.setForceLaw(l);
+  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  sim.addBoundary(cubicCell(side, {true, false, false}));
+  // Touching through the face x = 0: centres at R and L - R (distance 2R through the face).
+  sim.addGrain(sphere, Vec3(kRadius, 1.0, 1.0), Quat::Identity(), Vec3(-0.5, 0, 0));
+  sim.addGrain(sphere, Vec3(side - kRadius, 1.0, 1.0), Quat::Identity(), Vec3(0.5, 0, 0));
+  const double steps = 400.0;  // per pi / w0
+  sim.setTimeStep(kPi / w0 / steps);
+  sim.initialize();
+  for (int s = 0; s < 4 * steps; ++s) sim.step();
+  const auto& v = sim.grains().velocity;
+  EXPECT_EQ(sim.grainContacts().size(), 0u) << "they separated";
+  const double relative = v[0].x() - v[1].x();  // grain 0 moves +x after, grain 1 -x
+  EXPECT_NEAR(relative / 1.0, expected, kPi / steps * expected);
+  EXPECT_NEAR(v[0].x() + v[1].x(), 0.0, 1e-15) << "momentum";
+}
+
+TEST(PeriodicCell, AGrainLeavingThroughAFaceComesBackThroughTheOpposite) {
+  Simulation sim;
+  sim.setForceLaw(law(1.0));
+  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  PeriodicCell cell = cubicCell(4.0);
+  cell.lattice.origin = Vec3(-1.0, 2.0, 0.5);
+  sim.addBoundary(cell);
+  const Vec3 x0(0.0, 3.0, 1.0), v(3.1, -1.7, 2.3);
+  sim.addGrain(sphere, x0, Quat::Identity(), v);
+  sim.setTimeStep(1e-3);
+  sim.initialize();
+  for (int s = 1; s <= 5000; ++s) {
+    sim.step();
+    const Vec3 expected = cell.lattice.wrap(x0 + v * sim.time());
+    const Vec3 x = cell.lattice.wrap(sim.grains().position[0]);
+    // Both wrapped (the run wraps at its list builds): equal up to a whole period's rounding.
+    for (int a = 0; a < 3; ++a) {
+      double d = std::abs(x[a] - expected[a]);
+      d = std::min(d, 4.0 - d);
+      ASSERT_LT(d, 1e-9) << "step " << s << " axis " << a;
+    }
+    for (int a = 0; a < 3; ++a) {  // never farther out than the skin
+      ASSERT_GT(sim.grains().position[0][a], cell.lattice.origin[a] - sim.neighborSkin());
+      ASSERT_LT(sim.grains().position[0][a], cell.lattice.origin[a] + 4.0 + sim.neighborSkin());
+    }
+  }
+  EXPECT_GT(sim.neighborListBuilds(), 10) << "the grain crossed faces many times";
+}
+
+TEST(PeriodicCell, ACubicLatticeCarriesTheClosedFormStressThroughItsFaces) {
+  const int n = 4;
+  const double d = 1e-3, spacing = 2.0 * kRadius - d;
+  Simulation sim;
+  sim.setForceLaw(law(1.0));
+  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  sim.addBoundary(cubicCell(n * spacing));
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) sim.addGrain(sphere, spacing * Vec3(x + 0.5, y + 0.5, z + 0.5), Quat::Identity());
+  sim.setTimeStep(1e-4);
+  sim.initialize();
+  ASSERT_EQ(sim.grainContacts().size(), static_cast<size_t>(3 * n * n * n)) << "six per sphere, each counted once";
+  int acrossFaces = 0;
+  for (const Contact& c : sim.grainContacts().contacts()) {
+    EXPECT_NEAR(c.geometry.overlap, -d, 1e-12);
+    acrossFaces += !isOrigin(c.geometry.image);
+  }
+  EXPECT_EQ(acrossFaces, 3 * n * n) << "one face of n^2 contacts per axis";
+  const double f = kStiffness * d;
+  for (int g = 0; g < sim.grains().size(); ++g) EXPECT_LT(sim.grains().force[g].norm(), 1e-12 * f) << "grain " << g;
+  const StressAndFabric s = stressAndFabric(sim, averagingVolume(sim));
+  EXPECT_NEAR(averagingVolume(sim), std::pow(n * spacing, 3), 1e-12);
+  const double expected = kStiffness * d / (spacing * spacing);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) EXPECT_NEAR(s.stress()(a, b), a == b ? expected : 0.0, 1e-9 * expected) << a << b;
+}
+
+/// `count` spheres inserted at random in a triply periodic cell of side `side`.
+CaseDescription periodicGas(int count, double side, double maxSpeed, const Shape& shape, double friction) {
+  CaseDescription c;
+  c.shapes.push_back(shape);
+  moveToPrincipalFrame(c.shapes.back());
+  c.law = law(friction > 0.0 ? 0.7 : 1.0, friction);
+  c.boundaries.push_back(cubicCell(side));
+  RandomInsertion in;
+  in.shape = 0;
+  in.count = count;
+  in.region.boxMin = Vec3::Zero();
+  in.region.boxMax = Vec3::Constant(side);
+  in.maxSpeed = maxSpeed;
+  in.maxAngularSpeed = maxSpeed;
+  c.insertions.push_back(in);
+  c.seed = 7;
+  return c;
+}
+
+TEST(PeriodicCell, InsertionLeavesNoOverlapThroughTheFaces) {
+  const CaseDescription c = periodicGas(400, 10.0, 0.0, makeSphere(kRadius), 0.0);
+  Simulation sim;
+  setUpSimulation(c, sim);
+  const PeriodicLattice& cell = std::get<PeriodicCell>(c.boundaries[0]).lattice;
+  const auto& x = sim.grains().position;
+  double closest = 1e300;
+  int nearAFace = 0;
+  for (int i = 0; i < sim.grains().size(); ++i) {
+    for (int a = 0; a < 3; ++a) nearAFace += x[i][a] < kRadius || x[i][a] > 10.0 - kRadius;
+    for (int j = i + 1; j < sim.grains().size(); ++j) {
+      const Vec3 d = x[i] - x[j];
+      closest = std::min(closest, (d - cell.shift(cell.nearestImage(d))).norm());
+    }
+  }
+  EXPECT_GE(closest, 2.0 * kRadius);
+  EXPECT_GT(nearAFace, 20) << "the faces are not kept off: grains straddle them";
+}
+
+TEST(PeriodicCell, AFrictionlessGasKeepsItsMomentum) {
+  const CaseDescription c = periodicGas(300, 10.0, 2.0, makeSphere(kRadius), 0.0);
+  Simulation sim;
+  setUpSimulation(c, sim);
+  sim.initialize();
+  auto momentum = [&] {
+    Vec3 p = Vec3::Zero();
+    for (int g = 0; g < sim.grains().size(); ++g) p += sim.grains().mass[g] * sim.grains().velocity[g];
+    return p;
+  };
+  double scale = 0.0;  // sum of |m v|: the rounding of the sum is relative to it
+  for (int g = 0; g < sim.grains().size(); ++g) scale += sim.grains().mass[g] * sim.grains().velocity[g].norm();
+  const Vec3 p0 = momentum();
+  long acrossFaces = 0, contacts = 0;
+  for (int s = 0; s < 3000; ++s) {
+    sim.step();
+    for (const Contact& k : sim.grainContacts().contacts()) acrossFaces += !isOrigin(k.geometry.image);
+    contacts += static_cast<long>(sim.grainContacts().size());
+  }
+  EXPECT_GT(acrossFaces, 0) << "no collision through a face";
+  EXPECT_GT(contacts, 1000);
+  EXPECT_LT((momentum() - p0).norm(), 1e-12 * scale);
+}
+
+TEST(PeriodicCell, HexapodsTouchTheNearestImagesWithEveryContactTheFullSearchFinds) {
+  CaseDescription c = periodicGas(70, 6.0, 3.0, makeHexapod(1.0, 0.2), 0.3);
+  Simulation sim;
+  setUpSimulation(c, sim);
+  sim.initialize();
+  long acrossFaces = 0;
+  for (int s = 0; s < 400; ++s) {
+    sim.step();
+    for (const Contact& k : sim.grainContacts().contacts()) acrossFaces += !isOrigin(k.geometry.image);
+    if (s % 20 == 0) {
+      const std::vector<std::string> problems = sim.validate();
+      ASSERT_TRUE(problems.empty()) << "step " << s << ": " << problems.front();
+    }
+  }
+  EXPECT_GT(acrossFaces, 0);
+}
+
+TEST(PeriodicCell, AFrictionalRunRestartsBitForBitOnAnotherThreadCount) {
+  CaseDescription c = periodicGas(70, 6.0, 3.0, makeHexapod(1.0, 0.2), 0.3);
+  support::expectResumeIsExact(c, 200, 300, 2);
+}
+
+TEST(PeriodicCell, ACaseFileDescribesIt) {
+  const CaseDescription c = readCaseText(R"(
+[simulation]
+duration = 1.0
+[[shape]]
+name = "ball"
+kind = "sphere"
+radius = 0.5
+[periodic_cell]
+origin = [1.0, 2.0, 3.0]
+size = [5.0, 6.0, 7.0]
+axes = "xz"
+[[grain]]
+shape = "ball"
+position = [2.0, 3.0, 4.0]
+)",
+                                         "case.toml");
+  ASSERT_EQ(c.boundaries.size(), 1u);
+  const PeriodicLattice& cell = std::get<PeriodicCell>(c.boundaries[0]).lattice;
+  EXPECT_EQ(cell.origin, Vec3(1.0, 2.0, 3.0));
+  EXPECT_EQ(cell.size, Vec3(5.0, 6.0, 7.0));
+  EXPECT_EQ(cell.periodic, (std::array<bool, 3>{true, false, true}));
+}
+
+}  // namespace
+}  // namespace rdem
