@@ -57,20 +57,45 @@ void addSphereGrid(Simulation& sim, double spacing) {
                      Quat::Identity());
 }
 
+/// What the servo lid squeezes in the one-sphere tests: a sphere of radius R resting on a fixed
+/// floor at z = 0, under law(), no gravity.
+void addSphereOnAFloor(Simulation& sim) {
+  sim.setForceLaw(law());
+  sim.addWall(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
+  sim.addGrain(sim.addShape(support::analyticSphere(kRadius)), Vec3(0, 0, kRadius), Quat::Identity());
+}
+
+/// A servo lid at height `z`, facing down, with the target force `target`.
+ServoWall lidAt(double z, double target) {
+  ServoWall lid;
+  lid.point = Vec3(0, 0, z);
+  lid.normal = -Vec3::UnitZ();
+  lid.targetForce = target;
+  return lid;
+}
+
+/// Steps `sim` 20 000 times, then expects the closed-form rest of the sphere squeezed by its
+/// lid (boundary `lid`) with `target`: the lid pushes with it, both contacts overlap by
+/// F / k_n, the sphere's centre is at R - F / k_n and the lid at 2 (R - F / k_n). Returns the
+/// lid at rest.
+const ServoWall& expectSqueezedToTheClosedFormRest(Simulation& sim, int lid, double target) {
+  for (int n = 0; n < 20000; ++n) sim.step();
+  const ServoWall& held = std::get<ServoWall>(sim.boundaries()[lid]);
+  const double overlap = target / kStiffness;
+  EXPECT_NEAR(held.pushingForce, target, 1e-6 * target);
+  EXPECT_NEAR(sim.grains().position[0].z(), kRadius - overlap, 1e-9);
+  EXPECT_NEAR(held.point.z(), 2.0 * (kRadius - overlap), 1e-9);
+  return held;
+}
+
 }  // namespace
 
 TEST(ServoWall, ASphereSqueezedBetweenAFloorAndAServoLidRestsAtTheClosedFormPositions) {
   const double target = 20.0;
   Simulation fresh;
-  fresh.setForceLaw(law());
-  fresh.addWall(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
-  const int s = fresh.addShape(support::analyticSphere(kRadius));
-  fresh.addGrain(s, Vec3(0, 0, kRadius), Quat::Identity());
+  addSphereOnAFloor(fresh);
   const double timeStep = fresh.shortestCollisionTime() / 25.0;
-  ServoWall lid;
-  lid.point = Vec3(0, 0, 2.0 * kRadius + 0.01);
-  lid.normal = -Vec3::UnitZ();
-  lid.targetForce = target;
+  ServoWall lid = lidAt(2.0 * kRadius + 0.01, target);
   // Slow against the contact (K = k_n / 2, two springs in series): its time 1 / (G K) = 500 dt,
   // ten contact durations (25 dt each), so that the sphere follows quasi-statically.
   lid.gain = 0.002 / (0.5 * kStiffness * timeStep);
@@ -78,13 +103,7 @@ TEST(ServoWall, ASphereSqueezedBetweenAFloorAndAServoLidRestsAtTheClosedFormPosi
   const int id = fresh.addBoundary(lid);
   fresh.setTimeStep(timeStep);
   fresh.initialize();
-  for (int n = 0; n < 20000; ++n) fresh.step();
-  const ServoWall& held = std::get<ServoWall>(fresh.boundaries()[id]);
-  const double overlap = target / kStiffness;
-  EXPECT_NEAR(held.pushingForce, target, 1e-6 * target);
-  EXPECT_NEAR(fresh.grains().position[0].z(), kRadius - overlap, 1e-9);
-  EXPECT_NEAR(held.point.z(), 2.0 * (kRadius - overlap), 1e-9);
-  EXPECT_NEAR(held.speed, 0.0, 1e-9);
+  EXPECT_NEAR(expectSqueezedToTheClosedFormRest(fresh, id, target).speed, 0.0, 1e-9);
 }
 
 TEST(ServoWall, ABoxSqueezedByAServoLidHoldsItsTargetAndTheGrainsCarryItsStress) {
@@ -96,21 +115,9 @@ TEST(ServoWall, ABoxSqueezedByAServoLidHoldsItsTargetAndTheGrainsCarryItsStress)
   sim.addWall(Wall{Vec3(side, 0, 0), -Vec3::UnitX(), Vec3::Zero()});
   sim.addWall(Wall{Vec3::Zero(), Vec3::UnitY(), Vec3::Zero()});
   sim.addWall(Wall{Vec3(0, side, 0), -Vec3::UnitY(), Vec3::Zero()});
-  const int s = sim.addShape(support::analyticSphere(kRadius));
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> jitter(-0.001, 0.001);
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 4; ++k)
-        sim.addGrain(s,
-                     Vec3(spacing * (i + 0.5) + jitter(rng), spacing * (j + 0.5) + jitter(rng),
-                          spacing * (k + 0.5) + jitter(rng)),
-                     Quat::Identity());
+  addSphereGrid(sim, spacing);
   const double timeStep = sim.shortestCollisionTime() / 25.0;
-  ServoWall lid;
-  lid.point = Vec3(0, 0, side);
-  lid.normal = -Vec3::UnitZ();
-  lid.targetForce = target;
+  ServoWall lid = lidAt(side, target);
   // 16 columns of four spheres on the floor: K = 16 k_n / 5 (five springs in series each);
   // G K dt = 0.002, the servo's time ten contact durations of a column.
   lid.gain = 0.002 / (16.0 / 5.0 * kStiffness * timeStep);
@@ -217,26 +224,14 @@ TEST(ServoWall, AMassDrivenWallTouchingNothingMovesAsVelocityVerletIntegratesACo
 TEST(ServoWall, AMassDrivenLidSqueezingASphereRestsAtTheClosedFormPositions) {
   const double target = 20.0;
   Simulation sim;
-  sim.setForceLaw(law());
-  sim.addWall(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
-  const int s = sim.addShape(support::analyticSphere(kRadius));
-  sim.addGrain(s, Vec3(0, 0, kRadius), Quat::Identity());
-  ServoWall lid;
-  lid.point = Vec3(0, 0, 2.0 * kRadius + 0.01);
-  lid.normal = -Vec3::UnitZ();
-  lid.targetForce = target;
+  addSphereOnAFloor(sim);
+  ServoWall lid = lidAt(2.0 * kRadius + 0.01, target);
   lid.mass = sim.grains().mass[0];  // the dashpots, set from the grain's mass, damp it as well
   lid.maxSpeed = 0.05;
   const int id = sim.addBoundary(lid);
   sim.setTimeStep(sim.shortestCollisionTime() / 25.0);
   sim.initialize();
-  for (int n = 0; n < 20000; ++n) sim.step();
-  const ServoWall& held = std::get<ServoWall>(sim.boundaries()[id]);
-  const double overlap = target / kStiffness;
-  EXPECT_NEAR(held.pushingForce, target, 1e-6 * target);
-  EXPECT_NEAR(sim.grains().position[0].z(), kRadius - overlap, 1e-9);
-  EXPECT_NEAR(held.point.z(), 2.0 * (kRadius - overlap), 1e-9);
-  EXPECT_NEAR(held.speed, 0.0, 1e-9);
+  EXPECT_NEAR(expectSqueezedToTheClosedFormRest(sim, id, target).speed, 0.0, 1e-9);
 }
 
 TEST(ServoWall, ABoxOfMassDrivenStressControlledWallsRestartsBitForBit) {
@@ -279,14 +274,9 @@ TEST(ServoWall, ABoxOfMassDrivenStressControlledWallsRestartsBitForBit) {
 TEST(ServoWall, AGainAboveOneOverTheDashpotsStillRestsAtTheClosedFormPositions) {
   const double target = 20.0;
   Simulation sim;
-  sim.setForceLaw(law());
-  sim.addWall(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
-  sim.addGrain(sim.addShape(support::analyticSphere(kRadius)), Vec3(0, 0, kRadius), Quat::Identity());
+  addSphereOnAFloor(sim);
   const double timeStep = sim.shortestCollisionTime() / 25.0;
-  ServoWall lid;
-  lid.point = Vec3(0, 0, 2.0 * kRadius - 1e-4);
-  lid.normal = -Vec3::UnitZ();
-  lid.targetForce = target;
+  ServoWall lid = lidAt(2.0 * kRadius - 1e-4, target);
   const int id = sim.addBoundary(lid);
   sim.setTimeStep(timeStep);
   sim.initialize();
@@ -295,18 +285,11 @@ TEST(ServoWall, AGainAboveOneOverTheDashpotsStillRestsAtTheClosedFormPositions) 
   ASSERT_GT(dashpots, 0.0);
   // G C = 5, G K dt = 5 (K / C) dt = 0.1 or so (K = k_n / 2): stable for its springs.
   Simulation high;
-  high.setForceLaw(law());
-  high.addWall(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
-  high.addGrain(high.addShape(support::analyticSphere(kRadius)), Vec3(0, 0, kRadius), Quat::Identity());
+  addSphereOnAFloor(high);
   lid.gain = 5.0 / dashpots;
   ASSERT_LT(lid.gain * 0.5 * kStiffness * timeStep, 0.5);
   const int highId = high.addBoundary(lid);
   high.setTimeStep(timeStep);
   high.initialize();
-  for (int n = 0; n < 20000; ++n) high.step();
-  const ServoWall& held = std::get<ServoWall>(high.boundaries()[highId]);
-  const double overlap = target / kStiffness;
-  EXPECT_NEAR(held.pushingForce, target, 1e-6 * target);
-  EXPECT_NEAR(high.grains().position[0].z(), kRadius - overlap, 1e-9);
-  EXPECT_NEAR(held.point.z(), 2.0 * (kRadius - overlap), 1e-9);
+  expectSqueezedToTheClosedFormRest(high, highId, target);
 }
