@@ -111,11 +111,7 @@ std::vector<std::string> inserted(std::vector<std::string> lines, int before, co
   return lines;
 }
 
-bool mentions(const std::vector<std::string>& warnings, const std::string& text) {
-  for (const auto& w : warnings)
-    if (w.find(text) != std::string::npos) return true;
-  return false;
-}
+using support::mentions;
 
 class RockableConfReader : public support::ScratchDirectoryTest {
  protected:

@@ -6,8 +6,10 @@
 // rest, against the closed form of its size and the pressure on its walls.
 #include <gtest/gtest.h>
 
+#include "support/rockable_library.hpp"
 #include "support/scratch_directory.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -38,6 +40,13 @@ void expectAxis(const std::map<long long, RockableBodyControl>& controls, long l
   EXPECT_EQ(a.kind, kind) << "body " << body << " axis " << axis;
   EXPECT_EQ(a.value, value) << "body " << body << " axis " << axis;
   EXPECT_EQ(a.line, line) << "body " << body << " axis " << axis;
+}
+
+/// A tritri servo's six bodies, in the servo's order (Xmin Xmax Ymin Ymax Zmin Zmax): body
+/// bodies[k] controlled along axis k / 2 as expected[k] says (its kind and value), at `line`.
+void expectBoxControls(const std::map<long long, RockableBodyControl>& controls, const std::array<long long, 6>& bodies,
+                       const std::array<std::pair<Kind, double>, 6>& expected, int line) {
+  for (int k = 0; k < 6; ++k) expectAxis(controls, bodies[k], k / 2, expected[k].first, expected[k].second, line);
 }
 
 /// Parsing must fail naming kFile, this line and key, and the message must contain `says`.
@@ -86,22 +95,26 @@ TEST(RockableDrivingSystem, IsostaticCompressionWithThePressureOnTheNextLine) {
 
 TEST(RockableDrivingSystem, BiaxialCompressionMovesYmaxAtMinusTheVelocity) {
   const auto c = parse("Servo tritriBiaxialCompression 5 4 3 2 1 0\n1000 0.01\n");
-  expectAxis(c, 5, 0, Kind::velocity, 0.0, 1);
-  expectAxis(c, 4, 0, Kind::stress, -1000.0, 1);
-  expectAxis(c, 3, 1, Kind::velocity, 0.0, 1);
-  expectAxis(c, 2, 1, Kind::velocity, -0.01, 1);
-  expectAxis(c, 1, 2, Kind::velocity, 0.0, 1);
-  expectAxis(c, 0, 2, Kind::stress, -1000.0, 1);
+  expectBoxControls(c, {5, 4, 3, 2, 1, 0},
+                    {{{Kind::velocity, 0.0},
+                      {Kind::stress, -1000.0},
+                      {Kind::velocity, 0.0},
+                      {Kind::velocity, -0.01},
+                      {Kind::velocity, 0.0},
+                      {Kind::stress, -1000.0}}},
+                    1);
 }
 
 TEST(RockableDrivingSystem, CustomServoFlipsTheMaxWallsValues) {
   const auto c = parse("Servo tritriCustom 0 1 2 3 4 5\n1 100\n1 250\n0 0.5\n0 0.02\n0 0\n1 300\n");
-  expectAxis(c, 0, 0, Kind::stress, 100.0, 1);
-  expectAxis(c, 1, 0, Kind::stress, -250.0, 1);
-  expectAxis(c, 2, 1, Kind::velocity, 0.5, 1);
-  expectAxis(c, 3, 1, Kind::velocity, -0.02, 1);
-  expectAxis(c, 4, 2, Kind::velocity, 0.0, 1);
-  expectAxis(c, 5, 2, Kind::stress, -300.0, 1);
+  expectBoxControls(c, {0, 1, 2, 3, 4, 5},
+                    {{{Kind::stress, 100.0},
+                      {Kind::stress, -250.0},
+                      {Kind::velocity, 0.5},
+                      {Kind::velocity, -0.02},
+                      {Kind::velocity, 0.0},
+                      {Kind::stress, -300.0}}},
+                    1);
 }
 
 TEST(RockableDrivingSystem, UnsupportedFormsAreRefusedAtTheirLine) {
@@ -141,75 +154,10 @@ constexpr double kWallDensity = 2500, kGrainDensity = 1000;
 
 // Square plates of side 1 in the x = 0, y = 0 and z = 0 planes (the stock example's x-wall,
 // y-wall and z-wall), and a ball of radius kR.
-const char* kBoxLibrary = R"(<
-name x-wall
-radius 0.01
-preCompDone y
-volume 0.004
-I/m 1 1 1
-nv 4
-0 -0.5 -0.5
-0 0.5 -0.5
-0 0.5 0.5
-0 -0.5 0.5
-ne 4
-0 1
-1 2
-2 3
-3 0
-nf 1
-4 0 1 2 3
->
-<
-name y-wall
-radius 0.01
-preCompDone y
-volume 0.004
-I/m 1 1 1
-nv 4
--0.5 0 -0.5
-0.5 0 -0.5
-0.5 0 0.5
--0.5 0 0.5
-ne 4
-0 1
-1 2
-2 3
-3 0
-nf 1
-4 0 1 2 3
->
-<
-name z-wall
-radius 0.01
-preCompDone y
-volume 0.004
-I/m 1 1 1
-nv 4
--0.5 -0.5 0
-0.5 -0.5 0
-0.5 0.5 0
--0.5 0.5 0
-ne 4
-0 1
-1 2
-2 3
-3 0
-nf 1
-4 0 1 2 3
->
-<
-name Ball
-radius 0.1
-preCompDone y
-volume 0.004188790204786391
-I/m 0.004 0.004 0.004
-nv 1
-0 0 0
-ne 0
-nf 0
->
-)";
+const std::string kBoxLibrary = support::rockableSquarePlate("x-wall", 0, 0.5, kPlateR, kPlateV) +
+                                support::rockableSquarePlate("y-wall", 1, 0.5, kPlateR, kPlateV) +
+                                support::rockableSquarePlate("z-wall", 2, 0.5, kPlateR, kPlateV) +
+                                support::kRockableBall;
 
 std::string particle(const std::string& name, long long group, double h, const Vec3& pos, double tiltAboutX = 0.0) {
   std::ostringstream s;
@@ -285,11 +233,7 @@ class RockableServoImport : public support::ScratchDirectoryTest {
   }
 };
 
-bool mentions(const std::vector<std::string>& warnings, const std::string& text) {
-  for (const auto& w : warnings)
-    if (w.find(text) != std::string::npos) return true;
-  return false;
-}
+using support::mentions;
 
 Vec3 axisVector(int axis, double sign) {
   Vec3 v = Vec3::Zero();
