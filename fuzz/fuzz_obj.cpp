@@ -1,20 +1,7 @@
 // Fuzz target: a Wavefront OBJ surface (io/obj_reader) turned into a ready R-shape (merged
 // faces, principal frame, mass properties), as a [[shape]] of kind "obj" is.
-#include "fuzz_target.hpp"
-#include "io/input_error.hpp"
-#include "io/shape_input.hpp"
+#include "fuzz_surface_shape.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
-  using namespace rdem;
-  if (size > fuzz::kMaxInput) return 0;
-  ShapeSpec spec;
-  spec.kind = "obj";
-  spec.file = fuzz::asFile(data, size, ".obj");
-  spec.radius = 0.05;
-  try {
-    makePreparedShape(spec);
-  } catch (const InputError&) {
-  } catch (const ShapeError&) {  // readShapeTable turns it into an InputError at the [[shape]]'s key
-  }
-  return 0;
+  return rdem::fuzz::fuzzSurfaceShape(data, size, "obj");
 }
