@@ -106,25 +106,12 @@ TEST(Determinism, ABoxOfEveryKindOfWallGivesTheSameStateOnOneTwoAndThreeThreads)
     CaseDescription c = pour(7);
     c.boundaries.push_back(Wall{Vec3(-1.5, 0, 0), Vec3::UnitX(), Vec3::Zero()});
     c.boundaries.push_back(Wall{Vec3(0, -1.5, 0), Vec3::UnitY(), Vec3(0, 0.5, 0)});
-    ServoWall side;
-    side.point = Vec3(1.5, 0, 0);
-    side.normal = -Vec3::UnitX();
-    side.targetStress = 2.0;
-    side.gain = 0.2;
-    side.maxSpeed = 2.0;
-    c.boundaries.push_back(side);
-    side.point = Vec3(0, 1.5, 0);
-    side.normal = -Vec3::UnitY();
-    side.gain = 0.0;
-    side.mass = 0.05;
-    c.boundaries.push_back(side);
-    ServoWall lid;
-    lid.point = Vec3(0, 0, 2.2);
-    lid.normal = -Vec3::UnitZ();
-    lid.targetForce = 5.0;
-    lid.gain = 0.5;
-    lid.maxSpeed = 2.0;
-    c.boundaries.push_back(lid);
+    c.boundaries.push_back(ServoWall{
+        .point = Vec3(1.5, 0, 0), .normal = -Vec3::UnitX(), .targetStress = 2.0, .gain = 0.2, .maxSpeed = 2.0});
+    c.boundaries.push_back(ServoWall{
+        .point = Vec3(0, 1.5, 0), .normal = -Vec3::UnitY(), .targetStress = 2.0, .mass = 0.05, .maxSpeed = 2.0});
+    c.boundaries.push_back(ServoWall{
+        .point = Vec3(0, 0, 2.2), .normal = -Vec3::UnitZ(), .targetForce = 5.0, .gain = 0.5, .maxSpeed = 2.0});
     Simulation sim;
     setUpSimulation(c, sim);
     sim.initialize();
