@@ -11,8 +11,37 @@
 #include "analysis/contact_counts.hpp"
 #include "analysis/stress_fabric.hpp"
 #include "boundary/wall_box.hpp"
+#include "support/parallel.hpp"
 
 namespace rdem {
+
+namespace {
+
+/// The normal force the grains pushed each boundary with during the last step, in boundary
+/// order: Simulation::boundaryLoad(b).normalForce for every b, to the bit. That is a
+/// deterministicSum over the boundary contacts of f_n, 0 for the contacts of other boundaries;
+/// here one sum of kGroup components covers kGroup boundaries at once, and each component gets
+/// the bits its own sum would (support/parallel.hpp): one pass over the contacts for up to
+/// kGroup boundaries.
+std::vector<double> boundaryNormalForces(const Simulation& sim) {
+  constexpr int kGroup = 8;
+  using Group = Eigen::Matrix<double, kGroup, 1>;
+  const std::vector<Contact>& contacts = sim.boundaryContacts().contacts();
+  const int count = static_cast<int>(sim.boundaries().size());
+  std::vector<double> forces(count, 0.0);
+  for (int first = 0; first < count; first += kGroup) {
+    const Group sums = deterministicSum(static_cast<long>(contacts.size()), [&](long k) -> Group {
+      Group term = Group::Zero();
+      const int slot = contacts[k].j - first;
+      if (slot >= 0 && slot < kGroup) term[slot] = contacts[k].normalForce;
+      return term;
+    });
+    for (int slot = 0; slot < kGroup && first + slot < count; ++slot) forces[first + slot] = sums[slot];
+  }
+  return forces;
+}
+
+}  // namespace
 
 TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const Simulation& sim, long resumeAfterStep)
     : path_(path),
@@ -86,14 +115,15 @@ void TimeSeriesWriter::writeBoxColumns(const Simulation& sim, const StressAndFab
   const std::vector<Boundary>& boundaries = sim.boundaries();
   const Vec3 extent = wallBoxOf(boundaries).extent();
   const double volume = extent.prod();
-  std::vector<double> wallForce;  // of each plane wall, in boundary order
+  const std::vector<double> normalForce = boundaryNormalForces(sim);  // of each boundary
+  std::vector<double> wallForce;                                      // of each plane wall, in boundary order
   Vec3 pushed = Vec3::Zero();
   Eigen::Vector3i walls = Eigen::Vector3i::Zero();
   for (int b = 0; b < static_cast<int>(boundaries.size()); ++b) {
     if (!isPlaneWall(boundaries[b])) continue;
     const Vec3 normal = std::holds_alternative<Wall>(boundaries[b]) ? std::get<Wall>(boundaries[b]).normal
                                                                     : std::get<ServoWall>(boundaries[b]).normal;
-    wallForce.push_back(sim.boundaryLoad(b).normalForce);
+    wallForce.push_back(normalForce[b]);
     for (int axis = 0; axis < 3; ++axis)
       if (std::abs(normal[axis]) == 1.0) {
         pushed[axis] += wallForce.back();
