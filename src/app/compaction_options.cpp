@@ -44,6 +44,9 @@ void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
   c.add_option("--max-steps", maxSteps, "stop after this many steps if the energy criterion has not")
       ->capture_default_str();
   c.add_flag("--quiet", quiet, "no progress line and no summary on stdout");
+  c.add_flag("--periodic", periodic,
+             "compact in a pressure-controlled triply periodic cell instead of the membrane (no wall: the packing's "
+             "bulk everywhere)");
   c.add_option("--out", outDirectory, "output directory")->capture_default_str();
   c.add_option("--initial-packing-fraction", initialPackingFraction,
                "packing fraction of the initial random state (0: min(0.3, 0.6 x the shape's bounding-sphere filling))")
@@ -181,6 +184,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   run.settings.skinRatio = skinRatio;
   run.settings.timeStepFraction = timeStepFraction;
   run.settings.seed = seedValue;
+  run.settings.periodic = periodic;
   run.stop.kineticRatio = kineticRatio;
   run.stop.elasticTolerance = elasticTolerance;
   run.stop.window = window;
@@ -240,6 +244,7 @@ void visitOptions(Options& o, Visit visit) {
   visit("threads", o.threads);
   visit("max_steps", o.maxSteps);
   visit("quiet", o.quiet);
+  visit("periodic", o.periodic);
   visit("out", o.outDirectory);
   visit("initial_packing_fraction", o.initialPackingFraction);
   visit("membrane_mass", o.membraneMassRatio);
@@ -284,7 +289,7 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
       // their defaults (a checkpoint from before the drag existed ran without it).
       const std::string k = key;
       if (k == "vtk_every" || k == "vtk_resolution" || k == "progress_interval" || k == "checkpoint_every" ||
-          k == "viscous_damping" || k == "skin" || k == "friction_rule" || k == "contact_handover")
+          k == "viscous_damping" || k == "skin" || k == "friction_rule" || k == "contact_handover" || k == "periodic")
         return;
       throw InputError(file, 0, key, "missing from the saved options");
     }

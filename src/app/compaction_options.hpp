@@ -29,6 +29,7 @@ struct CompactionOptions {
   int threads = 1;
   long maxSteps = 3000000;
   bool quiet = false;
+  bool periodic = false;  ///< a pressure-controlled periodic cell instead of the membrane
   std::string outDirectory = "compaction";
   double initialPackingFraction = 0.0, membraneMassRatio = 0.0, initialSpeed = 0.1, timeStepFraction = 0.0;
   double viscousDamping = 0.0;

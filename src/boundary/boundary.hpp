@@ -30,11 +30,15 @@ namespace rdem {
 /// of the normal forces f_n pushing it, and the sum of the normal dashpot coefficients of the
 /// contacts whose force is not clamped at zero (-d(sum f_n)/d(normal speed)); and the extents
 /// of the box the axis-aligned walls close (boundary/wall_box.hpp; 0 along an open axis).
+/// For a boundary that is not touched (a periodic cell): the grains' virial, the sum over
+/// grain contacts of f . l (l the branch vector from j's image to i) plus the sum of m |v|^2,
+/// which is 3 V times their mean stress.
 struct BoundaryLoad {
   Vec3 force = Vec3::Zero();
   double normalForce = 0.0;
   double normalDamping = 0.0;
   Vec3 boxExtent = Vec3::Zero();
+  double grainVirial = 0.0;
 };
 
 /// What a checkpoint sees of a boundary: archive(a) calls a(field) for every member the

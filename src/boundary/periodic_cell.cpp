@@ -1,20 +1,52 @@
 #include "boundary/periodic_cell.hpp"
 
+#include "boundary/boundary.hpp"
+
 namespace rdem {
+
+void PeriodicCell::halfKick(double dt) {
+  if (!controlled()) return;
+  const double l = size(), h = 0.5 * dt;
+  const double pushed = 3.0 * l * l * pressure;
+  const double damping = terminalSpeed > 0.0 ? pushed / terminalSpeed : 0.0;
+  sizeRate = (sizeRate + h / mass * (3.0 * l * l * grainPressure - pushed)) / (1.0 + h / mass * damping);
+}
+
+void PeriodicCell::drift(double dt) {
+  if (!controlled()) return;
+  const double l = size();
+  lattice.size *= (l + sizeRate * dt) / l;
+}
+
+void PeriodicCell::takeLoad(const BoundaryLoad& load) {
+  if (controlled()) grainPressure = load.grainVirial / (3.0 * lattice.volume());
+}
 
 PeriodicCell PeriodicCell::example() {
   PeriodicCell c;
-  c.lattice.periodic = {true, false, true};
+  c.lattice.periodic = {true, true, true};
   c.lattice.origin = Vec3(-1.0, -2.0, 0.5);
   c.lattice.size = Vec3(4.0, 3.0, 5.0);
+  c.pressure = 2.0;
+  c.mass = 3.0;
+  c.terminalSpeed = 0.5;
+  c.sizeRate = -0.1;
+  c.grainPressure = 1.5;
+  c.sizeAtListBuild = Vec3(4.1, 3.1, 5.1);
   return c;
 }
 
 std::optional<std::string> PeriodicCell::failure() const {
   for (int a = 0; a < 3; ++a)
     if (lattice.periodic[a] && !(lattice.size[a] > 0.0 && std::isfinite(lattice.size[a])))
-      return std::string("its size along ") + "xyz"[a] + " is not a positive number";
+      return std::string("its size along ") + "xyz"[a] + " is not a positive number (" +
+             std::to_string(lattice.size[a]) + ")" +
+             (controlled() ? ": the pressure crushed it; raise its mass or its damping" : "");
   if (!lattice.origin.allFinite()) return "its origin is not finite";
+  if (controlled() && !(lattice.periodic[0] && lattice.periodic[1] && lattice.periodic[2]))
+    return "a pressure-controlled cell must be periodic along x, y and z";
+  if (controlled() && !(std::isfinite(sizeRate) && std::isfinite(grainPressure) && mass > 0.0))
+    return "its rate of change or the grains' pressure is not finite";
   return std::nullopt;
 }
 

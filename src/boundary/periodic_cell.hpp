@@ -3,7 +3,17 @@
 // Grains leaving it through a face come back through the opposite one, and contacts act
 // across the faces between a grain and the nearest image of another (the broad phase pairs
 // them, stage 4). Along an open axis the grains are free or held by walls.
-// Fixed for now: its size does not change during a run.
+// Fixed, or pressure-controlled (pressure p > 0, every axis periodic): the cell keeps its
+// shape and its size l = V^(1/3) obeys, as eq. 6 does for the membrane,
+//     M l'' = 3 l^2 (P - p) - (3 l^2 p / v*) l',
+// with P = (sum over grain contacts of f . l_ij + sum of m |v|^2) / (3 V) the grains' mean
+// stress (contact and kinetic parts; l_ij the branch vector from j's image to i) and the
+// optional damping of terminal speed v* (0: none), which vanishes at rest. 3 l^2 (P - p) is
+// the work (P - p) dV per dl. The grains follow the cell affinely: each drift scales their
+// positions about the origin by the cell's change (Simulation::step); their velocities are
+// those relative to that homogeneous motion, and the contacts see those (the affine part
+// l'/l x l_ij of the relative velocity at a contact is left out: it vanishes at rest).
+// Signs: l' > 0 expands; P > 0 when the grains push outwards.
 #pragma once
 
 #include <cmath>
@@ -21,19 +31,34 @@ struct BoundaryLoad;
 
 struct PeriodicCell {
   static constexpr const char* name = "periodic_cell";
-  static constexpr bool takesLoad = false;
+  static constexpr bool takesLoad = true;       ///< the grains' mean stress drives a pressure-controlled cell
   static constexpr bool touchesGrains = false;  ///< no surface: findContacts finds nothing
   PeriodicLattice lattice;
+  double pressure = 0.0;       ///< p > 0: pressure-controlled; 0: fixed size
+  double mass = 1.0;           ///< M, fictitious (only the equilibrium P = p matters)
+  double terminalSpeed = 0.0;  ///< v* of the optional damping; 0: none
+  double sizeRate = 0.0;       ///< l' (length / time)
+  double grainPressure = 0.0;  ///< P at the last force evaluation
+  /// The size at the last Verlet-list build (the simulation sets it): a restart rebuilds the
+  /// lists with it, and the lists stay valid while the images' shift since then, |size -
+  /// sizeAtListBuild|, plus the grains' two largest displacements stay below the skin.
+  Vec3 sizeAtListBuild = Vec3::Zero();
 
+  bool controlled() const { return pressure > 0.0; }
+  /// l = V^(1/3).
+  double size() const { return std::cbrt(lattice.volume()); }
   int findContacts(const PosedShape&, double, std::vector<ContactGeometry>&) const { return 0; }
   Vec3 velocityAt(const Vec3&) const { return Vec3::Zero(); }
-  void halfKick(double) {}
-  void drift(double) {}
-  void takeLoad(const BoundaryLoad&) {}
+  /// l' by the equation above (the damping implicit in l', backward Euler over the half step).
+  void halfKick(double dt);
+  /// l += l' dt, the box scaled about its origin (its shape kept).
+  void drift(double dt);
+  /// P from the grains' virial (BoundaryLoad::grainVirial) and the cell's volume.
+  void takeLoad(const BoundaryLoad& load);
   std::optional<std::string> failure() const;
   std::string deepOverlapHint() const { return ""; }
   std::string label(int) const { return "the periodic cell"; }
-  /// Periodic along x and z, open along y.
+  /// A pressure-controlled cell, shrinking, for the contract tests over every boundary.
   static PeriodicCell example();
   template <class Archive>
   void archive(Archive& a) {
@@ -42,6 +67,8 @@ struct PeriodicCell {
     Vec3 axes(lattice.periodic[0], lattice.periodic[1], lattice.periodic[2]);
     a(axes);
     for (int k = 0; k < 3; ++k) lattice.periodic[k] = axes[k] != 0.0;
+    for (double* v : {&pressure, &mass, &terminalSpeed, &sizeRate, &grainPressure}) a(*v);
+    a(sizeAtListBuild);
   }
 };
 

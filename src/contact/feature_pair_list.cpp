@@ -8,7 +8,7 @@
 
 namespace rdem {
 
-bool FeaturePairList::needsRebuild(const PosedShapeCache& posed) {
+bool FeaturePairList::needsRebuild(const PosedShapeCache& posed, double imageShift) {
   const int n = posed.size();
   if (static_cast<int>(centersAtBuild_.size()) != n) return true;
   displacement_.resize(n);
@@ -21,7 +21,7 @@ bool FeaturePairList::needsRebuild(const PosedShapeCache& posed) {
       d2 = std::max(d2, (vertices[v] - verticesAtBuild_[v]).squaredNorm());
     displacement_[g] = d2;
   });
-  return twoLargestDisplacements(n, [&](long g) { return displacement_[g]; }) >= skin_;
+  return twoLargestDisplacements(n, [&](long g) { return displacement_[g]; }) + imageShift >= skin_;
 }
 
 void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const PosedShapeCache& posed,

@@ -31,7 +31,10 @@ class FeaturePairList {
 
   /// True when the skeletons may have moved enough since the last build to bring a
   /// feature pair that is not a candidate into contact (or there was no build yet).
-  bool needsRebuild(const PosedShapeCache& posed);
+  /// `imageShift`: how far the periodic images have moved relative to their grains since
+  /// the build (a deforming cell's |size - size at build|; 0 otherwise), added to the
+  /// relative displacement of every pair.
+  bool needsRebuild(const PosedShapeCache& posed, double imageShift = 0.0);
 
   /// Candidates of every pair (i, j) of `pairs` at the current poses, on threads; the
   /// result does not depend on the thread count. In a periodic cell, pair p is i with the

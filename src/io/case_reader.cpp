@@ -173,11 +173,12 @@ ServoWall servoWall(const TomlTable& t, const Vec3& point, const Vec3& n) {
 
 namespace {
 
-/// [periodic_cell]: origin, size, axes (the periodic ones, "xyz" by default). The cell must
+/// [periodic_cell]: origin, size, axes (the periodic ones, "xyz" by default); pressure, mass
+/// terminal_speed and size_rate (l') for a pressure-controlled cell (boundary/periodic_cell.hpp). The cell must
 /// hold twice the reach of a pair of the largest grains along each periodic axis (the
 /// neighbour list's condition, contact/neighbor_list.hpp).
 PeriodicCell readPeriodicCell(const TomlTable& t, const CaseDescription& c) {
-  t.allowOnly({"origin", "size", "axes"});
+  t.allowOnly({"origin", "size", "axes", "pressure", "mass", "terminal_speed", "size_rate"});
   PeriodicCell cell;
   cell.lattice.origin = t.vector3("origin", Vec3::Zero());
   if (!t.has("size")) t.fail("size", "is required (the cell's edge lengths [Lx, Ly, Lz])");
@@ -201,6 +202,19 @@ PeriodicCell readPeriodicCell(const TomlTable& t, const CaseDescription& c) {
                          ", less than twice the reach of two of the largest grains (2 x " + std::to_string(reach) +
                          ": two bounding radii plus the neighbour skin)");
   }
+  cell.pressure = t.number("pressure", 0.0, 0.0, kInf);
+  if (cell.controlled()) {
+    if (axes.size() != 3 || !cell.lattice.periodic[0] || !cell.lattice.periodic[1] || !cell.lattice.periodic[2])
+      t.fail("pressure", "controls a cell periodic along x, y and z (axes = \"xyz\")");
+    if (!t.has("mass")) t.fail("mass", "is required with a pressure (the cell's fictitious mass M)");
+  } else {
+    for (const char* key : {"mass", "terminal_speed", "size_rate"})
+      if (t.has(key)) t.fail(key, "belongs to a pressure-controlled cell: give a pressure too");
+  }
+  cell.mass = t.number("mass", 1.0, 0.0, kInf, false);
+  cell.terminalSpeed = t.number("terminal_speed", 0.0, 0.0, kInf);
+  cell.sizeRate = t.number("size_rate", 0.0);
+  cell.sizeAtListBuild = cell.lattice.size;
   return cell;
 }
 

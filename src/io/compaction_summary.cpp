@@ -40,7 +40,9 @@ Field field(const char* name, T CompactionSummary::*member) {
             }
             // An integer field takes only an integer JSON number in its range (nlohmann casts
             // a float such as 1e10 to int without a check: undefined; found by fuzzing).
-            if constexpr (std::is_integral_v<T>) {
+            if constexpr (std::is_same_v<T, bool>) {
+              if (!j.is_boolean()) throw std::domain_error("must be true or false");
+            } else if constexpr (std::is_integral_v<T>) {
               bool fits = false;
               if (j.is_number_unsigned()) {
                 fits = j.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
@@ -83,6 +85,7 @@ const std::vector<Field>& fields() {
       field("membrane_mass_ratio", &CompactionSummary::membraneMassRatio),
       optionalField("viscous_damping", &CompactionSummary::viscousDamping),
       field("time_step", &CompactionSummary::timeStep),
+      optionalField("periodic", &CompactionSummary::periodic),
       field("phi", &CompactionSummary::phi),
       field("phi_core", &CompactionSummary::phiCore),
       field("phi_core_error", &CompactionSummary::phiCoreError),

@@ -21,6 +21,9 @@ struct CompactionSummary {
   double initialPackingFraction = 0.0, membraneMassRatio = 0.0, timeStep = 0.0;
   double viscousDamping = 0.0;  ///< the --viscous-damping option (gamma d sqrt(density / p))
   // The final packing.
+  /// In a periodic cell (--periodic): phi_core = phi, the core is the whole cell (core_radius
+  /// 0) and sphere_radius is the cell's side; the membrane's fields are the cell's.
+  bool periodic = false;
   double phi = 0.0, phiCore = 0.0, phiCoreError = 0.0, coreRadius = 0.0, sphereRadius = 0.0;
   double Z = 0.0, Zc = 0.0, ZAllGrains = 0.0, ZcAllGrains = 0.0;
   long coreGrains = 0;

@@ -116,6 +116,17 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
     o << "volume = " << s.volume << "\ninertia_per_mass = " << vec(s.inertiaPerMass) << "\n";
   }
   const std::vector<Boundary>& boundaries = sim.boundaries();
+  for (const Boundary& b : boundaries)
+    if (const PeriodicCell* c = std::get_if<PeriodicCell>(&b)) {
+      std::string axes;
+      for (int a = 0; a < 3; ++a)
+        if (c->lattice.periodic[a]) axes += "xyz"[a];
+      o << "\n[periodic_cell]\norigin = " << vec(c->lattice.origin) << "\nsize = " << vec(c->lattice.size)
+        << "\naxes = " << quoted(axes) << "\n";
+      if (c->controlled())
+        o << "pressure = " << c->pressure << "\nmass = " << c->mass << "\nterminal_speed = " << c->terminalSpeed
+          << "\nsize_rate = " << c->sizeRate << "\n";
+    }
   for (size_t b = 0; b < boundaries.size(); ++b)
     if (const Wall* w = std::get_if<Wall>(&boundaries[b]))
       o << "\n[[wall]]\n"

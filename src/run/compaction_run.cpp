@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "analysis/stress_fabric.hpp"
 #include "io/atomic_file.hpp"
 #include "io/earlier_run.hpp"
 #include "physics/net_motion.hpp"
@@ -73,7 +74,9 @@ CompactionSummary runCompaction(const CompactionRun& run) {
     if (run.resume)
       std::cerr << "resumed at step " << sim.stepCount() << " from " << checkpointPath(run.outDirectory);
     else
-      std::cerr << "placed in " << placing << " s inside R = " << sim.pressureSphere().radius;
+      std::cerr << "placed in " << placing << " s "
+                << (sim.hasPressureSphere() ? "inside R = " : "in a periodic cell of side ")
+                << (sim.hasPressureSphere() ? sim.pressureSphere().radius : std::cbrt(averagingVolume(sim)));
     std::cerr << "; dt = " << sim.timeStep() << ", k_n/(p d) = " << s.stiffnessLevel << "\n";
   }
 
@@ -95,10 +98,9 @@ CompactionSummary runCompaction(const CompactionRun& run) {
         const double kinetic = sampled.kinetic(), elastic = sampled.elastic();
         std::ostringstream line;
         line.precision(4);
-        line << "step " << sim.stepCount() << "  t " << sim.time() << "  phi "
-             << grainVolume / sim.pressureSphere().volume() << "  Ekin/Eel "
-             << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts " << sim.grainContacts().size() << "  "
-             << rate << " steps/s  ~" << formatDuration(left / rate) << " left";
+        line << "step " << sim.stepCount() << "  t " << sim.time() << "  phi " << grainVolume / averagingVolume(sim)
+             << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts "
+             << sim.grainContacts().size() << "  " << rate << " steps/s  ~" << formatDuration(left / rate) << " left";
         return line.str();
       },
       /*atStop=*/true);

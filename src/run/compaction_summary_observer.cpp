@@ -18,11 +18,30 @@ void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunContro
   double grainVolume = 0.0;
   for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
 
-  const PressureSphere& sphere = sim.pressureSphere();
-  const double boundingDiameter = 2.0 * s.shape.boundingRadius;
-  const double coreRadius = std::max(0.0, sphere.radius - run_.coreMargin * boundingDiameter);
-  const PackingFraction phi = measurePackingFraction(sim, coreRadius);
-  const Coordination z = measureCoordination(sim, sphere.center, coreRadius);
+  // In the membrane: the core ball keeps off the wall. In a periodic cell every grain is in
+  // the bulk: the core is the whole cell, Phi_core = Phi (exact, no sampling).
+  const bool periodic = !sim.hasPressureSphere();
+  const double volume = averagingVolume(sim);
+  PackingFraction phi;
+  Coordination z;
+  double coreRadius = 0.0, size = 0.0, membraneMass = 0.0, pressureBalance = 0.0;
+  if (periodic) {
+    const PeriodicCell& cell = std::get<PeriodicCell>(sim.boundaries()[sim.firstBoundaryOf<PeriodicCell>()]);
+    phi.global = phi.core = grainVolume / volume;
+    z = measureCoordination(sim, Vec3::Zero(), 0.0);
+    size = cell.size();
+    membraneMass = cell.mass;
+    pressureBalance = cell.grainPressure / cell.pressure;
+  } else {
+    const PressureSphere& sphere = sim.pressureSphere();
+    const double boundingDiameter = 2.0 * s.shape.boundingRadius;
+    coreRadius = std::max(0.0, sphere.radius - run_.coreMargin * boundingDiameter);
+    phi = measurePackingFraction(sim, coreRadius);
+    z = measureCoordination(sim, sphere.center, coreRadius);
+    size = sphere.radius;
+    membraneMass = sphere.mass;
+    pressureBalance = sphere.outwardForce / (sphere.pressure * sphere.area());
+  }
   const double d = sweepingDiameter(s.shape);
 
   CompactionSummary out;
@@ -39,14 +58,15 @@ void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunContro
   out.threads = run_.threads;
   out.initialPackingFraction =
       s.initialPackingFraction > 0 ? s.initialPackingFraction : initialPackingFractionFor(s.shape);
-  out.membraneMassRatio = sphere.mass / (grainVolume * case_.density);
+  out.membraneMassRatio = membraneMass / (grainVolume * case_.density);
   out.viscousDamping = s.viscousDamping;
   out.timeStep = sim.timeStep();
   out.phi = phi.global;
   out.phiCore = phi.core;
   out.phiCoreError = phi.coreError;
   out.coreRadius = coreRadius;
-  out.sphereRadius = sphere.radius;
+  out.sphereRadius = size;
+  out.periodic = periodic;
   out.Z = z.Z;
   out.Zc = z.Zc;
   out.ZAllGrains = z.ZAllGrains;
@@ -62,8 +82,8 @@ void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunContro
   const double elastic = sim.elasticEnergy();
   out.kineticOverElastic = elastic > 0 ? sim.kineticEnergy() / elastic : INFINITY;
   out.elasticChange = stop_.elasticChange();
-  out.pressureBalance = sphere.outwardForce / (sphere.pressure * sphere.area());
-  const StressAndFabric stress = stressAndFabric(sim, sphere.volume());
+  out.pressureBalance = pressureBalance;
+  const StressAndFabric stress = stressAndFabric(sim, volume);
   out.grainPressure = stress.pressure();
   out.grainDeviatoricStress = stress.deviatoricStress();
   out.fabricAnisotropy = stress.fabricAnisotropy();

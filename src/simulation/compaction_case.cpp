@@ -59,6 +59,27 @@ CaseDescription compactionCase(const CompactionSettings& s) {
   c.shapes.push_back(s.shape);
 
   const double grainVolume = s.count * s.shape.volume;
+  const double terminalSpeed = s.membraneSpeedLimit * d * std::sqrt(law.normalStiffness / s.shape.volume);
+  if (s.periodic) {
+    // The cell holds the grains at phi0 (no margin: there is no wall to keep off).
+    PeriodicCell cell;
+    cell.lattice.periodic = {true, true, true};
+    cell.lattice.size = Vec3::Constant(std::cbrt(grainVolume / phi0));
+    cell.sizeAtListBuild = cell.lattice.size;
+    cell.pressure = s.pressure;
+    cell.mass = s.membraneMassRatio > 0.0 ? s.membraneMassRatio * grainVolume : 0.1 * grainVolume;
+    cell.terminalSpeed = terminalSpeed;
+    RandomInsertion in;
+    in.shape = 0;
+    in.count = s.count;
+    in.region.boxMin = Vec3::Zero();
+    in.region.boxMax = cell.lattice.size;
+    in.maxSpeed = s.initialSpeed * std::sqrt(s.pressure / c.density);
+    in.maxAttemptsPerGrain = 100000;
+    c.insertions.push_back(in);
+    c.boundaries.push_back(cell);
+    return c;
+  }
   // phi0 is the packing fraction of the ball the centres are drawn in; the membrane
   // starts a bounding radius further out, so that every grain fits inside it.
   const double radius = std::cbrt(grainVolume / (4.0 / 3.0 * std::numbers::pi * phi0)) + s.shape.boundingRadius;
@@ -76,7 +97,7 @@ CaseDescription compactionCase(const CompactionSettings& s) {
   sphere.radius = radius;
   sphere.mass = membraneMass(s, radius);
   sphere.pressure = s.pressure;
-  sphere.terminalSpeed = s.membraneSpeedLimit * d * std::sqrt(law.normalStiffness / s.shape.volume);
+  sphere.terminalSpeed = terminalSpeed;
   c.boundaries.push_back(sphere);
   return c;
 }

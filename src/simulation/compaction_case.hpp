@@ -40,6 +40,10 @@ struct CompactionSettings {
   /// sweeping radius R; 0: automatic, the engine's default (Simulation::initialize).
   double skinRatio = 0.0;
   std::uint64_t seed = 1;
+  /// Instead of the membrane, a cubic periodic cell under the same pressure (boundary/
+  /// periodic_cell.hpp), of the same fictitious mass and terminal speed, the grains inserted
+  /// in the whole cell at the initial packing fraction.
+  bool periodic = false;
 };
 
 /// The sweeping diameter d of a shape (2R).
@@ -64,7 +68,8 @@ double timeStepFractionFor(const Shape& shape);
 /// (overlap below d / 100 for a grain pushed alone).
 double membraneMass(const CompactionSettings& settings, double initialRadius);
 
-/// The case: one shape, one ball insertion of the initial sphere's size, the membrane.
+/// The case: one shape, one ball insertion of the initial sphere's size, the membrane (or a
+/// box insertion filling the periodic cell, and the cell).
 /// Throws std::invalid_argument on settings out of range (the CLI checks them first).
 CaseDescription compactionCase(const CompactionSettings& settings);
 

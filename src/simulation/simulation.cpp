@@ -161,6 +161,25 @@ PosedShape Simulation::partnerView(const Contact& c, std::vector<Vec3>& buffer) 
 
 Vec3 Simulation::partnerCentre(const Contact& c) const { return rdem::partnerCentre(c, grains_, lattice_); }
 
+PeriodicCell* Simulation::periodicCell() {
+  const int cell = firstBoundaryOf<PeriodicCell>();
+  return cell >= 0 ? &std::get<PeriodicCell>(boundaries_[cell]) : nullptr;
+}
+
+void Simulation::followTheCell(const PeriodicLattice& before) {
+  if (lattice_.size == before.size) return;
+  // The grains follow the cell's homogeneous deformation (boundary/periodic_cell.hpp).
+  Vec3 ratio = Vec3::Ones();
+  for (int a = 0; a < 3; ++a)
+    if (lattice_.periodic[a]) ratio[a] = lattice_.size[a] / before.size[a];
+  parallelFor(grains_.size(), [&](long g) {
+    grains_.position[g] = lattice_.origin + (grains_.position[g] - lattice_.origin).cwiseProduct(ratio);
+  });
+  // Images move by up to |the size's change| against their grains: half of it on each
+  // grain's travel covers a pair (the candidates' skips, contact/feature_pair_list.hpp).
+  imageTravel_ = 0.5 * (lattice_.size - before.size).norm();
+}
+
 void Simulation::wrapIntoCell() {
   if (!lattice_.any()) return;
   parallelFor(grains_.size(), [&](long g) {
@@ -255,8 +274,11 @@ void Simulation::restore(const RestartState& s) {
   prepareCaches();
   // Both Verlet lists as they were built: from the poses of that step.
   for (int g = 0; g < n; ++g) posed_.update(g, s.positionsAtListBuild[g], s.orientationsAtListBuild[g]);
-  neighbors_.build(s.positionsAtListBuild, boundingRadii_, lattice_);
-  features_.build(neighbors_.pairs(), posed_, neighbors_.images(), lattice_);
+  // The lattice of that build too (a pressure-controlled cell has changed size since).
+  PeriodicLattice atBuild = lattice_;
+  if (const PeriodicCell* cell = periodicCell(); cell && cell->controlled()) atBuild.size = cell->sizeAtListBuild;
+  neighbors_.build(s.positionsAtListBuild, boundingRadii_, atBuild);
+  features_.build(neighbors_.pairs(), posed_, neighbors_.images(), atBuild);
   positionsAtListBuild_ = s.positionsAtListBuild;
   orientationsAtListBuild_ = s.orientationsAtListBuild;
   listBuildOffset_ = s.listBuilds - neighbors_.rebuildCount();
@@ -287,8 +309,9 @@ void Simulation::poseGrains() {
   const bool tracksTravel = features_.builtFor(grains_.size());
   parallelFor(grains_.size(), [&](long g) {
     const double moved2 = posed_.update(static_cast<int>(g), grains_.position[g], grains_.orientation[g]);
-    if (tracksTravel) features_.addTravel(static_cast<int>(g), std::sqrt(moved2));
+    if (tracksTravel) features_.addTravel(static_cast<int>(g), std::sqrt(moved2) + imageTravel_);
   });
+  imageTravel_ = 0.0;
 }
 
 void Simulation::detectContacts() {
@@ -297,8 +320,11 @@ void Simulation::detectContacts() {
     StageTimer timer(times_.broadPhase);
     // The feature-pair list's criterion (vertex and centre displacements) implies the
     // neighbour list's (centre displacements, same skin): both are rebuilt together.
-    if (features_.needsRebuild(posed_)) {
+    PeriodicCell* cell = periodicCell();
+    const double imageShift = cell && cell->controlled() ? (lattice_.size - cell->sizeAtListBuild).norm() : 0.0;
+    if (features_.needsRebuild(posed_, imageShift)) {
       wrapIntoCell();  // grains that left the periodic cell come back through the opposite face
+      if (cell) cell->sizeAtListBuild = lattice_.size;
       try {
         neighbors_.build(grains_.position, boundingRadii_, lattice_);
       } catch (const std::domain_error& e) {
@@ -449,14 +475,27 @@ BoundaryLoad Simulation::boundaryLoad(int b) const {
   return BoundaryLoad{sums.tail<3>(), sums[0], sums[1]};
 }
 
+double Simulation::grainVirial() const {
+  const std::vector<Contact>& contacts = grainContacts_.contacts();
+  const double contactPart = deterministicSum(static_cast<long>(contacts.size()), [&](long k) {
+    const Contact& c = contacts[k];
+    return grainWrenches_[k].force.dot(grains_.position[c.i] - partnerCentre(c));
+  });
+  return contactPart +
+         deterministicSum(grains_.size(), [&](long g) { return grains_.mass[g] * grains_.velocity[g].squaredNorm(); });
+}
+
 void Simulation::takeBoundaryLoads() {
   const Vec3 boxExtent = wallBoxOf(boundaries_).extent();  // of this step, before any boundary's update
+  const PeriodicCell* cell = periodicCell();
+  const double virial = cell && cell->controlled() ? grainVirial() : 0.0;
   for (int b = 0; b < static_cast<int>(boundaries_.size()); ++b)
     std::visit(
         [&](auto& boundary) {
           if constexpr (std::decay_t<decltype(boundary)>::takesLoad) {
             BoundaryLoad load = boundaryLoad(b);
             load.boxExtent = boxExtent;
+            load.grainVirial = virial;
             boundary.takeLoad(load);
           }
         },
@@ -549,7 +588,9 @@ void Simulation::step() {
             boundary.drift(dt_);
           },
           b);
+    const PeriodicLattice before = lattice_;
     refreshLattice();
+    followTheCell(before);
   }
   time_ += dt_;
   ++step_;

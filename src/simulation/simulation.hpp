@@ -187,7 +187,13 @@ class Simulation {
  private:
   void prepareCaches();
   void refreshLattice();
+  PeriodicCell* periodicCell();
+  const PeriodicCell* periodicCell() const { return const_cast<Simulation*>(this)->periodicCell(); }
+  /// After the boundaries' drift: the grains follow a pressure-controlled cell's change of size.
+  void followTheCell(const PeriodicLattice& before);
   void wrapIntoCell();
+  /// Sum over grain contacts of f . l (l from j's image to i) plus sum of m |v|^2.
+  double grainVirial() const;
   void poseGrains();
   void detectContacts();
   void computeForces();
@@ -217,7 +223,8 @@ class Simulation {
   double time_ = 0.0;
   long step_ = 0;
 
-  PeriodicLattice lattice_;  // of the periodic cell among the boundaries, refreshed after each drift
+  PeriodicLattice lattice_;   // of the periodic cell among the boundaries, refreshed after each drift
+  double imageTravel_ = 0.0;  // added to every grain's travel at the next pose (followTheCell)
   PosedShapeCache posed_;
   NeighborList neighbors_;
   std::vector<double> boundingRadii_;

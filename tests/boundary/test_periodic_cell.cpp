@@ -13,7 +13,13 @@
 //  - hexapods in a periodic cell: every elementary contact the full narrow phase finds between
 //    a grain and the nearest image of another is present (Simulation::validate);
 //  - insertion into the cell leaves no two spheres closer than 2R through a face;
-//  - a frictional run restarts bit for bit on another thread count.
+//  - a frictional run restarts bit for bit on another thread count, in a fixed cell and in a
+//    pressure-controlled one;
+//  - a pressure-controlled cubic lattice of n^3 spheres under p settles where the grains'
+//    pressure k_n d / l^2 (above) equals p, d = 2R - l: p l^2 + k_n l - 2 k_n R = 0; with the
+//    cell's damping chosen critical for the linearised cell (stiffness dF/dl = 3 n k_n
+//    (4R - l) / l of F = 3 L^2 (P - p), L = n l), the transient has decayed below 1e-9 of l
+//    after 40 of its time constants sqrt(M / K).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -193,26 +199,78 @@ TEST(PeriodicCell, AFrictionlessGasKeepsItsMomentum) {
   EXPECT_LT((momentum() - p0).norm(), 1e-12 * scale);
 }
 
-TEST(PeriodicCell, HexapodsTouchTheNearestImagesWithEveryContactTheFullSearchFinds) {
+/// A gas of 70 frictional hexapods in a cell of side 6, fixed (pressure 0) or shrinking
+/// under `pressure`.
+CaseDescription hexapodGas(double pressure) {
   CaseDescription c = periodicGas(70, 6.0, 3.0, makeHexapod(1.0, 0.2), 0.3);
-  Simulation sim;
-  setUpSimulation(c, sim);
-  sim.initialize();
-  long acrossFaces = 0;
-  for (int s = 0; s < 400; ++s) {
-    sim.step();
-    for (const Contact& k : sim.grainContacts().contacts()) acrossFaces += !isOrigin(k.geometry.image);
-    if (s % 20 == 0) {
-      const std::vector<std::string> problems = sim.validate();
-      ASSERT_TRUE(problems.empty()) << "step " << s << ": " << problems.front();
+  PeriodicCell& cell = std::get<PeriodicCell>(c.boundaries[0]);
+  cell.pressure = pressure;
+  cell.mass = 5.0;
+  cell.terminalSpeed = pressure > 0.0 ? 2.0 : 0.0;
+  cell.sizeAtListBuild = cell.lattice.size;
+  return c;
+}
+
+TEST(PeriodicCell, HexapodsTouchTheNearestImagesWithEveryContactTheFullSearchFinds) {
+  for (double pressure : {0.0, 50.0}) {
+    Simulation sim;
+    setUpSimulation(hexapodGas(pressure), sim);
+    sim.initialize();
+    long acrossFaces = 0;
+    for (int s = 0; s < 600; ++s) {
+      sim.step();
+      for (const Contact& k : sim.grainContacts().contacts()) acrossFaces += !isOrigin(k.geometry.image);
+      if (s % 10 == 0) {
+        const std::vector<std::string> problems = sim.validate();
+        ASSERT_TRUE(problems.empty()) << "pressure " << pressure << ", step " << s << ": " << problems.front();
+      }
+    }
+    EXPECT_GT(acrossFaces, 0);
+    if (pressure > 0.0) {
+      EXPECT_LT(sim.lattice().size.x(), 6.0 - 2.0 * sim.neighborSkin()) << "the cell shrank by more than the skin";
     }
   }
-  EXPECT_GT(acrossFaces, 0);
 }
 
 TEST(PeriodicCell, AFrictionalRunRestartsBitForBitOnAnotherThreadCount) {
-  CaseDescription c = periodicGas(70, 6.0, 3.0, makeHexapod(1.0, 0.2), 0.3);
-  support::expectResumeIsExact(c, 200, 300, 2);
+  support::expectResumeIsExact(hexapodGas(0.0), 200, 300, 2);
+}
+
+TEST(PeriodicCell, APressureControlledLatticeSettlesAtTheClosedFormSpacing) {
+  const int n = 3;
+  const double p = 10.0, mass = 1.0;
+  const double closed = (-kStiffness + std::sqrt(kStiffness * kStiffness + 8.0 * p * kStiffness * kRadius)) / (2.0 * p);
+  const double stiffness = 3.0 * n * kStiffness * (4.0 * kRadius - closed) / closed;  // K = dF/dL
+  PeriodicCell cell = cubicCell(n * 2.0 * kRadius);                                   // touching: P = 0 at first
+  cell.pressure = p;
+  cell.mass = mass;
+  const double side = n * closed;
+  cell.terminalSpeed = 3.0 * side * side * p / (2.0 * std::sqrt(stiffness * mass));  // critical damping
+  cell.sizeAtListBuild = cell.lattice.size;
+  Simulation sim;
+  sim.setForceLaw(law(0.5));
+  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  sim.addBoundary(cell);
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        sim.addGrain(sphere, 2.0 * kRadius * Vec3(x + 0.5, y + 0.5, z + 0.5), Quat::Identity());
+  const double tau = std::sqrt(mass / stiffness);
+  sim.setTimeStep(tau / 20.0);
+  sim.initialize();
+  while (sim.time() < 40.0 * tau) sim.step();
+  const PeriodicCell& settled = std::get<PeriodicCell>(sim.boundaries()[0]);
+  EXPECT_NEAR(settled.size(), side, 1e-9 * side);
+  EXPECT_NEAR(settled.grainPressure, p, 1e-6 * p);
+  for (const Contact& c : sim.grainContacts().contacts()) EXPECT_NEAR(c.geometry.overlap, closed - 2.0 * kRadius, 1e-9);
+  for (int g = 0; g < sim.grains().size(); ++g)
+    EXPECT_NEAR((sim.grains().position[g] - closed * Vec3(g % n + 0.5, g / n % n + 0.5, g / (n * n) + 0.5)).norm(), 0.0,
+                1e-9)
+        << "the grains follow the cell affinely";
+}
+
+TEST(PeriodicCell, APressureControlledRunRestartsBitForBitOnAnotherThreadCount) {
+  support::expectResumeIsExact(hexapodGas(50.0), 200, 300, 2);
 }
 
 TEST(PeriodicCell, ACaseFileDescribesIt) {
