@@ -195,6 +195,16 @@ TEST_F(BadInput, AServoWallNeedsOneTargetAndOneDrive) {
   expectRefused(variant(normal, normal + "\nmass = 1.0"), 23, "wall[0].mass");
   expectRefused(variant(normal, normal + "\ntarget_stress = 0.0\nmass = 1.0"), 23, "wall[0].target_stress");
 }
+TEST_F(BadInput, APeriodicCellMustHoldTwoGrainsAndHaveItsControlWhole) {
+  const auto cell = [](const std::string& keys) { return "[periodic_cell]\n" + keys + "\n\n[[wall]]"; };
+  // d = 0.01: a pair reaches 2 x 0.005 + the skin 0.0025; the cell must be twice that.
+  expectRefused(variant("[[wall]]", cell("size = [0.02, 0.1, 1.0]\naxes = \"xy\"")), 21, "periodic_cell.size");
+  expectRefused(variant("[[wall]]", cell("size = [0.1, 0.1, 1.0]\naxes = \"xw\"")), 22, "periodic_cell.axes");
+  expectRefused(variant("[[wall]]", cell("size = [0.1, 0.1, 1.0]\naxes = \"xy\"\npressure = 1.0\nmass = 1.0")), 23,
+                "periodic_cell.pressure");
+  expectRefused(variant("[[wall]]", cell("size = [0.1, 0.1, 0.1]\npressure = 1.0")), 0, "periodic_cell.mass");
+  expectRefused(variant("[[wall]]", cell("size = [0.1, 0.1, 0.1]\nmass = 1.0")), 22, "periodic_cell.mass");
+}
 // fuzz/regressions/case_toml/radius_1e-308.toml: a rounding radius whose volume underflows.
 TEST_F(BadInput, ARadiusBelowTheSmallestLengthIsRefused) {
   expectRefused(variant("d = 0.01", "d = 1e-308"), 14, "shape[0].d");

@@ -15,7 +15,8 @@
 namespace rdem {
 namespace {
 
-CompactionSummary compact(const std::string& kind, double alpha, int np, double coreMargin, std::uint64_t seed = 1) {
+CompactionSummary compact(const std::string& kind, double alpha, int np, double coreMargin, std::uint64_t seed = 1,
+                          bool periodic = false) {
   ShapeSpec spec;
   spec.kind = kind;
   spec.alpha = alpha;
@@ -26,6 +27,7 @@ CompactionSummary compact(const std::string& kind, double alpha, int np, double 
   run.settings.shape = shape;
   run.settings.count = np;
   run.settings.seed = seed;
+  run.settings.periodic = periodic;
   run.shapeLabel = kind;
   run.alpha = alpha;
   run.coreMargin = coreMargin;
@@ -38,7 +40,7 @@ CompactionSummary compact(const std::string& kind, double alpha, int np, double 
   std::filesystem::remove_all(run.outDirectory);
   EXPECT_EQ(s.stoppedBy, "energy") << kind << " alpha " << alpha << " did not reach the stop criterion";
   EXPECT_LT(s.kineticOverElastic, 1e-4);
-  EXPECT_NEAR(s.pressureBalance, 1.0, 1e-2) << "the membrane is not in equilibrium (eq. 6)";
+  EXPECT_NEAR(s.pressureBalance, 1.0, 1e-2) << "the membrane or the cell is not in equilibrium (eq. 6)";
   return s;
 }
 
@@ -67,6 +69,25 @@ TEST(Compaction, FrictionlessSpheresJamIsostaticallyAtRandomClosePacking) {
   EXPECT_LT(s.phiCore, 0.66);
   EXPECT_LT(s.phi, s.phiCore - 0.02);
   EXPECT_LT(s.meanOverlapOverD, 2e-3);  // k_n / (p d) = 1e3: effectively rigid
+}
+
+// The same compaction in a pressure-controlled periodic cell (rdem compact --periodic): no
+// wall, every grain is in the bulk, so the whole packing is at random close packing. Zc over
+// all N grains against the same bounds as above (soft excess from the mean overlap, three
+// standard errors of 1.5 / sqrt(N)); Phi is phi_J plus the affine excess 3 phi_J delta / d,
+// within +-0.015 for N = 500 (the spread of phi_J between packings of a few hundred grains,
+// O'Hern et al., Fig. 9: about 0.01 at N = 256 and narrowing as N^-0.55).
+TEST(Compaction, FrictionlessSpheresInAPeriodicCellJamAtRandomClosePackingEverywhere) {
+  const CompactionSummary s = compact("sphere", 1.0, 500, 2.0, 1, /*periodic=*/true);
+  EXPECT_TRUE(s.periodic);
+  EXPECT_EQ(s.phi, s.phiCore);
+  const double softExcess = 7.7 * std::sqrt(3.0 * 0.639 * s.meanOverlapOverD);
+  const double standardError = 1.5 / std::sqrt(500.0);
+  EXPECT_GT(s.Zc, 6.0 - 3.0 * standardError);
+  EXPECT_LT(s.Zc, 6.0 + softExcess + 3.0 * standardError) << "soft excess " << softExcess;
+  EXPECT_EQ(s.boundaryContacts, 0);
+  const double affine = 3.0 * 0.639 * s.meanOverlapOverD;
+  EXPECT_NEAR(s.phi - affine, 0.639, 0.015);
 }
 
 // Paper, Figure 4(a): Phi(alpha = 1.5) ~ 0.68 > Phi0 ~ 0.62 > Phi(alpha = 5) ~ 0.40.
