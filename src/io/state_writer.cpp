@@ -127,13 +127,14 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
         o << "pressure = " << c->pressure << "\nmass = " << c->mass << "\nterminal_speed = " << c->terminalSpeed
           << "\nsize_rate = " << c->sizeRate << "\n";
     }
+  // Plain and servo walls are both [[wall]] tables, read back in file order: written in
+  // their boundary order, a state read again keeps the walls' ids (wall<b>_force columns).
   for (size_t b = 0; b < boundaries.size(); ++b)
     if (const Wall* w = std::get_if<Wall>(&boundaries[b]))
       o << "\n[[wall]]\n"
         << materialLine(sim.materials().boundaryMaterial[b]) << "point = " << vec(w->point)
         << "\nnormal = " << vec(w->normal) << "\nvelocity = " << vec(w->velocity) << "\n";
-  for (size_t b = 0; b < boundaries.size(); ++b)
-    if (const ServoWall* w = std::get_if<ServoWall>(&boundaries[b]))
+    else if (const ServoWall* w = std::get_if<ServoWall>(&boundaries[b]))
       o << "\n[[wall]]\n"
         << materialLine(sim.materials().boundaryMaterial[b]) << "point = " << vec(w->point)
         << "\nnormal = " << vec(w->normal) << "\n"

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <set>
 
+#include "geometry/mass_properties.hpp"
+#include "geometry/shape_generators.hpp"
 #include "io/shape_input.hpp"
 #include "simulation/setup.hpp"
 #include "support/frictional_pour.hpp"
@@ -126,6 +128,60 @@ TEST(Determinism, ABoxOfEveryKindOfWallGivesTheSameStateOnOneTwoAndThreeThreads)
         const unsigned char* bytes = reinterpret_cast<const unsigned char*>(&v);
         for (size_t k = 0; k < sizeof v; ++k) h = (h ^ bytes[k]) * 1099511628211ull;
       }
+    return h;
+  };
+  const std::uint64_t one = run(1);
+  EXPECT_EQ(run(2), one);
+  EXPECT_EQ(run(3), one);
+}
+
+// A pressure-controlled periodic cell of 600 frictional hexapods: contacts across the faces,
+// the cell's size driven by the grains' virial (a deterministic sum) and the grains scaled
+// with it; the same state and cell, bit for bit, on one, two and three threads.
+TEST(Determinism, APressureControlledPeriodicCellGivesTheSameStateOnOneTwoAndThreeThreads) {
+  auto run = [](int threads) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    CaseDescription c;
+    c.shapes.push_back(makeHexapod(0.5, 0.2));
+    moveToPrincipalFrame(c.shapes.back());
+    LinearSpringDashpot law;
+    law.normalStiffness = 1e4;
+    law.restitution = 0.5;
+    law.friction = 0.3;
+    law.tangentialStiffness = 2e3;
+    c.law = law;
+    PeriodicCell cell;
+    cell.lattice.periodic = {true, true, true};
+    cell.lattice.size = cell.sizeAtListBuild = Vec3::Constant(12.0);
+    cell.pressure = 50.0;
+    cell.mass = 5.0;
+    cell.terminalSpeed = 5.0;
+    c.boundaries.push_back(cell);
+    RandomInsertion in;
+    in.shape = 0;
+    in.count = 600;
+    in.region.boxMax = Vec3::Constant(12.0);
+    in.maxSpeed = in.maxAngularSpeed = 3.0;
+    c.insertions.push_back(in);
+    c.seed = 11;
+    Simulation sim;
+    setUpSimulation(c, sim);
+    sim.initialize();
+    long acrossFaces = 0;
+    for (int n = 0; n < 4000; ++n) {
+      sim.step();
+      for (const Contact& k : sim.grainContacts().contacts()) acrossFaces += !isOrigin(k.geometry.image);
+    }
+    omp_set_num_threads(before);
+    EXPECT_GT(acrossFaces, 0);
+    EXPECT_GT(sim.grainContacts().size(), 50u) << "the cell has pressed the grains together";
+    EXPECT_GT(sim.neighborPairs(), 512u) << "enough pairs for the contact search to run on threads";
+    std::uint64_t h = stateHash(sim);
+    for (double v : archivedFields(sim.boundaries()[0])) {
+      const unsigned char* bytes = reinterpret_cast<const unsigned char*>(&v);
+      for (size_t k = 0; k < sizeof v; ++k) h = (h ^ bytes[k]) * 1099511628211ull;
+    }
     return h;
   };
   const std::uint64_t one = run(1);
