@@ -34,6 +34,7 @@ void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const
   if (static_cast<int>(threadCandidates_.size()) < maxThreads) {
     threadCandidates_.resize(maxThreads);
     threadCounts_.resize(maxThreads);
+    threadImages_.resize(maxThreads);
   }
   // Contiguous slices of the pairs, one per thread, concatenated in order.
   const int threadsUsed = parallelSlices(count, [&](int t, int threads) {
@@ -43,7 +44,7 @@ void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const
     counts.clear();
     for (long p = sliceBegin(count, t, threads); p < sliceBegin(count, t + 1, threads); ++p) {
       const size_t before = mine.size();
-      thread_local std::vector<Vec3> imageVertices;
+      std::vector<Vec3>& imageVertices = threadImages_[t].value;
       const PosedShape j = images.empty() || isOrigin(images[p])
                                ? posed.view(pairs[p].second)
                                : translated(posed.view(pairs[p].second), lattice.shift(images[p]), imageVertices);

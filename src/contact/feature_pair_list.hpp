@@ -77,6 +77,7 @@ class FeaturePairList {
   std::vector<double> displacement_;
   std::vector<PerThread<std::vector<FeaturePair>>> threadCandidates_;
   std::vector<PerThread<std::vector<size_t>>> threadCounts_;
+  std::vector<PerThread<std::vector<Vec3>>> threadImages_;  // a periodic image's posed vertices
 };
 
 }  // namespace rdem

@@ -114,12 +114,13 @@ Vec3 resistanceTorque(const Law& law, const RollingResistance& rolling, const Co
   });
 }
 
-/// Kinematics of the grain contact c between grains c.i and c.j (its periodic image).
+/// Kinematics of the grain contact c between grains c.i and c.j, j's centre (that of its
+/// periodic image) at `centreJ`.
 inline ContactKinematics grainContactKinematics(const Contact& c, const GrainSet& grains, double dt,
-                                                const PeriodicLattice& lattice) {
+                                                const Vec3& centreJ) {
   const ContactGeometry& g = c.geometry;
   const Vec3 ri = g.point - grains.position[c.i];
-  const Vec3 rj = g.point - partnerCentre(c, grains, lattice);
+  const Vec3 rj = g.point - centreJ;
   const Vec3 relative = (grains.velocity[c.i] + grains.angularVelocity[c.i].cross(ri)) -
                         (grains.velocity[c.j] + grains.angularVelocity[c.j].cross(rj));
   ContactKinematics k;
@@ -166,7 +167,9 @@ struct PairWrench {
 // poses. Other contacts never call it. curvature(c) gives the contact's R*
 // (contact/contact_curvature.hpp), asked only by laws that use it and by the rolling
 // resistance. With rolling resistance, angular[k] holds contact k's springs and torque.
-template <class Law, class Weigh, class Curvature>
+// Periodic: contacts may be with a periodic image of j (`lattice`); instantiated apart so that
+// a system without periodic axes pays nothing for it.
+template <bool Periodic, class Law, class Weigh, class Curvature>
 void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohesion, const RollingResistance& rolling,
                                 std::vector<Contact>& contacts, std::vector<AngularSprings>& angular,
                                 const GrainSet& grains, double dt, const PeriodicLattice& lattice,
@@ -176,14 +179,20 @@ void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohes
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
     const Law& law = laws.betweenGrains(c.i, c.j);
-    ContactKinematics kinematics = grainContactKinematics(c, grains, dt, lattice);
+    Vec3 image;
+    const Vec3* centreJ = &grains.position[c.j];
+    if constexpr (Periodic) {
+      image = partnerCentre(c, grains, lattice);
+      centreJ = &image;
+    }
+    ContactKinematics kinematics = grainContactKinematics(c, grains, dt, *centreJ);
     if (Law::usesCurvature || resists) kinematics.curvatureRadius = curvature(c);
     ContactForce f = repulsiveForce(law, cohesion, kinematics, c.tangentialSpring);
     Vec3 couple = Vec3::Zero();
     if (resists) [[unlikely]]
       couple = resistanceTorque(law, rolling, kinematics, f.normal,
                                 grains.angularVelocity[c.i] - grains.angularVelocity[c.j], grains, c.i, c.j,
-                                c.geometry.point, angular[k], lattice.shift(c.geometry.image));
+                                c.geometry.point, angular[k], *centreJ - grains.position[c.j]);
     if (cohesion.active()) [[unlikely]]
       f.normal += cohesion.normalForce(kinematics.overlap);
     const bool blended = c.geometry.weight < 1.0f;
@@ -200,7 +209,7 @@ void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohes
     PairWrench& w = wrenches[k];
     w.force = f.normal * c.geometry.normal + f.tangential;
     w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force);
-    w.torqueOnJ = (partnerCentre(c, grains, lattice) - c.geometry.point).cross(w.force);
+    w.torqueOnJ = (*centreJ - c.geometry.point).cross(w.force);
     if (resists) [[unlikely]] {
       w.torqueOnI += couple;
       w.torqueOnJ -= couple;
@@ -229,8 +238,12 @@ void evaluateGrainContactForces(const ForceLaw& law, const MaterialSet& material
                                 Curvature curvature) {
   std::visit(
       [&](const auto& l) {
-        evaluateGrainContactForces(materials.lawsFor(l, grains), cohesion, rolling, contacts, angular, grains, dt,
-                                   lattice, wrenches, weigh, curvature);
+        if (lattice.any())
+          evaluateGrainContactForces<true>(materials.lawsFor(l, grains), cohesion, rolling, contacts, angular, grains,
+                                           dt, lattice, wrenches, weigh, curvature);
+        else
+          evaluateGrainContactForces<false>(materials.lawsFor(l, grains), cohesion, rolling, contacts, angular, grains,
+                                            dt, lattice, wrenches, weigh, curvature);
       },
       law);
 }

@@ -154,9 +154,15 @@ void Simulation::refreshLattice() {
   lattice_ = cell >= 0 ? std::get<PeriodicCell>(boundaries_[cell]).lattice : PeriodicLattice{};
 }
 
-PosedShape Simulation::partnerView(const Contact& c, std::vector<Vec3>& buffer) const {
-  return isOrigin(c.geometry.image) ? posed_.view(c.j)
-                                    : translated(posed_.view(c.j), lattice_.shift(c.geometry.image), buffer);
+PosedShape Simulation::partnerView(const Contact& c) const {
+  if (isOrigin(c.geometry.image)) return posed_.view(c.j);
+  thread_local std::vector<Vec3> buffer;  // touched only across a periodic cell's faces
+  return translated(posed_.view(c.j), lattice_.shift(c.geometry.image), buffer);
+}
+
+PosedShape Simulation::imageOf(int g, const LatticeImage& image) const {
+  thread_local std::vector<Vec3> buffer;
+  return translated(posed_.view(g), lattice_.shift(image), buffer);
 }
 
 Vec3 Simulation::partnerCentre(const Contact& c) const { return rdem::partnerCentre(c, grains_, lattice_); }
@@ -298,9 +304,8 @@ void Simulation::restore(const RestartState& s) {
   poseGrains();
   // The saved contacts' blend weights, as the narrow phase gave them at these poses.
   if (handover_ == ContactHandover::blend) {
-    std::vector<Vec3> image;
     for (Contact& c : grainContacts_.contacts())
-      c.geometry.weight = static_cast<float>(contactWeight(posed_.view(c.i), partnerView(c, image), c.geometry).weight);
+      c.geometry.weight = static_cast<float>(contactWeight(posed_.view(c.i), partnerView(c), c.geometry).weight);
   }
 }
 
@@ -347,63 +352,76 @@ void Simulation::detectContacts() {
     const Vec3* x = posed_.allVertices().data();
     const Vec3* centre = posed_.centers().data();
     const double* r = pointRadii_.data();
-    grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
-      const auto [i, j] = pairs[p];
-      constexpr int kAhead = 8;  // the partner's posed vertex is the loop's random access
-      if (p + kAhead < static_cast<int>(pairs.size())) {
-        const int ahead = pairs[p + kAhead].second;
-        __builtin_prefetch(x + ahead);
-        __builtin_prefetch(r + ahead);
-      }
-      ContactGeometry g;
-      if (periodic && !isOrigin(images[p])) [[unlikely]] {
-        const Vec3 shift = lattice_.shift(images[p]);
-        if (!pointContact(x[i], r[i], centre[i], Vec3(x[j] + shift), r[j], Vec3(centre[j] + shift), cohesion_.range, g))
+    // Instantiated with and without periodic images, so that the plain loop pays nothing.
+    const auto pointPairs = [&](auto periodicImages) {
+      grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
+        const auto [i, j] = pairs[p];
+        constexpr int kAhead = 8;  // the partner's posed vertex is the loop's random access
+        if (p + kAhead < static_cast<int>(pairs.size())) {
+          const int ahead = pairs[p + kAhead].second;
+          __builtin_prefetch(x + ahead);
+          __builtin_prefetch(r + ahead);
+        }
+        ContactGeometry g;
+        if constexpr (decltype(periodicImages)::value) {  // j's image across the cell's faces
+          const Vec3 shift = lattice_.shift(images[p]);
+          if (!pointContact(x[i], r[i], centre[i], Vec3(x[j] + shift), r[j], Vec3(centre[j] + shift), cohesion_.range,
+                            g))
+            return;
+          g.image = images[p];
+        } else if (!pointContact(x[i], r[i], centre[i], x[j], r[j], centre[j], cohesion_.range, g)) {
           return;
-        g.image = images[p];
-      } else if (!pointContact(x[i], r[i], centre[i], x[j], r[j], centre[j], cohesion_.range, g)) {
-        return;
-      }
-      out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
-    });
+        }
+        out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+      });
+    };
+    if (periodic)
+      pointPairs(std::true_type{});
+    else
+      pointPairs(std::false_type{});
   } else {
-    grainContacts_.fill(
-        static_cast<int>(pairs.size()),
-        [&](int p, std::vector<Contact>& out) {
-          thread_local std::vector<ContactGeometry> found;
-          found.clear();
-          const auto [i, j] = pairs[p];
-          // The partner's vertices are the one random access of the loop: fetch them ahead.
-          constexpr int kAhead = 4;
-          if (p + kAhead < static_cast<int>(pairs.size())) {
-            const auto [iAhead, jAhead] = pairs[p + kAhead];
-            if (features_.mayTouch(p + kAhead, iAhead, jAhead)) posed_.prefetch(jAhead);
-          }
-          if (!features_.mayTouch(p, i, j)) return;  // every candidate is still out of reach
-          thread_local std::vector<Vec3> imageVertices;
-          const bool image = periodic && !isOrigin(images[p]);
-          const PosedShape b =
-              image ? translated(posed_.view(j), lattice_.shift(images[p]), imageVertices) : posed_.view(j);
-          if (!features_.skipping()) {
-            findContacts(posed_.view(i), b, cohesion_.range, features_.begin(p), features_.end(p), found, nullptr,
-                         handover_);
-          } else {
-            CandidateSkips skips = features_.skipsOf(p, i, j);
-            findContacts(posed_.view(i), b, cohesion_.range, features_.begin(p), features_.end(p), found, &skips,
-                         handover_);
-            features_.recordSkips(p, skips);
-          }
-          for (ContactGeometry& g : found) {
-            if (image) g.image = images[p];
-            out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
-          }
-        },
-        [&](long p) {
-          // Work of the pairs before p: their candidates, and a fixed cost per pair. Slices of
-          // equal work keep both threads busy to the end (dense and dilute regions differ).
-          return static_cast<size_t>(features_.begin(static_cast<size_t>(p)) - features_.begin(0)) +
-                 2 * static_cast<size_t>(p);
-        });
+    const auto shapePairs = [&](auto periodicImages) {
+      grainContacts_.fill(
+          static_cast<int>(pairs.size()),
+          [&](int p, std::vector<Contact>& out) {
+            thread_local std::vector<ContactGeometry> found;
+            found.clear();
+            const auto [i, j] = pairs[p];
+            // The partner's vertices are the one random access of the loop: fetch them ahead.
+            constexpr int kAhead = 4;
+            if (p + kAhead < static_cast<int>(pairs.size())) {
+              const auto [iAhead, jAhead] = pairs[p + kAhead];
+              if (features_.mayTouch(p + kAhead, iAhead, jAhead)) posed_.prefetch(jAhead);
+            }
+            if (!features_.mayTouch(p, i, j)) return;  // every candidate is still out of reach
+            bool image = false;
+            if constexpr (decltype(periodicImages)::value) image = !isOrigin(images[p]);
+            const PosedShape b = image ? imageOf(j, images[p]) : posed_.view(j);
+            if (!features_.skipping()) {
+              findContacts(posed_.view(i), b, cohesion_.range, features_.begin(p), features_.end(p), found, nullptr,
+                           handover_);
+            } else {
+              CandidateSkips skips = features_.skipsOf(p, i, j);
+              findContacts(posed_.view(i), b, cohesion_.range, features_.begin(p), features_.end(p), found, &skips,
+                           handover_);
+              features_.recordSkips(p, skips);
+            }
+            for (ContactGeometry& g : found) {
+              if (image) g.image = images[p];
+              out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+            }
+          },
+          [&](long p) {
+            // Work of the pairs before p: their candidates, and a fixed cost per pair. Slices of
+            // equal work keep both threads busy to the end (dense and dilute regions differ).
+            return static_cast<size_t>(features_.begin(static_cast<size_t>(p)) - features_.begin(0)) +
+                   2 * static_cast<size_t>(p);
+          });
+    };
+    if (periodic)
+      shapePairs(std::true_type{});
+    else
+      shapePairs(std::false_type{});
   }
   // A law without tangential history (frictionless) and without rolling resistance leaves
   // every spring at zero: nothing to carry over.
@@ -428,10 +446,7 @@ void Simulation::computeForces() {
   evaluateGrainContactForces(
       law_, materials_, cohesion_, rolling_, grainContacts_.contacts(), grainContacts_.angularSprings(), grains_, dt_,
       lattice_, grainWrenches_,
-      [&](const Contact& c) {
-        thread_local std::vector<Vec3> image;
-        return contactWeight(posed_.view(c.i), partnerView(c, image), c.geometry);
-      },
+      [&](const Contact& c) { return contactWeight(posed_.view(c.i), partnerView(c), c.geometry); },
       [&](const Contact& c) { return grainContactCurvature(c); });
   evaluateBoundaryContactForces(
       law_, materials_, cohesion_, rolling_, boundaryContacts_.contacts(), boundaryContacts_.angularSprings(), grains_,
@@ -621,8 +636,7 @@ double Simulation::elasticEnergy() const {
 }
 
 double Simulation::grainContactCurvature(const Contact& c) const {
-  thread_local std::vector<Vec3> image;
-  return contactCurvatureRadius(posed_.view(c.i), partnerView(c, image), c.geometry);
+  return contactCurvatureRadius(posed_.view(c.i), partnerView(c), c.geometry);
 }
 
 double Simulation::boundaryContactCurvature(const Contact& c) const { return shapes_[grains_.shape[c.i]].radius; }

@@ -133,8 +133,9 @@ class Simulation {
   /// The lattice of the periodic cell (boundary/periodic_cell.hpp); no periodic axis without one.
   const PeriodicLattice& lattice() const { return lattice_; }
   /// Grain contact c's partner as c sees it: the image of grain c.j it touches (grain c.j
-  /// itself but across a periodic cell's face), its skeleton copied into `buffer` if shifted.
-  PosedShape partnerView(const Contact& c, std::vector<Vec3>& buffer) const;
+  /// itself but across a periodic cell's face; then a copy of its skeleton, shifted, valid
+  /// until the calling thread's next call).
+  PosedShape partnerView(const Contact& c) const;
   /// The centre of that image.
   Vec3 partnerCentre(const Contact& c) const;
   const ContactStore& grainContacts() const { return grainContacts_; }
@@ -192,6 +193,8 @@ class Simulation {
   /// After the boundaries' drift: the grains follow a pressure-controlled cell's change of size.
   void followTheCell(const PeriodicLattice& before);
   void wrapIntoCell();
+  /// Grain g's skeleton shifted to its periodic image (a per-thread copy, as partnerView).
+  PosedShape imageOf(int g, const LatticeImage& image) const;
   /// Sum over grain contacts of f . l (l from j's image to i) plus sum of m |v|^2.
   double grainVirial() const;
   void poseGrains();
