@@ -13,6 +13,12 @@ void PeriodicCell::halfKick(double dt) {
 }
 
 void PeriodicCell::drift(double dt) {
+  if (lattice.shearRate != 0.0) {
+    PeriodicLattice& l = lattice;
+    l.shear += l.shearRate * l.size.y() * dt;
+    if (l.shear >= 0.5 * l.size.x()) l.shear -= l.size.x();
+    if (l.shear < -0.5 * l.size.x()) l.shear += l.size.x();
+  }
   if (!controlled()) return;
   const double l = size();
   lattice.size *= (l + sizeRate * dt) / l;
@@ -45,6 +51,11 @@ std::optional<std::string> PeriodicCell::failure() const {
   if (!lattice.origin.allFinite()) return "its origin is not finite";
   if (controlled() && !(lattice.periodic[0] && lattice.periodic[1] && lattice.periodic[2]))
     return "a pressure-controlled cell must be periodic along x, y and z";
+  if (lattice.sheared() && !(lattice.periodic[0] && lattice.periodic[1]))
+    return "a sheared cell must be periodic along x and y (flow along x, gradient along y)";
+  if (lattice.sheared() && controlled()) return "a cell is either sheared or pressure-controlled, not both";
+  if (!(std::isfinite(lattice.shear) && std::isfinite(lattice.shearRate)))
+    return "its shear offset or rate is not finite";
   if (controlled() && !(std::isfinite(sizeRate) && std::isfinite(grainPressure) && mass > 0.0))
     return "its rate of change or the grains' pressure is not finite";
   return std::nullopt;

@@ -13,6 +13,11 @@
 // positions about the origin by the cell's change (Simulation::step); their velocities are
 // those relative to that homogeneous motion, and the contacts see those (the affine part
 // l'/l x l_ij of the relative velocity at a contact is left out: it vanishes at rest).
+// Or sheared (Lees–Edwards, lattice.shearRate != 0, x and y periodic): the images above the
+// cell slide along x at shearRate Ly, so that grains crossing the y faces meet the mean flow
+// v_x = shearRate y of a simple shear; a grain wrapped through a y face changes its x velocity
+// by that of the images (PeriodicLattice::wrapVelocity). Velocities are the lab frame's, and
+// contacts across the sheared faces add the images' velocity. Not with a pressure control.
 // Signs: l' > 0 expands; P > 0 when the grains push outwards.
 #pragma once
 
@@ -43,6 +48,7 @@ struct PeriodicCell {
   /// lists with it, and the lists stay valid while the images' shift since then, |size -
   /// sizeAtListBuild|, plus the grains' two largest displacements stay below the skin.
   Vec3 sizeAtListBuild = Vec3::Zero();
+  double shearAtListBuild = 0.0;  ///< lattice.shear at the last Verlet-list build, likewise
 
   bool controlled() const { return pressure > 0.0; }
   /// l = V^(1/3).
@@ -51,7 +57,8 @@ struct PeriodicCell {
   Vec3 velocityAt(const Vec3&) const { return Vec3::Zero(); }
   /// l' by the equation above (the damping implicit in l', backward Euler over the half step).
   void halfKick(double dt);
-  /// l += l' dt, the box scaled about its origin (its shape kept).
+  /// l += l' dt, the box scaled about its origin (its shape kept); the shear offset advances
+  /// by shearRate Ly dt, brought back into [-Lx/2, Lx/2) by a period.
   void drift(double dt);
   /// P from the grains' virial (BoundaryLoad::grainVirial) and the cell's volume.
   void takeLoad(const BoundaryLoad& load);
@@ -69,6 +76,7 @@ struct PeriodicCell {
     for (int k = 0; k < 3; ++k) lattice.periodic[k] = axes[k] != 0.0;
     for (double* v : {&pressure, &mass, &terminalSpeed, &sizeRate, &grainPressure}) a(*v);
     a(sizeAtListBuild);
+    for (double* v : {&lattice.shear, &lattice.shearRate, &shearAtListBuild}) a(*v);
   }
 };
 

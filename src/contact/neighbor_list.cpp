@@ -112,29 +112,61 @@ void NeighborList::build(const std::vector<Vec3>& positions, const std::vector<d
     }
     return k;
   };
+  // Across a sheared cell's y faces (Lees–Edwards) the row beyond is offset along x by the
+  // shear: j's image below (above) the cell is x_j - shear (+ shear), so the cells searched
+  // there are those about x_i + shear (- shear). With fewer than three rows, every cell.
+  const bool sheared = lattice.sheared() && lattice.periodic[1];
+  const bool everyCellOfARow = sheared && count[1] < 3;
+  auto cellsAbout = [&](double x, std::array<int, 4>& out) {
+    int k = 0;
+    for (double at : {x - width.x(), x, x + width.x()}) {
+      int cx = static_cast<int>(std::floor((at - lo.x()) / width.x())) % count[0];
+      if (cx < 0) cx += count[0];
+      bool seen = false;
+      for (int m = 0; m < k; ++m) seen = seen || out[m] == cx;
+      if (!seen) out[k++] = cx;
+    }
+    return k;
+  };
   for (int i = 0; i < n; ++i) {
     const Vec3& p = positions[i];
     const auto c = coordinates(p);
     std::array<int, 3> xs, ys, zs;
     const int nxs = around(0, c[0], xs), nys = around(1, c[1], ys), nzs = around(2, c[2], zs);
     partners_.clear();
-    for (int z = 0; z < nzs; ++z)
-      for (int y = 0; y < nys; ++y)
-        for (int x = 0; x < nxs; ++x) {
-          const int cellId = cellIndex(xs[x], ys[y], zs[z]);
-          for (int k = cellStart_[cellId]; k < cellStart_[cellId + 1]; ++k) {
-            const int j = grainsByCell_[k];
-            if (j <= i) continue;
-            const double reach = boundingRadii[i] + boundingRadii[j] + skin_ + range_;
-            Vec3 d = p - positions[j];
-            LatticeImage image{0, 0, 0};
-            if (lattice.any()) {
-              image = lattice.nearestImage(d);
-              d -= lattice.shift(image);
-            }
-            if (d.squaredNorm() < reach * reach) partners_.emplace_back(j, image);
-          }
+    const auto search = [&](int cellId) {
+      for (int k = cellStart_[cellId]; k < cellStart_[cellId + 1]; ++k) {
+        const int j = grainsByCell_[k];
+        if (j <= i) continue;
+        const double reach = boundingRadii[i] + boundingRadii[j] + skin_ + range_;
+        Vec3 d = p - positions[j];
+        LatticeImage image{0, 0, 0};
+        if (lattice.any()) {
+          image = lattice.nearestImage(d);
+          d -= lattice.shift(image);
         }
+        if (d.squaredNorm() < reach * reach) partners_.emplace_back(j, image);
+      }
+    };
+    for (int z = 0; z < nzs; ++z)
+      for (int y = 0; y < nys; ++y) {
+        if (everyCellOfARow) {
+          for (int x = 0; x < count[0]; ++x) search(cellIndex(x, ys[y], zs[z]));
+          continue;
+        }
+        // Is row ys[y] beyond the bottom (+1) or the top (-1) face from this grain's row?
+        const int crossed = !sheared || ys[y] == c[1]              ? 0
+                            : (c[1] == 0 && ys[y] == count[1] - 1) ? 1
+                            : (c[1] == count[1] - 1 && ys[y] == 0) ? -1
+                                                                   : 0;
+        if (crossed == 0) {
+          for (int x = 0; x < nxs; ++x) search(cellIndex(xs[x], ys[y], zs[z]));
+          continue;
+        }
+        std::array<int, 4> shifted;
+        const int nShifted = cellsAbout(binned(p).x() + crossed * lattice.shear, shifted);
+        for (int x = 0; x < nShifted; ++x) search(cellIndex(shifted[x], ys[y], zs[z]));
+      }
     std::sort(partners_.begin(), partners_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [j, image] : partners_) {
       pairs_.emplace_back(i, j);

@@ -174,11 +174,12 @@ ServoWall servoWall(const TomlTable& t, const Vec3& point, const Vec3& n) {
 namespace {
 
 /// [periodic_cell]: origin, size, axes (the periodic ones, "xyz" by default); pressure, mass
-/// terminal_speed and size_rate (l') for a pressure-controlled cell (boundary/periodic_cell.hpp). The cell must
+/// terminal_speed and size_rate (l') for a pressure-controlled cell; shear_rate and shear for
+/// a sheared one (Lees–Edwards) (boundary/periodic_cell.hpp). The cell must
 /// hold twice the reach of a pair of the largest grains along each periodic axis (the
 /// neighbour list's condition, contact/neighbor_list.hpp).
 PeriodicCell readPeriodicCell(const TomlTable& t, const CaseDescription& c) {
-  t.allowOnly({"origin", "size", "axes", "pressure", "mass", "terminal_speed", "size_rate"});
+  t.allowOnly({"origin", "size", "axes", "pressure", "mass", "terminal_speed", "size_rate", "shear_rate", "shear"});
   PeriodicCell cell;
   cell.lattice.origin = t.vector3("origin", Vec3::Zero());
   if (!t.has("size")) t.fail("size", "is required (the cell's edge lengths [Lx, Ly, Lz])");
@@ -215,6 +216,16 @@ PeriodicCell readPeriodicCell(const TomlTable& t, const CaseDescription& c) {
   cell.terminalSpeed = t.number("terminal_speed", 0.0, 0.0, kInf);
   cell.sizeRate = t.number("size_rate", 0.0);
   cell.sizeAtListBuild = cell.lattice.size;
+  cell.lattice.shearRate = t.number("shear_rate", 0.0);
+  cell.lattice.shear = cell.shearAtListBuild = t.number("shear", 0.0);
+  if (cell.lattice.sheared()) {
+    if (!cell.lattice.periodic[0] || !cell.lattice.periodic[1])
+      t.fail(t.has("shear_rate") ? "shear_rate" : "shear",
+             "shears a cell periodic along x and y (flow along x, gradient along y)");
+    if (cell.controlled()) t.fail("shear_rate", "a cell is either sheared or pressure-controlled, not both");
+    if (!(std::abs(cell.lattice.shear) <= 0.5 * cell.lattice.size.x()))
+      t.fail("shear", "is the offset of the images above the cell along x, within +-size[0] / 2");
+  }
   return cell;
 }
 

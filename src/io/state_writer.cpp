@@ -123,6 +123,8 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
         if (c->lattice.periodic[a]) axes += "xyz"[a];
       o << "\n[periodic_cell]\norigin = " << vec(c->lattice.origin) << "\nsize = " << vec(c->lattice.size)
         << "\naxes = " << quoted(axes) << "\n";
+      if (c->lattice.sheared())
+        o << "shear_rate = " << c->lattice.shearRate << "\nshear = " << c->lattice.shear << "\n";
       if (c->controlled())
         o << "pressure = " << c->pressure << "\nmass = " << c->mass << "\nterminal_speed = " << c->terminalSpeed
           << "\nsize_rate = " << c->sizeRate << "\n";

@@ -115,14 +115,15 @@ Vec3 resistanceTorque(const Law& law, const RollingResistance& rolling, const Co
 }
 
 /// Kinematics of the grain contact c between grains c.i and c.j, j's centre (that of its
-/// periodic image) at `centreJ`.
+/// periodic image) at `centreJ`, the image moving at `imageVelocity` relative to j (across a
+/// sheared cell's faces; else 0).
 inline ContactKinematics grainContactKinematics(const Contact& c, const GrainSet& grains, double dt,
-                                                const Vec3& centreJ) {
+                                                const Vec3& centreJ, const Vec3& imageVelocity = Vec3::Zero()) {
   const ContactGeometry& g = c.geometry;
   const Vec3 ri = g.point - grains.position[c.i];
   const Vec3 rj = g.point - centreJ;
   const Vec3 relative = (grains.velocity[c.i] + grains.angularVelocity[c.i].cross(ri)) -
-                        (grains.velocity[c.j] + grains.angularVelocity[c.j].cross(rj));
+                        (grains.velocity[c.j] + imageVelocity + grains.angularVelocity[c.j].cross(rj));
   ContactKinematics k;
   k.overlap = g.overlap;
   k.normal = g.normal;
@@ -179,13 +180,14 @@ void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohes
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
     const Law& law = laws.betweenGrains(c.i, c.j);
-    Vec3 image;
+    Vec3 image, imageVelocity = Vec3::Zero();
     const Vec3* centreJ = &grains.position[c.j];
     if constexpr (Periodic) {
       image = partnerCentre(c, grains, lattice);
       centreJ = &image;
+      imageVelocity = lattice.shiftVelocity(c.geometry.image);
     }
-    ContactKinematics kinematics = grainContactKinematics(c, grains, dt, *centreJ);
+    ContactKinematics kinematics = grainContactKinematics(c, grains, dt, *centreJ, imageVelocity);
     if (Law::usesCurvature || resists) kinematics.curvatureRadius = curvature(c);
     ContactForce f = repulsiveForce(law, cohesion, kinematics, c.tangentialSpring);
     Vec3 couple = Vec3::Zero();

@@ -173,6 +173,9 @@ PeriodicCell* Simulation::periodicCell() {
 }
 
 void Simulation::followTheCell(const PeriodicLattice& before) {
+  // A sheared cell's images slide by shearRate Ly dt a step (the offset's jump by a period
+  // when it is brought back is a lattice vector, and forces a rebuild: detectContacts).
+  imageTravel_ = 0.5 * std::abs(lattice_.shearRate * lattice_.size.y() * dt_);
   if (lattice_.size == before.size) return;
   // The grains follow the cell's homogeneous deformation (boundary/periodic_cell.hpp).
   Vec3 ratio = Vec3::Ones();
@@ -183,7 +186,7 @@ void Simulation::followTheCell(const PeriodicLattice& before) {
   });
   // Images move by up to |the size's change| against their grains: half of it on each
   // grain's travel covers a pair (the candidates' skips, contact/feature_pair_list.hpp).
-  imageTravel_ = 0.5 * (lattice_.size - before.size).norm();
+  imageTravel_ += 0.5 * (lattice_.size - before.size).norm();
 }
 
 void Simulation::wrapIntoCell() {
@@ -191,6 +194,7 @@ void Simulation::wrapIntoCell() {
   parallelFor(grains_.size(), [&](long g) {
     const Vec3 wrapped = lattice_.wrap(grains_.position[g]);
     if (wrapped == grains_.position[g]) return;
+    grains_.velocity[g] = lattice_.wrapVelocity(grains_.position[g], grains_.velocity[g]);  // Lees–Edwards
     grains_.position[g] = wrapped;
     posed_.update(static_cast<int>(g), wrapped, grains_.orientation[g]);
   });
@@ -282,7 +286,10 @@ void Simulation::restore(const RestartState& s) {
   for (int g = 0; g < n; ++g) posed_.update(g, s.positionsAtListBuild[g], s.orientationsAtListBuild[g]);
   // The lattice of that build too (a pressure-controlled cell has changed size since).
   PeriodicLattice atBuild = lattice_;
-  if (const PeriodicCell* cell = periodicCell(); cell && cell->controlled()) atBuild.size = cell->sizeAtListBuild;
+  if (const PeriodicCell* cell = periodicCell()) {
+    if (cell->controlled()) atBuild.size = cell->sizeAtListBuild;
+    if (lattice_.sheared()) atBuild.shear = cell->shearAtListBuild;
+  }
   neighbors_.build(s.positionsAtListBuild, boundingRadii_, atBuild);
   features_.build(neighbors_.pairs(), posed_, neighbors_.images(), atBuild);
   positionsAtListBuild_ = s.positionsAtListBuild;
@@ -326,10 +333,15 @@ void Simulation::detectContacts() {
     // The feature-pair list's criterion (vertex and centre displacements) implies the
     // neighbour list's (centre displacements, same skin): both are rebuilt together.
     PeriodicCell* cell = periodicCell();
-    const double imageShift = cell && cell->controlled() ? (lattice_.size - cell->sizeAtListBuild).norm() : 0.0;
+    const double imageShift = cell ? (cell->controlled() ? (lattice_.size - cell->sizeAtListBuild).norm() : 0.0) +
+                                         std::abs(lattice_.shear - cell->shearAtListBuild)
+                                   : 0.0;
     if (features_.needsRebuild(posed_, imageShift)) {
       wrapIntoCell();  // grains that left the periodic cell come back through the opposite face
-      if (cell) cell->sizeAtListBuild = lattice_.size;
+      if (cell) {
+        cell->sizeAtListBuild = lattice_.size;
+        cell->shearAtListBuild = lattice_.shear;
+      }
       try {
         neighbors_.build(grains_.position, boundingRadii_, lattice_);
       } catch (const std::domain_error& e) {

@@ -204,6 +204,12 @@ TEST_F(BadInput, APeriodicCellMustHoldTwoGrainsAndHaveItsControlWhole) {
                 "periodic_cell.pressure");
   expectRefused(variant("[[wall]]", cell("size = [0.1, 0.1, 0.1]\npressure = 1.0")), 0, "periodic_cell.mass");
   expectRefused(variant("[[wall]]", cell("size = [0.1, 0.1, 0.1]\nmass = 1.0")), 22, "periodic_cell.mass");
+  expectRefused(variant("[[wall]]", cell("size = [0.1, 0.1, 1.0]\naxes = \"xz\"\nshear_rate = 1.0")), 23,
+                "periodic_cell.shear_rate");
+  expectRefused(variant("[[wall]]", cell("size = [0.1, 0.1, 0.1]\nshear_rate = 1.0\npressure = 1.0\nmass = 1.0")), 22,
+                "periodic_cell.shear_rate");
+  expectRefused(variant("[[wall]]", cell("size = [0.1, 0.1, 1.0]\naxes = \"xy\"\nshear = 0.06")), 23,
+                "periodic_cell.shear");
 }
 // fuzz/regressions/case_toml/radius_1e-308.toml: a rounding radius whose volume underflows.
 TEST_F(BadInput, ARadiusBelowTheSmallestLengthIsRefused) {

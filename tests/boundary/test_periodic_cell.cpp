@@ -19,7 +19,12 @@
 //    pressure k_n d / l^2 (above) equals p, d = 2R - l: p l^2 + k_n l - 2 k_n R = 0; with the
 //    cell's damping chosen critical for the linearised cell (stiffness dF/dl = 3 n k_n
 //    (4R - l) / l of F = 3 L^2 (P - p), L = n l), the transient has decayed below 1e-9 of l
-//    after 40 of its time constants sqrt(M / K).
+//    after 40 of its time constants sqrt(M / K);
+//  - Lees–Edwards shear (rate g, offset s = g Ly t of the images above): a grain crossing a
+//    y face is the same motion seen through an image, x(t) + shift(n) = x0 + v0 t and
+//    v(t) + g Ly n_y x = v0; two frictional spheres colliding head-on through the sheared
+//    face, the upper one moving with the images (v_x = g Ly), meet with no sliding: the
+//    lower one keeps v_x = 0 and their normal velocities follow the clamped restitution.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -200,10 +205,11 @@ TEST(PeriodicCell, AFrictionlessGasKeepsItsMomentum) {
 }
 
 /// A gas of 70 frictional hexapods in a cell of side 6, fixed (pressure 0) or shrinking
-/// under `pressure`.
-CaseDescription hexapodGas(double pressure) {
+/// under `pressure`, or sheared at `shearRate`.
+CaseDescription hexapodGas(double pressure, double shearRate = 0.0) {
   CaseDescription c = periodicGas(70, 6.0, 3.0, makeHexapod(1.0, 0.2), 0.3);
   PeriodicCell& cell = std::get<PeriodicCell>(c.boundaries[0]);
+  cell.lattice.shearRate = shearRate;
   cell.pressure = pressure;
   cell.mass = 5.0;
   cell.terminalSpeed = pressure > 0.0 ? 2.0 : 0.0;
@@ -212,9 +218,9 @@ CaseDescription hexapodGas(double pressure) {
 }
 
 TEST(PeriodicCell, HexapodsTouchTheNearestImagesWithEveryContactTheFullSearchFinds) {
-  for (double pressure : {0.0, 50.0}) {
+  for (const auto& [pressure, shearRate] : {std::pair{0.0, 0.0}, {50.0, 0.0}, {0.0, 3.0}}) {
     Simulation sim;
-    setUpSimulation(hexapodGas(pressure), sim);
+    setUpSimulation(hexapodGas(pressure, shearRate), sim);
     sim.initialize();
     long acrossFaces = 0;
     for (int s = 0; s < 600; ++s) {
@@ -222,7 +228,8 @@ TEST(PeriodicCell, HexapodsTouchTheNearestImagesWithEveryContactTheFullSearchFin
       for (const Contact& k : sim.grainContacts().contacts()) acrossFaces += !isOrigin(k.geometry.image);
       if (s % 10 == 0) {
         const std::vector<std::string> problems = sim.validate();
-        ASSERT_TRUE(problems.empty()) << "pressure " << pressure << ", step " << s << ": " << problems.front();
+        ASSERT_TRUE(problems.empty()) << "pressure " << pressure << ", shear rate " << shearRate << ", step " << s
+                                      << ": " << problems.front();
       }
     }
     EXPECT_GT(acrossFaces, 0);
@@ -271,6 +278,66 @@ TEST(PeriodicCell, APressureControlledLatticeSettlesAtTheClosedFormSpacing) {
 
 TEST(PeriodicCell, APressureControlledRunRestartsBitForBitOnAnotherThreadCount) {
   support::expectResumeIsExact(hexapodGas(50.0), 200, 300, 2);
+}
+
+TEST(PeriodicCell, AShearedRunRestartsBitForBitOnAnotherThreadCount) {
+  support::expectResumeIsExact(hexapodGas(0.0, 3.0), 200, 300, 2);
+}
+
+TEST(PeriodicCell, AGrainCrossingAShearedFaceKeepsItsMotionThroughTheImages) {
+  const double side = 4.0, rate = 0.7;
+  Simulation sim;
+  sim.setForceLaw(law(1.0));
+  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  PeriodicCell cell = cubicCell(side);
+  cell.lattice.shearRate = rate;
+  sim.addBoundary(cell);
+  const Vec3 x0(1.0, 2.0, 1.0), v0(0.3, 2.9, -0.4);
+  sim.addGrain(sphere, x0, Quat::Identity(), v0);
+  sim.setTimeStep(1e-3);
+  sim.initialize();
+  int crossings = 0;
+  for (int s = 1; s <= 6000; ++s) {
+    const double vxBefore = sim.grains().velocity[0].x();
+    sim.step();
+    crossings += sim.grains().velocity[0].x() != vxBefore;
+    const PeriodicLattice& l = sim.lattice();
+    const Vec3 d = x0 + v0 * sim.time() - sim.grains().position[0];
+    const LatticeImage n = l.nearestImage(d);
+    ASSERT_LT((d - l.shift(n)).norm(), 1e-9) << "step " << s;
+    ASSERT_LT((v0 - sim.grains().velocity[0] - l.shiftVelocity(n)).norm(), 1e-12) << "step " << s;
+  }
+  EXPECT_GE(crossings, 3) << "it crossed the sheared faces";
+}
+
+TEST(PeriodicCell, AHeadOnCollisionThroughAShearedFaceMeetsTheSlidingImage) {
+  const double en = 0.5, side = 10.0, rate = 0.2, u = 0.5;
+  LinearSpringDashpot l = law(en, 0.5);
+  const double m = 4.0 / 3.0 * kPi * std::pow(kRadius, 3), effectiveMass = 0.5 * m;
+  const double xi = l.dampingRatio(), beta = xi / std::sqrt(1.0 - xi * xi);
+  const double w0 = std::sqrt(kStiffness / effectiveMass);
+  const double expected = std::exp(-beta * (kPi - 2.0 * std::atan(beta)));
+  Simulation sim;
+  sim.setForceLaw(l);
+  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  PeriodicCell cell = cubicCell(side, {true, true, false});
+  cell.lattice.shearRate = rate;
+  sim.addBoundary(cell);
+  // Touching through the face y = 0: the lower sphere at y = R moving -y; the upper one at
+  // y = L - R, at the same x at t = 0, moving +y and along x with the images above (g L), so
+  // that its image below stays under the lower one.
+  sim.addGrain(sphere, Vec3(3.0, kRadius, 1.0), Quat::Identity(), Vec3(0.0, -u, 0.0));
+  sim.addGrain(sphere, Vec3(3.0, side - kRadius, 1.0), Quat::Identity(), Vec3(rate * side, u, 0.0));
+  const double steps = 400.0;
+  sim.setTimeStep(kPi / w0 / steps);
+  sim.initialize();
+  for (int s = 0; s < 4 * steps; ++s) sim.step();
+  EXPECT_EQ(sim.grainContacts().size(), 0u) << "they separated";
+  const auto& v = sim.grains().velocity;
+  EXPECT_NEAR((v[0].y() - v[1].y()) / (2.0 * u), expected, kPi / steps * expected);
+  EXPECT_NEAR(v[0].x(), 0.0, 1e-12) << "no sliding: the image moves with the upper sphere";
+  EXPECT_NEAR(v[1].x(), rate * side, 1e-12);
+  EXPECT_NEAR(v[0].y() + v[1].y(), 0.0, 1e-15);
 }
 
 TEST(PeriodicCell, ACaseFileDescribesIt) {

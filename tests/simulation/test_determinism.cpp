@@ -37,6 +37,17 @@ std::uint64_t stateHash(const Simulation& sim) {
   return h;
 }
 
+/// stateHash mixed with every boundary's archived fields (their motion and state).
+std::uint64_t stateAndBoundariesHash(const Simulation& sim) {
+  std::uint64_t h = stateHash(sim);
+  for (const Boundary& b : sim.boundaries())
+    for (double v : archivedFields(b)) {
+      const unsigned char* bytes = reinterpret_cast<const unsigned char*>(&v);
+      for (size_t k = 0; k < sizeof v; ++k) h = (h ^ bytes[k]) * 1099511628211ull;
+    }
+  return h;
+}
+
 /// `skinRatio` > 0: the Verlet skin in units of the smallest sweeping radius.
 std::uint64_t runAndHash(std::uint64_t seed, double skinRatio = 0.0, bool skipCandidates = true) {
   Simulation sim;
@@ -122,13 +133,7 @@ TEST(Determinism, ABoxOfEveryKindOfWallGivesTheSameStateOnOneTwoAndThreeThreads)
     std::set<int> touched;
     for (const Contact& contact : sim.boundaryContacts().contacts()) touched.insert(contact.j);
     EXPECT_EQ(touched.size(), sim.boundaries().size()) << "every wall must carry grains by the end";
-    std::uint64_t h = stateHash(sim);
-    for (const Boundary& b : sim.boundaries())
-      for (double v : archivedFields(b)) {
-        const unsigned char* bytes = reinterpret_cast<const unsigned char*>(&v);
-        for (size_t k = 0; k < sizeof v; ++k) h = (h ^ bytes[k]) * 1099511628211ull;
-      }
-    return h;
+    return stateAndBoundariesHash(sim);
   };
   const std::uint64_t one = run(1);
   EXPECT_EQ(run(2), one);
@@ -177,12 +182,7 @@ TEST(Determinism, APressureControlledPeriodicCellGivesTheSameStateOnOneTwoAndThr
     EXPECT_GT(acrossFaces, 0);
     EXPECT_GT(sim.grainContacts().size(), 50u) << "the cell has pressed the grains together";
     EXPECT_GT(sim.neighborPairs(), 512u) << "enough pairs for the contact search to run on threads";
-    std::uint64_t h = stateHash(sim);
-    for (double v : archivedFields(sim.boundaries()[0])) {
-      const unsigned char* bytes = reinterpret_cast<const unsigned char*>(&v);
-      for (size_t k = 0; k < sizeof v; ++k) h = (h ^ bytes[k]) * 1099511628211ull;
-    }
-    return h;
+    return stateAndBoundariesHash(sim);
   };
   const std::uint64_t one = run(1);
   EXPECT_EQ(run(2), one);
