@@ -24,13 +24,16 @@ set(RDEM_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/physics/linear_spring_dashpot.cpp
   ${CMAKE_SOURCE_DIR}/src/physics/net_motion.cpp
   ${CMAKE_SOURCE_DIR}/src/physics/viscous_damping.cpp
+  ${CMAKE_SOURCE_DIR}/src/boundary/inlet.cpp
   ${CMAKE_SOURCE_DIR}/src/boundary/mesh_wall.cpp
+  ${CMAKE_SOURCE_DIR}/src/boundary/outlet.cpp
   ${CMAKE_SOURCE_DIR}/src/boundary/periodic_cell.cpp
   ${CMAKE_SOURCE_DIR}/src/boundary/pressure_sphere.cpp
   ${CMAKE_SOURCE_DIR}/src/boundary/servo_wall.cpp
   ${CMAKE_SOURCE_DIR}/src/boundary/wall_box.cpp
   ${CMAKE_SOURCE_DIR}/src/boundary/wall.cpp
   ${CMAKE_SOURCE_DIR}/src/simulation/compaction_case.cpp
+  ${CMAKE_SOURCE_DIR}/src/simulation/grain_exchange.cpp
   ${CMAKE_SOURCE_DIR}/src/simulation/random_insertion.cpp
   ${CMAKE_SOURCE_DIR}/src/simulation/setup.cpp
   ${CMAKE_SOURCE_DIR}/src/simulation/simulation.cpp

@@ -21,6 +21,7 @@ set(RDEM_TEST_SOURCES
   app/test_vtk_commands.cpp
   boundary/test_boundary_contract.cpp
   boundary/test_mesh_wall.cpp
+  boundary/test_inlet_outlet.cpp
   boundary/test_periodic_cell.cpp
   boundary/test_pressure_sphere.cpp
   boundary/test_servo_wall.cpp

@@ -1,12 +1,11 @@
 // The registry of boundaries: what grains touch besides each other (plane walls, servo walls,
-// mesh walls, the pressure-controlled membrane of eq. 6), and the periodic cell, which they
-// cross instead. A boundary is a value type with the members of
-// BoundaryLike below; the simulation keeps them in one list, and boundary contact c has
-// c.j = the boundary's index in it. To add one: write its file, then add it to the variant
-// (the one registration line); the contact search, the force loop, the integrator's stages
-// and checkpoints reach it through this interface only (ARCHITECTURE.md, "Adding a boundary").
-// Signs: a boundary contact's normal points from the boundary into the grain; its force is
-// the one the boundary exerts on the grain.
+// mesh walls, the pressure-controlled membrane of eq. 6), the periodic cell, which they
+// cross instead, and the inlets and outlets that pour grains in and take them away. A boundary is a value type with the
+// members of BoundaryLike below; the simulation keeps them in one list, and boundary contact c has c.j = the boundary's
+// index in it. To add one: write its file, then add it to the variant (the one registration line); the contact search,
+// the force loop, the integrator's stages and checkpoints reach it through this interface only (ARCHITECTURE.md,
+// "Adding a boundary"). Signs: a boundary contact's normal points from the boundary into the grain; its force is the
+// one the boundary exerts on the grain.
 #pragma once
 
 #include <concepts>
@@ -17,7 +16,9 @@
 #include <variant>
 #include <vector>
 
+#include "boundary/inlet.hpp"
 #include "boundary/mesh_wall.hpp"
+#include "boundary/outlet.hpp"
 #include "boundary/periodic_cell.hpp"
 #include "boundary/pressure_sphere.hpp"
 #include "boundary/servo_wall.hpp"
@@ -67,7 +68,7 @@ concept BoundaryLike = std::default_initializable<B> && std::copyable<B> &&
   b.archive(archive);
 };
 
-using Boundary = std::variant<Wall, PressureSphere, ServoWall, MeshWall, PeriodicCell>;
+using Boundary = std::variant<Wall, PressureSphere, ServoWall, MeshWall, PeriodicCell, Inlet, Outlet>;
 
 template <class V>
 struct EveryAlternativeIsBoundaryLike;
@@ -76,7 +77,7 @@ struct EveryAlternativeIsBoundaryLike<std::variant<Bs...>> : std::bool_constant<
 static_assert(EveryAlternativeIsBoundaryLike<Boundary>::value, "a boundary lacks a member of BoundaryLike");
 
 /// Whether grains touch a boundary of type B: all but those that say otherwise (the periodic
-/// cell, which they cross).
+/// cell, which they cross; inlets and outlets).
 template <class B>
 constexpr bool touchesGrains() {
   if constexpr (requires { B::touchesGrains; })

@@ -27,6 +27,29 @@ void ContactStore::carryOverHistory(bool sameGroups) {
   });
 }
 
+void ContactStore::renumberGrains(const std::vector<int>& newIndex, bool partnerIsGrain, bool groupedByGrain,
+                                  int grainCount) {
+  size_t kept = 0;
+  for (size_t k = 0; k < current_.size(); ++k) {
+    Contact c = current_[k];
+    c.i = newIndex[c.i];
+    if (partnerIsGrain) c.j = newIndex[c.j];
+    if (c.i < 0 || c.j < 0) continue;
+    current_[kept] = c;
+    if (keepsAngular_) angular_[kept] = angular_[k];
+    ++kept;
+  }
+  current_.resize(kept);
+  if (keepsAngular_) angular_.resize(kept);
+  if (!groupedByGrain) {
+    groupBegin_.assign({0, kept});
+    return;
+  }
+  groupBegin_.assign(static_cast<size_t>(grainCount) + 1, 0);
+  for (const Contact& c : current_) ++groupBegin_[c.i + 1];
+  for (int g = 0; g < grainCount; ++g) groupBegin_[g + 1] += groupBegin_[g];
+}
+
 void ContactStore::mergeHistory() {
   // Both arrays are sorted by (i, j): walk them together, then match the few contacts of
   // one pair by their feature ids.

@@ -87,6 +87,12 @@ class ContactStore {
       angular_.resize(current_.size());
     }
   }
+  /// After grains were taken away or added between two fills: grain g is now newIndex[g]
+  /// (-1: gone); the contacts of the grains gone (and, when `partnerIsGrain`, with them) are
+  /// dropped, the others keep their history and their (i, j) order. The groups become one
+  /// per grain i over `grainCount` grains when `groupedByGrain` (boundary contacts), else a
+  /// single one: the next carryOverHistory() then merges by (i, j).
+  void renumberGrains(const std::vector<int>& newIndex, bool partnerIsGrain, bool groupedByGrain, int grainCount);
   void clear() {
     current_.clear();
     previous_.clear();

@@ -173,6 +173,57 @@ ServoWall servoWall(const TomlTable& t, const Vec3& point, const Vec3& n) {
 
 namespace {
 
+/// A region's keys: a ball (center, radius) or a box (box_min, box_max).
+Region readRegion(const TomlTable& t) {
+  Region region;
+  if (t.has("radius")) {  // a ball
+    if (t.has("box_min") || t.has("box_max"))
+      t.fail("radius", "give either a ball (center, radius) or a box, not both");
+    region.center = t.vector3("center", Vec3::Zero());
+    region.radius = t.number("radius", 0.0, 0.0, kInf, false);
+    return region;
+  }
+  region.boxMin = t.vector3("box_min");
+  region.boxMax = t.vector3("box_max");
+  if (!((region.boxMax - region.boxMin).minCoeff() > 0.0)) t.fail("box_max", "must exceed box_min on every axis");
+  return region;
+}
+
+/// [[inlet]] (boundary/inlet.hpp): the shape, the region, the schedule, the velocities; and
+/// its state (batches, inserted, missed), which the state writer gives back.
+Inlet readInlet(const TomlTable& t, const std::map<std::string, int>& names, std::uint64_t seed) {
+  t.allowOnly({"shape", "box_min", "box_max", "center", "radius", "batch", "interval", "start", "total", "velocity",
+               "max_speed", "max_angular_speed", "max_attempts", "seed", "batches", "inserted", "missed"});
+  constexpr double kMaxCount = 9.007199254740992e15;  // 2^53: counts stay exact
+  Inlet in;
+  in.shape = shapeIndex(t, names);
+  in.region = readRegion(t);
+  if (!t.has("batch")) t.fail("batch", "is required (grains per batch)");
+  in.batch = static_cast<double>(t.integer("batch", 1, 1, std::numeric_limits<int>::max()));
+  in.interval = t.number("interval", 0.0, 0.0, kInf);
+  in.start = t.number("start", 0.0);
+  in.total = static_cast<double>(t.integer("total", 0, 0, static_cast<long>(kMaxCount)));
+  in.velocity = t.vector3("velocity", Vec3::Zero());
+  in.maxSpeed = t.number("max_speed", 0.0, 0.0, kInf);
+  in.maxAngularSpeed = t.number("max_angular_speed", 0.0, 0.0, kInf);
+  in.maxAttempts = static_cast<double>(t.integer("max_attempts", 1000, 1, std::numeric_limits<int>::max()));
+  in.seed = static_cast<double>(t.integer("seed", static_cast<long>(seed % (1UL << 52)), 0, 1L << 52));
+  in.batches = static_cast<double>(t.integer("batches", 0, 0, static_cast<long>(kMaxCount)));
+  in.inserted = static_cast<double>(t.integer("inserted", 0, 0, static_cast<long>(kMaxCount)));
+  in.missed = static_cast<double>(t.integer("missed", 0, 0, static_cast<long>(kMaxCount)));
+  return in;
+}
+
+/// [[outlet]] (boundary/outlet.hpp): the region; and its counts, which the state writer gives back.
+Outlet readOutlet(const TomlTable& t) {
+  t.allowOnly({"box_min", "box_max", "center", "radius", "removed", "removed_mass"});
+  Outlet out;
+  out.region = readRegion(t);
+  out.removed = static_cast<double>(t.integer("removed", 0, 0, 1L << 53));
+  out.removedMass = t.number("removed_mass", 0.0, 0.0, kInf);
+  return out;
+}
+
 /// [periodic_cell]: origin, size, axes (the periodic ones, "xyz" by default); pressure, mass
 /// terminal_speed and size_rate (l') for a pressure-controlled cell; shear_rate and shear for
 /// a sheared one (Lees–Edwards) (boundary/periodic_cell.hpp). The cell must
@@ -231,7 +282,7 @@ PeriodicCell readPeriodicCell(const TomlTable& t, const CaseDescription& c) {
 
 CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
   root.allowOnly({"simulation", "material", "material_pair", "shape", "grain", "insert", "wall", "mesh_wall", "sphere",
-                  "periodic_cell", "output"});
+                  "periodic_cell", "inlet", "outlet", "output"});
   CaseDescription c;
   c.sourceFile = path;
   const std::string base = std::filesystem::path(path).parent_path().string();
@@ -284,17 +335,7 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
     in.shape = shapeIndex(t, names);
     in.count = static_cast<int>(t.integer("count", 0, 1, std::numeric_limits<int>::max()));
     if (!t.has("count")) t.fail("count", "is required");
-    if (t.has("radius")) {  // a ball
-      if (t.has("box_min") || t.has("box_max"))
-        t.fail("radius", "give either a ball (center, radius) or a box, not both");
-      in.region.center = t.vector3("center", Vec3::Zero());
-      in.region.radius = t.number("radius", 0.0, 0.0, kInf, false);
-    } else {
-      in.region.boxMin = t.vector3("box_min");
-      in.region.boxMax = t.vector3("box_max");
-      if (!((in.region.boxMax - in.region.boxMin).minCoeff() > 0.0))
-        t.fail("box_max", "must exceed box_min on every axis");
-    }
+    in.region = readRegion(t);
     in.maxSpeed = t.number("max_speed", 0.0, 0.0, kInf);
     in.maxAngularSpeed = t.number("max_angular_speed", 0.0, 0.0, kInf);
     in.maxAttemptsPerGrain = static_cast<int>(t.integer("max_attempts", 10000, 1, std::numeric_limits<int>::max()));
@@ -358,8 +399,19 @@ CaseDescription readCaseTable(const TomlTable& root, const std::string& path) {
     p.terminalSpeed = t.number("terminal_speed", 0.0, 0.0, kInf);
     c.boundaries.push_back(p);
   }
-  if (c.grains.empty() && c.insertions.empty())
-    throw InputError(path, 0, "grain", "the case has no grains ([[grain]] or [[insert]])");
+  // Inlets and outlets last: the other boundaries keep their ids with or without them.
+  std::uint64_t inletSeed = c.seed;
+  for (const TomlTable& t : root.tables("inlet")) {
+    c.boundaryMaterial.push_back(0);
+    c.boundaries.push_back(readInlet(t, names, ++inletSeed));
+  }
+  for (const TomlTable& t : root.tables("outlet")) {
+    c.boundaryMaterial.push_back(0);
+    c.boundaries.push_back(readOutlet(t));
+  }
+  const bool pours = root.has("inlet");
+  if (c.grains.empty() && c.insertions.empty() && !pours)
+    throw InputError(path, 0, "grain", "the case has no grains ([[grain]], [[insert]] or [[inlet]])");
 
   const TomlTable output = root.table("output");
   output.allowOnly({"directory", "every", "vtk_every", "vtk_resolution"});

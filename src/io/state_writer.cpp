@@ -17,6 +17,12 @@ std::string vec(const Vec3& v) {
   return s.str();
 }
 
+std::string number(double v) {
+  std::ostringstream s;
+  s << std::setprecision(std::numeric_limits<double>::max_digits10) << v;
+  return s.str();
+}
+
 std::string quoted(const std::string& text) {
   std::string out = "\"";
   for (char ch : text) {
@@ -159,6 +165,23 @@ std::string formatState(const Simulation& sim, const CaseDescription& original) 
         << materialLine(sim.materials().boundaryMaterial[b]) << "center = " << vec(p->center)
         << "\nradius = " << p->radius << "\nradial_velocity = " << p->radialVelocity << "\nmass = " << p->mass
         << "\npressure = " << p->pressure << "\nterminal_speed = " << p->terminalSpeed << "\n";
+  // Inlets, then outlets, in their boundary order (as the reader appends them), with their state.
+  const auto region = [&](const Region& r) {
+    return r.isBall() ? "center = " + vec(r.center) + "\nradius = " + number(r.radius) + "\n"
+                      : "box_min = " + vec(r.boxMin) + "\nbox_max = " + vec(r.boxMax) + "\n";
+  };
+  for (const Boundary& b : boundaries)
+    if (const Inlet* in = std::get_if<Inlet>(&b))
+      o << "\n[[inlet]]\nshape = " << quoted(sim.shapes().at(static_cast<size_t>(in->shape)).name) << "\n"
+        << region(in->region) << "batch = " << in->batch << "\ninterval = " << in->interval << "\nstart = " << in->start
+        << "\ntotal = " << in->total << "\nvelocity = " << vec(in->velocity) << "\nmax_speed = " << in->maxSpeed
+        << "\nmax_angular_speed = " << in->maxAngularSpeed << "\nmax_attempts = " << in->maxAttempts
+        << "\nseed = " << in->seed << "\nbatches = " << in->batches << "\ninserted = " << in->inserted
+        << "\nmissed = " << in->missed << "\n";
+  for (const Boundary& b : boundaries)
+    if (const Outlet* out = std::get_if<Outlet>(&b))
+      o << "\n[[outlet]]\n"
+        << region(out->region) << "removed = " << out->removed << "\nremoved_mass = " << out->removedMass << "\n";
   const GrainSet& g = sim.grains();
   for (int k = 0; k < g.size(); ++k) {
     const Quat& q = g.orientation[k];

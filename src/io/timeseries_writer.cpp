@@ -48,8 +48,11 @@ TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const Simulation& si
       partial_(path + ".partial"),
       sphereColumns_(sim.hasPressureSphere()),
       stressColumns_(averagingVolume(sim) > 0.0),
-      boxColumns_(wallBoxOf(sim.boundaries()).volume() > 0.0) {
-  for (int g = 0; g < sim.grains().size(); ++g) grainVolume_ += sim.shapes()[sim.grains().shape[g]].volume;
+      boxColumns_(wallBoxOf(sim.boundaries()).volume() > 0.0),
+      exchangeColumns_(std::any_of(sim.boundaries().begin(), sim.boundaries().end(), [](const Boundary& b) {
+        return std::holds_alternative<Inlet>(b) || std::holds_alternative<Outlet>(b);
+      })) {
+  grainVolume_ = grainVolume(sim);
   std::string header =
       "step,time,kinetic_energy,elastic_energy,potential_energy,contacts,vertex_vertex,vertex_edge,vertex_face,"
       "edge_edge,wall_contacts,neighbor_pairs";
@@ -62,6 +65,7 @@ TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const Simulation& si
   if (boxColumns_)
     for (int b = 0; b < static_cast<int>(sim.boundaries().size()); ++b)
       if (isPlaneWall(sim.boundaries()[b])) header += ",wall" + std::to_string(b) + "_force";
+  header += exchangeColumns_ ? ",grains,inserted,removed,removed_mass" : "";
   std::string kept = header + "\n";
   if (resumeAfterStep >= 0) {
     const std::string source = std::filesystem::exists(partial_) ? partial_ : path_;
@@ -86,7 +90,14 @@ TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const Simulation& si
   out_ << kept << std::setprecision(std::numeric_limits<double>::max_digits10);
 }
 
+double TimeSeriesWriter::grainVolume(const Simulation& sim) {
+  double volume = 0.0;
+  for (int g = 0; g < sim.grains().size(); ++g) volume += sim.shapes()[sim.grains().shape[g]].volume;
+  return volume;
+}
+
 void TimeSeriesWriter::write(const Simulation& sim) {
+  if (exchangeColumns_) grainVolume_ = grainVolume(sim);  // grains come and go
   const ContactCounts n = countContacts(sim);
   out_ << sim.stepCount() << ',' << sim.time() << ',' << sim.kineticEnergy() << ',' << sim.elasticEnergy() << ','
        << sim.potentialEnergy() << ',' << n.grainGrain << ',' << n.of(ContactKind::VertexVertex) << ','
@@ -102,6 +113,17 @@ void TimeSeriesWriter::write(const Simulation& sim) {
   if (stressColumns_) out_ << ',' << sf.pressure() << ',' << sf.deviatoricStress();
   out_ << ',' << sf.fabricAnisotropy();
   if (boxColumns_) writeBoxColumns(sim, sf);
+  if (exchangeColumns_) {
+    double inserted = 0.0, removed = 0.0, removedMass = 0.0;
+    for (const Boundary& b : sim.boundaries()) {
+      if (const Inlet* in = std::get_if<Inlet>(&b)) inserted += in->inserted;
+      if (const Outlet* out = std::get_if<Outlet>(&b)) {
+        removed += out->removed;
+        removedMass += out->removedMass;
+      }
+    }
+    out_ << ',' << sim.grains().size() << ',' << inserted << ',' << removed << ',' << removedMass;
+  }
   out_ << '\n';
 }
 

@@ -8,7 +8,8 @@
 // averaging volume) grain_pressure and grain_deviatoric_stress (p and q of the grains' average
 // stress); always fabric_anisotropy; with a box of walls (boundary/wall_box.hpp) box_x, box_y,
 // box_z, box_packing_fraction, wall_stress_x/y/z, grain_stress_xx/yy/zz and wall<b>_force for
-// every plane wall b (its index among the boundaries). Rows are written to
+// every plane wall b (its index among the boundaries); with an inlet or an outlet grains (their
+// number now), inserted, removed and removed_mass (totals over the inlets and outlets). Rows are written to
 // DIR/timeseries.csv.partial as the run goes (so it can be followed) and the file is renamed to timeseries.csv when the
 // run ends.
 #pragma once
@@ -38,12 +39,14 @@ class TimeSeriesWriter {
  private:
   void writeBoxColumns(const Simulation& sim, const StressAndFabric& sf);
   static bool isPlaneWall(const Boundary& b);
+  static double grainVolume(const Simulation& sim);
   std::string path_, partial_;
   std::ofstream out_;
   bool finished_ = false;
   bool sphereColumns_ = false;
   bool stressColumns_ = false;
   bool boxColumns_ = false;
+  bool exchangeColumns_ = false;
   double grainVolume_ = 0.0;
 };
 

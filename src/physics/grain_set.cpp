@@ -20,6 +20,25 @@ int GrainSet::add(int shapeIndex, double m, const Vec3& inertia, const Vec3& x, 
   return size() - 1;
 }
 
+void GrainSet::keep(const std::vector<int>& newIndex) {
+  const auto compact = [&](auto& column) {
+    size_t kept = 0;
+    for (size_t g = 0; g < column.size(); ++g)
+      if (newIndex[g] >= 0) column[kept++] = column[g];
+    column.resize(kept);
+  };
+  compact(shape);
+  compact(mass);
+  compact(principalInertia);
+  compact(position);
+  compact(velocity);
+  compact(angularMomentum);
+  compact(orientation);
+  compact(angularVelocity);
+  compact(force);
+  compact(torque);
+}
+
 Vec3 GrainSet::computeAngularVelocity(int g) const {
   if (isIsotropic(principalInertia[g])) return angularMomentum[g] / principalInertia[g].x();
   const Mat3 r = orientation[g].toRotationMatrix();

@@ -39,6 +39,10 @@ struct GrainSet {
   int add(int shapeIndex, double m, const Vec3& inertia, const Vec3& x, const Quat& q, const Vec3& v,
           const Vec3& angularVelocityWorld);
 
+  /// Keep the grains g with newIndex[g] >= 0, grain g becoming grain newIndex[g] (the kept
+  /// ones in their order: newIndex increasing over them, 0 to the number kept - 1).
+  void keep(const std::vector<int>& newIndex);
+
   /// World angular velocity of grain g from its angular momentum.
   Vec3 computeAngularVelocity(int g) const;
   void updateAngularVelocities();

@@ -45,7 +45,7 @@ struct GrainPlacement {
 struct RandomInsertion {
   int shape = 0;
   int count = 0;
-  InsertionRegion region;
+  Region region;
   double maxSpeed = 0.0;
   double maxAngularSpeed = 0.0;
   int maxAttemptsPerGrain = 10000;

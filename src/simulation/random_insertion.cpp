@@ -63,7 +63,7 @@ Vec3 randomVector(std::mt19937_64& rng, double maxLength) {
   return d.normalized() * (maxLength * unit(rng));
 }
 
-int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const InsertionRegion& region,
+int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const Region& region,
                    const std::vector<Boundary>& boundaries, int maxAttemptsPerGrain, std::mt19937_64& rng,
                    std::vector<PlacedGrain>& placed) {
   double maxBounding = 0.0;

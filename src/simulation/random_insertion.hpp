@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "boundary/boundary.hpp"
+#include "geometry/region.hpp"
 #include "geometry/shape.hpp"
 
 namespace rdem {
@@ -24,19 +25,10 @@ Quat uniformRandomRotation(std::mt19937_64& rng);
 /// A vector of uniformly random direction and magnitude uniform in [0, maxLength].
 Vec3 randomVector(std::mt19937_64& rng, double maxLength);
 
-/// Where grains go: the box [boxMin, boxMax], or the ball of `radius` about `center`
-/// when radius > 0. Grains' bounding spheres stay inside the region when it allows it
-/// (else their centres do).
-struct InsertionRegion {
-  Vec3 boxMin = Vec3::Zero(), boxMax = Vec3::Zero();
-  Vec3 center = Vec3::Zero();
-  double radius = 0.0;
-  bool isBall() const { return radius > 0.0; }
-};
-
-/// Places `count` grains of `shape` in `region`, avoiding `placed` and any contact with `boundaries`, and appends
+/// Places `count` grains of `shape` in `region` (their bounding spheres inside it when it
+/// allows it, else their centres), avoiding `placed` and any contact with `boundaries`, and appends
 /// them to `placed`. Returns how many it placed (fewer than count when maxAttempts failed).
-int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const InsertionRegion& region,
+int insertRandomly(const std::vector<Shape>& shapes, int shape, int count, const Region& region,
                    const std::vector<Boundary>& boundaries, int maxAttemptsPerGrain, std::mt19937_64& rng,
                    std::vector<PlacedGrain>& placed);
 

@@ -214,6 +214,9 @@ void Simulation::prepareCaches() {
   }
   posed_.reserve(grainShapes);
   pointsOnly_ = std::all_of(shapes_.begin(), shapes_.end(), [](const Shape& s) { return isPoint(s); });
+  exchanges_ = std::any_of(boundaries_.begin(), boundaries_.end(), [](const Boundary& b) {
+    return std::holds_alternative<Inlet>(b) || std::holds_alternative<Outlet>(b);
+  });
   pointRadii_.clear();
   if (pointsOnly_)
     for (int g = 0; g < grains_.size(); ++g) pointRadii_.push_back(shapes_[grains_.shape[g]].radius);
@@ -336,7 +339,8 @@ void Simulation::detectContacts() {
     const double imageShift = cell ? (cell->controlled() ? (lattice_.size - cell->sizeAtListBuild).norm() : 0.0) +
                                          std::abs(lattice_.shear - cell->shearAtListBuild)
                                    : 0.0;
-    if (features_.needsRebuild(posed_, imageShift)) {
+    if (listsStale_ || features_.needsRebuild(posed_, imageShift)) {
+      listsStale_ = false;
       wrapIntoCell();  // grains that left the periodic cell come back through the opposite face
       if (cell) {
         cell->sizeAtListBuild = lattice_.size;
@@ -621,6 +625,10 @@ void Simulation::step() {
   }
   time_ += dt_;
   ++step_;
+  if (exchanges_) {
+    StageTimer timer(times_.integration);
+    exchangeGrains();
+  }
   poseGrains();
   detectContacts();
   computeForces();

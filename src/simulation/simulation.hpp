@@ -2,6 +2,8 @@
 // (ARCHITECTURE.md):
 //   1. halfKick        v, L  += F, torque  * dt/2              physics/integrator
 //   2. drift           x, q  advance by dt; boundaries move      physics/integrator, boundary/
+//   2b. exchange       outlets take grains away, inlets pour     boundary/outlet, boundary/inlet,
+//                      new ones (only in cases that have them)   simulation/grain_exchange
 //   3. pose            world vertices and normals of each grain contact/posed_shape
 //   4. broadPhase      Verlet list rebuilt only when needed      contact/neighbor_list
 //   5. narrowPhase     elementary contacts, history carried over contact/narrow_phase, contact_store
@@ -193,6 +195,11 @@ class Simulation {
   /// After the boundaries' drift: the grains follow a pressure-controlled cell's change of size.
   void followTheCell(const PeriodicLattice& before);
   void wrapIntoCell();
+  /// Stage 2b (simulation/grain_exchange.cpp): the outlets' grains removed, the inlets' due
+  /// batches placed; the contacts renumbered (histories kept) and both lists marked stale.
+  void exchangeGrains();
+  /// Inlet's due batch placed without overlap; returns how many grains it placed.
+  int pour(Inlet& inlet);
   /// Grain g's skeleton shifted to its periodic image (a per-thread copy, as partnerView).
   PosedShape imageOf(int g, const LatticeImage& image) const;
   /// Sum over grain contacts of f . l (l from j's image to i) plus sum of m |v|^2.
@@ -241,6 +248,8 @@ class Simulation {
   long listBuildOffset_ = 0;  // builds before a restore, so that the count survives it
   StageTimes times_;
   bool pointsOnly_ = false;  // every shape isPoint(): the narrow phase skips the candidates
+  bool exchanges_ = false;   // an inlet or an outlet among the boundaries: stage 2b runs
+  bool listsStale_ = false;  // grains came or went since the last build: rebuild at the next step
   bool initialized_ = false;
 };
 

@@ -211,6 +211,20 @@ TEST_F(BadInput, APeriodicCellMustHoldTwoGrainsAndHaveItsControlWhole) {
   expectRefused(variant("[[wall]]", cell("size = [0.1, 0.1, 1.0]\naxes = \"xy\"\nshear = 0.06")), 23,
                 "periodic_cell.shear");
 }
+TEST_F(BadInput, AnInletOrAnOutletMustSayWhatWhereAndHowMany) {
+  const std::string good = kGoodCase;  // 22 lines: a table appended after a blank line starts at 24
+  const auto inlet = [&](const std::string& keys) { return good + "\n[[inlet]]\n" + keys + "\n"; };
+  const std::string region = "box_min = [0, 0, 1]\nbox_max = [1, 1, 2]\n";
+  expectRefused(inlet("shape = \"ball\"\n" + region), 24, "inlet[0].batch");
+  expectRefused(inlet("shape = \"cube\"\n" + region + "batch = 2"), 25, "inlet[0].shape");
+  expectRefused(inlet("shape = \"ball\"\nbox_min = [0, 0, 1]\nbox_max = [1, 1, 0.5]\nbatch = 2"), 27,
+                "inlet[0].box_max");
+  expectRefused(inlet("shape = \"ball\"\n" + region + "batch = 0"), 28, "inlet[0].batch");
+  expectRefused(inlet("shape = \"ball\"\n" + region + "batch = 2\ninterval = -1"), 29, "inlet[0].interval");
+  expectRefused(inlet("shape = \"ball\"\n" + region + "batch = 2\nrate = 3"), 29, "inlet[0].rate");
+  expectRefused(good + "\n[[outlet]]\ncenter = [0, 0, 0]\nradius = 1\nbox_min = [0, 0, 0]\n", 26, "outlet[0].radius");
+  expectRefused(good + "\n[[outlet]]\nradius = -1\n", 25, "outlet[0].radius");
+}
 // fuzz/regressions/case_toml/radius_1e-308.toml: a rounding radius whose volume underflows.
 TEST_F(BadInput, ARadiusBelowTheSmallestLengthIsRefused) {
   expectRefused(variant("d = 0.01", "d = 1e-308"), 14, "shape[0].d");

@@ -160,6 +160,14 @@ void appendBoundarySurface(const MeshWall& wall, const GrainExtent&, int, Triang
     for (size_t k = 1; k + 1 < f.loop.size(); ++k) out.triangles.push_back({f.loop[0], f.loop[k], f.loop[k + 1]});
 }
 
+/// The six faces of the box [low, high], two triangles each, counter-clockwise seen from inside.
+void appendBoxFaces(const Vec3& low, const Vec3& high, TriangleMesh& out) {
+  for (int k = 0; k < 8; ++k)  // corner k: bit a set = high along a
+    out.points.emplace_back(k & 1 ? high.x() : low.x(), k & 2 ? high.y() : low.y(), k & 4 ? high.z() : low.z());
+  out.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                   {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+}
+
 /// A periodic cell: the faces of its box (along an open axis, the box spans the grains), each
 /// seen from inside; ParaView shows it best as a wireframe or with some opacity.
 void appendBoundarySurface(const PeriodicCell& cell, const GrainExtent& extent, int, TriangleMesh& out) {
@@ -169,11 +177,23 @@ void appendBoundarySurface(const PeriodicCell& cell, const GrainExtent& extent, 
     high[a] =
         cell.lattice.periodic[a] ? cell.lattice.origin[a] + cell.lattice.size[a] : extent.centroid[a] + extent.halfSide;
   }
-  for (int k = 0; k < 8; ++k)
-    out.points.emplace_back(k & 1 ? high.x() : low.x(), k & 2 ? high.y() : low.y(), k & 4 ? high.z() : low.z());
-  // Two triangles per face, counter-clockwise seen from inside (corner k: bit a set = high along a).
-  out.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
-                   {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+  appendBoxFaces(low, high, out);
+}
+
+/// A region (of an inlet or an outlet): its box or its ball.
+void appendRegion(const Region& region, int resolution, TriangleMesh& out) {
+  if (region.isBall())
+    appendUvSphere(region.center, region.radius, resolution, out);
+  else
+    appendBoxFaces(region.boxMin, region.boxMax, out);
+}
+
+/// An inlet and an outlet: their regions.
+void appendBoundarySurface(const Inlet& inlet, const GrainExtent&, int resolution, TriangleMesh& out) {
+  appendRegion(inlet.region, resolution, out);
+}
+void appendBoundarySurface(const Outlet& outlet, const GrainExtent&, int resolution, TriangleMesh& out) {
+  appendRegion(outlet.region, resolution, out);
 }
 
 /// The membrane: a UV sphere at its current radius.
