@@ -9,22 +9,16 @@
 // finds no room for all its grains places what fits; the next ones make up for it.
 #pragma once
 
-#include <optional>
 #include <string>
-#include <vector>
 
-#include "contact/contact_geometry.hpp"
-#include "contact/posed_shape.hpp"
+#include "boundary/crossed_boundary.hpp"
 #include "geometry/region.hpp"
 
 namespace rdem {
 
-struct BoundaryLoad;
-
-struct Inlet {
+struct Inlet : CrossedBoundary {
   static constexpr const char* name = "inlet";
   static constexpr bool takesLoad = false;
-  static constexpr bool touchesGrains = false;  ///< no surface: grains appear in it
   // What it pours (counts and the shape index are whole numbers kept as doubles, for the archive).
   double shape = 0.0;            ///< index among the simulation's shapes
   Region region;                 ///< where the grains' bounding spheres are placed (their centres if too small)
@@ -51,13 +45,6 @@ struct Inlet {
     inserted += placed;
     missed += asked - placed;
   }
-  int findContacts(const PosedShape&, double, std::vector<ContactGeometry>&) const { return 0; }
-  Vec3 velocityAt(const Vec3&) const { return Vec3::Zero(); }
-  void halfKick(double) {}
-  void drift(double) {}
-  void takeLoad(const BoundaryLoad&) {}
-  std::optional<std::string> failure() const { return std::nullopt; }
-  std::string deepOverlapHint() const { return ""; }
   std::string label(int id) const { return "inlet " + std::to_string(id); }
   /// An inlet part way through its pouring, for the contract tests over every boundary.
   static Inlet example();

@@ -4,35 +4,22 @@
 // neighbours). It counts the grains and the mass it took.
 #pragma once
 
-#include <optional>
 #include <string>
-#include <vector>
 
-#include "contact/contact_geometry.hpp"
-#include "contact/posed_shape.hpp"
+#include "boundary/crossed_boundary.hpp"
 #include "geometry/region.hpp"
 
 namespace rdem {
 
-struct BoundaryLoad;
-
-struct Outlet {
+struct Outlet : CrossedBoundary {
   static constexpr const char* name = "outlet";
   static constexpr bool takesLoad = false;
-  static constexpr bool touchesGrains = false;  ///< no surface: grains pass into it
   Region region;
   double removed = 0.0;      ///< grains taken away so far (a count; exact as a double up to 2^53)
   double removedMass = 0.0;  ///< their mass
 
   /// Whether a grain centred at x is taken away.
   bool takes(const Vec3& x) const { return region.contains(x); }
-  int findContacts(const PosedShape&, double, std::vector<ContactGeometry>&) const { return 0; }
-  Vec3 velocityAt(const Vec3&) const { return Vec3::Zero(); }
-  void halfKick(double) {}
-  void drift(double) {}
-  void takeLoad(const BoundaryLoad&) {}
-  std::optional<std::string> failure() const { return std::nullopt; }
-  std::string deepOverlapHint() const { return ""; }
   std::string label(int id) const { return "outlet " + std::to_string(id); }
   /// A ball outlet that has taken grains, for the contract tests over every boundary.
   static Outlet example();

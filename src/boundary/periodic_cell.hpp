@@ -26,18 +26,16 @@
 #include <string>
 #include <vector>
 
-#include "contact/contact_geometry.hpp"
-#include "contact/posed_shape.hpp"
+#include "boundary/crossed_boundary.hpp"
 #include "geometry/periodic_lattice.hpp"
 
 namespace rdem {
 
 struct BoundaryLoad;
 
-struct PeriodicCell {
+struct PeriodicCell : CrossedBoundary {
   static constexpr const char* name = "periodic_cell";
-  static constexpr bool takesLoad = true;       ///< the grains' mean stress drives a pressure-controlled cell
-  static constexpr bool touchesGrains = false;  ///< no surface: findContacts finds nothing
+  static constexpr bool takesLoad = true;  ///< the grains' mean stress drives a pressure-controlled cell
   PeriodicLattice lattice;
   double pressure = 0.0;       ///< p > 0: pressure-controlled; 0: fixed size
   double mass = 1.0;           ///< M, fictitious (only the equilibrium P = p matters)
@@ -53,8 +51,6 @@ struct PeriodicCell {
   bool controlled() const { return pressure > 0.0; }
   /// l = V^(1/3).
   double size() const { return std::cbrt(lattice.volume()); }
-  int findContacts(const PosedShape&, double, std::vector<ContactGeometry>&) const { return 0; }
-  Vec3 velocityAt(const Vec3&) const { return Vec3::Zero(); }
   /// l' by the equation above (the damping implicit in l', backward Euler over the half step).
   void halfKick(double dt);
   /// l += l' dt, the box scaled about its origin (its shape kept); the shear offset advances
@@ -63,7 +59,6 @@ struct PeriodicCell {
   /// P from the grains' virial (BoundaryLoad::grainVirial) and the cell's volume.
   void takeLoad(const BoundaryLoad& load);
   std::optional<std::string> failure() const;
-  std::string deepOverlapHint() const { return ""; }
   std::string label(int) const { return "the periodic cell"; }
   /// A pressure-controlled cell, shrinking, for the contract tests over every boundary.
   static PeriodicCell example();

@@ -114,16 +114,16 @@ Vec3 resistanceTorque(const Law& law, const RollingResistance& rolling, const Co
   });
 }
 
-/// Kinematics of the grain contact c between grains c.i and c.j, j's centre (that of its
-/// periodic image) at `centreJ`, the image moving at `imageVelocity` relative to j (across a
-/// sheared cell's faces; else 0).
+/// Kinematics of the grain contact c between grains c.i and c.j, j's centre and velocity those
+/// of the image it touches (`centreJ`, `velocityJ`: its own but across a periodic cell's
+/// faces, where a sheared cell's images also move relative to it).
 inline ContactKinematics grainContactKinematics(const Contact& c, const GrainSet& grains, double dt,
-                                                const Vec3& centreJ, const Vec3& imageVelocity = Vec3::Zero()) {
+                                                const Vec3& centreJ, const Vec3& velocityJ) {
   const ContactGeometry& g = c.geometry;
   const Vec3 ri = g.point - grains.position[c.i];
   const Vec3 rj = g.point - centreJ;
   const Vec3 relative = (grains.velocity[c.i] + grains.angularVelocity[c.i].cross(ri)) -
-                        (grains.velocity[c.j] + imageVelocity + grains.angularVelocity[c.j].cross(rj));
+                        (velocityJ + grains.angularVelocity[c.j].cross(rj));
   ContactKinematics k;
   k.overlap = g.overlap;
   k.normal = g.normal;
@@ -180,14 +180,16 @@ void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohes
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
     Contact& c = contacts[k];
     const Law& law = laws.betweenGrains(c.i, c.j);
-    Vec3 image, imageVelocity = Vec3::Zero();
+    Vec3 image, imageVelocity;
     const Vec3* centreJ = &grains.position[c.j];
+    const Vec3* velocityJ = &grains.velocity[c.j];
     if constexpr (Periodic) {
       image = partnerCentre(c, grains, lattice);
       centreJ = &image;
-      imageVelocity = lattice.shiftVelocity(c.geometry.image);
+      imageVelocity = grains.velocity[c.j] + lattice.shiftVelocity(c.geometry.image);
+      velocityJ = &imageVelocity;
     }
-    ContactKinematics kinematics = grainContactKinematics(c, grains, dt, *centreJ, imageVelocity);
+    ContactKinematics kinematics = grainContactKinematics(c, grains, dt, *centreJ, *velocityJ);
     if (Law::usesCurvature || resists) kinematics.curvatureRadius = curvature(c);
     ContactForce f = repulsiveForce(law, cohesion, kinematics, c.tangentialSpring);
     Vec3 couple = Vec3::Zero();

@@ -172,6 +172,11 @@ PeriodicCell* Simulation::periodicCell() {
   return cell >= 0 ? &std::get<PeriodicCell>(boundaries_[cell]) : nullptr;
 }
 
+const PeriodicCell* Simulation::periodicCell() const {
+  const int cell = firstBoundaryOf<PeriodicCell>();
+  return cell >= 0 ? &std::get<PeriodicCell>(boundaries_[cell]) : nullptr;
+}
+
 void Simulation::followTheCell(const PeriodicLattice& before) {
   // A sheared cell's images slide by shearRate Ly dt a step (the offset's jump by a period
   // when it is brought back is a lattice vector, and forces a rebuild: detectContacts).
@@ -523,8 +528,10 @@ void Simulation::takeBoundaryLoads() {
   for (int b = 0; b < static_cast<int>(boundaries_.size()); ++b)
     std::visit(
         [&](auto& boundary) {
-          if constexpr (std::decay_t<decltype(boundary)>::takesLoad) {
-            BoundaryLoad load = boundaryLoad(b);
+          using B = std::decay_t<decltype(boundary)>;
+          if constexpr (B::takesLoad) {
+            // A boundary that grains do not touch (the periodic cell) has no contacts to sum.
+            BoundaryLoad load = touchesGrains<B>() ? boundaryLoad(b) : BoundaryLoad{};
             load.boxExtent = boxExtent;
             load.grainVirial = virial;
             boundary.takeLoad(load);

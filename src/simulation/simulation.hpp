@@ -191,7 +191,7 @@ class Simulation {
   void prepareCaches();
   void refreshLattice();
   PeriodicCell* periodicCell();
-  const PeriodicCell* periodicCell() const { return const_cast<Simulation*>(this)->periodicCell(); }
+  const PeriodicCell* periodicCell() const;
   /// After the boundaries' drift: the grains follow a pressure-controlled cell's change of size.
   void followTheCell(const PeriodicLattice& before);
   void wrapIntoCell();
