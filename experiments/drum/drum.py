@@ -22,8 +22,11 @@ import pathlib
 import re
 import shutil
 import subprocess
+import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent.parent / "tools"))
+from state_file import grain_positions  # noqa: E402
 ARM = 1.0 / 3.0
 
 
@@ -83,11 +86,7 @@ every = 5000
 
 def surface_angle(state, radius):
     """Degrees: the slope of the highest grain centre in each bin of x across the drum."""
-    points = []
-    for block in state.read_text().split("[[grain]]")[1:]:
-        m = re.search(r"position = \[([^\]]+)\]", block)
-        x, _, z = (float(v) for v in m.group(1).split(","))
-        points.append((x, z))
+    points = [(x, z) for x, _, z in grain_positions(state)]
     bins = {}
     width = 1.0
     for x, z in points:

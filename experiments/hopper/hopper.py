@@ -23,10 +23,12 @@ import csv
 import concurrent.futures
 import math
 import pathlib
-import re
 import subprocess
+import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent.parent / "tools"))
+from state_file import grain_positions  # noqa: E402
 ARM = 1.0 / 3.0  # arm diameter d; tip to tip alpha d = 1
 
 
@@ -103,15 +105,6 @@ def run_side(args, side):
     return side, flow_rate(out / "timeseries.csv", args.t0, args.t1)
 
 
-def grain_centres(state):
-    """The positions of the [[grain]] tables of a state file."""
-    out = []
-    for block in state.read_text().split("[[grain]]")[1:]:
-        m = re.search(r"position = \[([^\]]+)\]", block)
-        out.append([float(v) for v in m.group(1).split(",")])
-    return out
-
-
 def bulk_density(folder, half_width, low=2.0, high=6.0, margin=1.0):
     """The bulk density in the silo at the end: the mass of the grains centred in the box
     [-w + margin, w - margin]^2 x [low, high] (away from the walls, the orifice and the free
@@ -119,7 +112,7 @@ def bulk_density(folder, half_width, low=2.0, high=6.0, margin=1.0):
     series = list(csv.DictReader(open(folder / "timeseries.csv")))
     mass = float(series[-1]["removed_mass"]) / float(series[-1]["removed"])
     w = half_width - margin
-    n = sum(1 for x, y, z in grain_centres(folder / "final_state.toml")
+    n = sum(1 for x, y, z in grain_positions(folder / "final_state.toml")
             if abs(x) <= w and abs(y) <= w and low <= z <= high)
     return n * mass / ((2 * w) ** 2 * (high - low))
 
