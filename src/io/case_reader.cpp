@@ -10,6 +10,7 @@
 #include "io/shape_input.hpp"
 #include "io/stl_reader.hpp"
 #include "io/toml_input.hpp"
+#include "simulation/setup.hpp"
 
 namespace rdem {
 namespace {
@@ -203,6 +204,8 @@ Inlet readInlet(const TomlTable& t, const std::map<std::string, int>& names, std
   in.interval = t.number("interval", 0.0, 0.0, kInf);
   in.start = t.number("start", 0.0);
   in.total = static_cast<double>(t.integer("total", 0, 0, static_cast<long>(kMaxCount)));
+  // Refused before the run when its grains alone would not fit (setup.cpp checks [[insert]]).
+  if (const std::optional<std::string> shortfall = memoryShortfall(in.total)) t.fail("total", *shortfall);
   in.velocity = t.vector3("velocity", Vec3::Zero());
   in.maxSpeed = t.number("max_speed", 0.0, 0.0, kInf);
   in.maxAngularSpeed = t.number("max_angular_speed", 0.0, 0.0, kInf);

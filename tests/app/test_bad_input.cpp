@@ -222,6 +222,7 @@ TEST_F(BadInput, AnInletOrAnOutletMustSayWhatWhereAndHowMany) {
   expectRefused(inlet("shape = \"ball\"\n" + region + "batch = 0"), 28, "inlet[0].batch");
   expectRefused(inlet("shape = \"ball\"\n" + region + "batch = 2\ninterval = -1"), 29, "inlet[0].interval");
   expectRefused(inlet("shape = \"ball\"\n" + region + "batch = 2\nrate = 3"), 29, "inlet[0].rate");
+  expectRefused(inlet("shape = \"ball\"\n" + region + "batch = 2\ntotal = 2000000000000"), 29, "inlet[0].total");
   expectRefused(good + "\n[[outlet]]\ncenter = [0, 0, 0]\nradius = 1\nbox_min = [0, 0, 0]\n", 26, "outlet[0].radius");
   expectRefused(good + "\n[[outlet]]\nradius = -1\n", 25, "outlet[0].radius");
 }
