@@ -71,24 +71,26 @@ set(RDEM_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/io/vtk/vtk_frame_writer.cpp
   ${CMAKE_SOURCE_DIR}/src/io/vtk/vtk_polydata.cpp
   ${CMAKE_SOURCE_DIR}/src/io/vtk/vtk_xml_appended.cpp
+  ${CMAKE_SOURCE_DIR}/src/run/compaction_options.cpp
   ${CMAKE_SOURCE_DIR}/src/run/compaction_run.cpp
   ${CMAKE_SOURCE_DIR}/src/run/compaction_summary_observer.cpp
   ${CMAKE_SOURCE_DIR}/src/run/interrupt.cpp
   ${CMAKE_SOURCE_DIR}/src/run/progress_line.cpp
   ${CMAKE_SOURCE_DIR}/src/run/run_loop.cpp
+  ${CMAKE_SOURCE_DIR}/src/run/shape_options.cpp
   ${CMAKE_SOURCE_DIR}/src/run/trigger.cpp
 )
 set(RDEM_CLI_SOURCES
   ${CMAKE_SOURCE_DIR}/src/app/cli.cpp
   ${CMAKE_SOURCE_DIR}/src/app/compact_command.cpp
-  ${CMAKE_SOURCE_DIR}/src/app/compaction_options.cpp
+  ${CMAKE_SOURCE_DIR}/src/app/compaction_cli.cpp
   ${CMAKE_SOURCE_DIR}/src/app/export_rockable_command.cpp
   ${CMAKE_SOURCE_DIR}/src/app/pvpython.cpp
   ${CMAKE_SOURCE_DIR}/src/app/render_command.cpp
   ${CMAKE_SOURCE_DIR}/src/app/resume_options.cpp
   ${CMAKE_SOURCE_DIR}/src/app/run_command.cpp
   ${CMAKE_SOURCE_DIR}/src/app/shape_info_command.cpp
-  ${CMAKE_SOURCE_DIR}/src/app/shape_options.cpp
+  ${CMAKE_SOURCE_DIR}/src/app/shape_cli.cpp
   ${CMAKE_SOURCE_DIR}/src/app/sweep_command.cpp
   ${CMAKE_SOURCE_DIR}/src/app/tool_path.cpp
 )

@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/compaction_options.hpp"
 #include "fuzz_target.hpp"
 #include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
+#include "run/compaction_options.hpp"
 #include "simulation/compaction_case.hpp"
 #include "simulation/setup.hpp"
 

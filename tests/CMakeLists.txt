@@ -64,6 +64,7 @@ set(RDEM_TEST_SOURCES
   physics/test_resting_stack.cpp
   physics/test_viscous_damping.cpp
   run/test_compaction.cpp
+  run/test_compaction_options.cpp
   run/test_run_loop.cpp
   run/test_trigger.cpp
   simulation/test_determinism.cpp

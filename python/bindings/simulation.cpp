@@ -22,6 +22,7 @@
 #include "io/input_error.hpp"
 #include "io/state_writer.hpp"
 #include "io/time_step_check.hpp"
+#include "run/thread_limit.hpp"
 #include "simulation/setup.hpp"
 
 namespace py = pybind11;
@@ -188,7 +189,8 @@ class PySimulation {
  private:
   explicit PySimulation(int threads) : threads_(checkedThreads(threads)) {}
   static int checkedThreads(int t) {
-    if (t < 1 || t > 1024) throw py::value_error("threads must be in [1, 1024], not " + std::to_string(t));
+    if (t < 1 || t > kMaxThreads)
+      throw py::value_error("threads must be in [1, " + std::to_string(kMaxThreads) + "], not " + std::to_string(t));
     return t;
   }
   CaseDescription case_;

@@ -6,14 +6,13 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "run/thread_limit.hpp"  // kMaxThreads
+
 namespace rdem {
 
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitSimulationFailed = 1;
 inline constexpr int kExitBadInput = 2;
-
-/// The most OpenMP threads --threads accepts (each costs a buffer per stage).
-inline constexpr int kMaxThreads = 1024;
 
 /// A sub-command and the action to run when it was the one given.
 struct Command {

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
-#include "app/compaction_options.hpp"
+#include "app/compaction_cli.hpp"
 #include "app/resume_options.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
@@ -47,7 +47,7 @@ Command addCompactCommand(CLI::App& app) {
   auto* c = app.add_subcommand("compact", "radial compaction under constant pressure (paper, section 3.2)");
   auto options = std::make_shared<CompactionOptions>();
   auto resume = std::make_shared<std::string>();
-  options->addTo(*c, /*withAlphaList=*/false);
+  addCompactionOptions(*c, *options, /*withAlphaList=*/false);
   c->add_option(
       "--resume", *resume,
       "continue the run saved in DIR/checkpoint.bin (written with --checkpoint-every) and write its results in DIR");

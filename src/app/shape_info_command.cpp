@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
-#include "app/shape_options.hpp"
+#include "app/shape_cli.hpp"
 #include "io/input_error.hpp"
 
 namespace rdem {
@@ -14,7 +14,7 @@ Command addShapeInfoCommand(CLI::App& app) {
                                "print the volume, centre of mass, principal inertia per mass and "
                                "sizes of a shape as JSON");
   auto options = std::make_shared<ShapeOptions>();
-  options->addTo(*c);
+  addShapeOptions(*c, *options);
   return {c, [options]() {
             try {
               Vec3 center = Vec3::Zero();

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
-#include "app/compaction_options.hpp"
+#include "app/compaction_cli.hpp"
 #include "app/pvpython.hpp"
 #include "app/tool_path.hpp"
 #include "io/atomic_file.hpp"
@@ -114,7 +114,7 @@ Command addSweepCommand(CLI::App& app) {
   auto* c = app.add_subcommand("sweep", "compactions over a list of aspect ratios, sweep.csv and figure4.png");
   auto options = std::make_shared<CompactionOptions>();
   options->outDirectory = "sweep";
-  options->addTo(*c, /*withAlphaList=*/true);
+  addCompactionOptions(*c, *options, /*withAlphaList=*/true);
   return {c, [options]() { return runSweep(*options); }};
 }
 

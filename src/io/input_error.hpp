@@ -15,11 +15,14 @@ class InputError : public std::runtime_error {
       : std::runtime_error(compose(file, line, key, message)),
         file_(std::move(file)),
         line_(line),
-        key_(std::move(key)) {}
+        key_(std::move(key)),
+        message_(message) {}
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& key() const { return key_; }
+  /// What is wrong, without the file, line and key.
+  const std::string& message() const { return message_; }
 
  private:
   static std::string compose(const std::string& file, int line, const std::string& key, const std::string& message) {
@@ -34,6 +37,7 @@ class InputError : public std::runtime_error {
   std::string file_;
   int line_;
   std::string key_;
+  std::string message_;
 };
 
 }  // namespace rdem

@@ -6,8 +6,8 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
-#include "app/compaction_options.hpp"
 #include "io/input_error.hpp"
+#include "run/compaction_options.hpp"
 #include "support/run_rdem.hpp"
 
 #include <cstdlib>

@@ -1,17 +1,24 @@
-// The command-line options of a compaction, shared by `rdem compact` and `rdem sweep`,
-// with their defaults (shown by --help) and their validation: every bad value becomes an
-// InputError naming the option, before any work is done.
+// The options of a compaction, shared by `rdem compact`, `rdem sweep` (app/compaction_cli.hpp
+// puts them on the command line) and rdem.compact in Python, with their defaults and their
+// validation: every bad value becomes an InputError naming the option (--np on the command
+// line, np in saved options and Python keywords), before any work is done.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "app/shape_options.hpp"
 #include "run/compaction_run.hpp"
+#include "run/shape_options.hpp"
 
 namespace rdem {
+
+/// Where options come from, which says how an error names them.
+enum class OptionOrigin {
+  commandLine,   ///< "--np"
+  savedOptions,  ///< "np", in a checkpoint's saved options
+  keywords,      ///< "np", a keyword of rdem.compact(...)
+};
 
 struct CompactionOptions {
   ShapeOptions shape;
@@ -19,6 +26,7 @@ struct CompactionOptions {
   /// Where the options come from, for messages: the command line, or the checkpoint whose
   /// saved options they are (fromJson).
   std::string source = "<command line>";
+  OptionOrigin origin = OptionOrigin::commandLine;
   std::vector<double> alphas;           // sweep
   std::vector<std::uint64_t> seeds{1};  // sweep
   int np = 500;
@@ -41,8 +49,6 @@ struct CompactionOptions {
   long vtkEvery = 0;
   int vtkResolution = kDefaultMeshResolution;
 
-  /// withAlphaList: --alpha takes a comma-separated list and --seeds appears (sweep).
-  void addTo(CLI::App& command, bool withAlphaList);
   /// The shape's label in summaries and sweep folder names ("sphere" when none is given).
   std::string shapeLabel() const;
   /// The run for one alpha and seed into `directory`, validated (throws InputError).
@@ -53,6 +59,10 @@ struct CompactionOptions {
   std::string toJson() const;
   /// Throws InputError(file, 0, key, ...) when a key is missing or of the wrong type.
   static CompactionOptions fromJson(const std::string& json, const std::string& file);
+  /// Options given by name in a JSON object (Python keywords: the keys of toJson()); the
+  /// others keep their defaults. Throws InputError(caller, 0, key, ...) for an unknown key or
+  /// a value of the wrong type.
+  static CompactionOptions fromKeywords(const std::string& json, const std::string& caller);
   /// toJson() without the options a resume may change: equal for two runs of one physics.
   std::string physicsJson() const;
 };

@@ -1,6 +1,4 @@
-#include "app/compaction_options.hpp"
-
-#include "app/commands.hpp"
+#include "run/compaction_options.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,84 +8,10 @@
 
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "run/thread_limit.hpp"
 #include "simulation/setup.hpp"
 
 namespace rdem {
-
-void CompactionOptions::addTo(CLI::App& c, bool withAlphaList) {
-  shape.addTo(c, /*withAlpha=*/false);
-  c.get_option("--shape")->default_str("sphere");
-  if (withAlphaList) {
-    c.add_option("--alpha", alphas, "aspect ratios (L+d)/d >= 1, comma-separated")->delimiter(',')->required();
-    c.add_option("--seeds", seeds, "random seeds, comma-separated (one run per alpha and seed)")
-        ->delimiter(',')
-        ->capture_default_str();
-  } else {
-    c.add_option("--alpha", alpha, "aspect ratio (L+d)/d >= 1 (hexapod, pentagon, spherocylinder)")
-        ->capture_default_str();
-    c.add_option("--seed", seed, "random seed (placement, orientations, initial velocities)")->capture_default_str();
-  }
-  c.add_option("--np", np, "number of grains Np")->capture_default_str();
-  c.add_option("--mu", mu, "friction coefficient (eq. 3)")->capture_default_str();
-  c.add_option("--friction-rule", frictionRule,
-               "f_t at the Coulomb threshold: paper (eq. 3, against the sliding velocity) or spring (along it)")
-      ->capture_default_str();
-  c.add_option("--contact-handover", contactHandover,
-               "blend (contacts appear and vanish with zero weight) or paper (eq. 1 on every elementary contact)")
-      ->capture_default_str();
-  c.add_option("--en", en, "normal restitution coefficient e_n in (0, 1] (eq. 2)")->capture_default_str();
-  c.add_option("--pressure", pressure, "confining pressure p (grain density is 1)")->capture_default_str();
-  c.add_option("--stiffness-level", stiffnessLevel, "k_n / (p d); >= 1e3 keeps grains effectively rigid")
-      ->capture_default_str();
-  c.add_option("--threads", threads, "OpenMP threads for every stage of the step (the result does not depend on it)")
-      ->capture_default_str();
-  c.add_option("--max-steps", maxSteps, "stop after this many steps if the energy criterion has not")
-      ->capture_default_str();
-  c.add_flag("--quiet", quiet, "no progress line and no summary on stdout");
-  c.add_flag("--periodic", periodic,
-             "compact in a pressure-controlled triply periodic cell instead of the membrane (no wall: the packing's "
-             "bulk everywhere)");
-  c.add_option("--out", outDirectory, "output directory")->capture_default_str();
-  c.add_option("--initial-packing-fraction", initialPackingFraction,
-               "packing fraction of the initial random state (0: min(0.3, 0.6 x the shape's bounding-sphere filling))")
-      ->capture_default_str();
-  c.add_option("--membrane-mass", membraneMassRatio,
-               "fictitious mass M of eq. 6 / total grain mass (0: automatic, see README)")
-      ->capture_default_str();
-  c.add_option("--membrane-speed-limit", membraneSpeedLimit,
-               "terminal speed of the membrane's optional damping / (d sqrt(k_n/m)); 0: eq. 6 undamped")
-      ->capture_default_str();
-  c.add_option("--viscous-damping", viscousDamping,
-               "background drag rate on the grains' motion / (sqrt(p / density) / d); 0: contact dashpots only")
-      ->capture_default_str();
-  c.add_option("--skin", skinRatio,
-               "Verlet skin / R: the lists are rebuilt when the two largest displacements exceed it "
-               "(0: automatic, see README); results do not depend on it")
-      ->capture_default_str();
-  c.add_option("--initial-speed", initialSpeed, "largest initial grain speed / sqrt(p / density)")
-      ->capture_default_str();
-  c.add_option("--dt-fraction", timeStepFraction,
-               "time step / shortest collision time; 0: 0.08 for shapes without faces, 0.04 with faces")
-      ->capture_default_str();
-  c.add_option("--ke-ratio", kineticRatio, "stop when E_kin < this x E_el ...")->capture_default_str();
-  c.add_option("--elastic-tolerance", elasticTolerance, "... and E_el varied less than this (relative) ...")
-      ->capture_default_str();
-  c.add_option("--window", window, "... over this many steps")->capture_default_str();
-  c.add_option("--sample-every", sampleEvery, "steps between energy samples and time-series rows")
-      ->capture_default_str();
-  c.add_option("--checkpoint-every", checkpointEvery,
-               "steps between two checkpoints in DIR/checkpoint.bin (0: none); one is also written at the end")
-      ->capture_default_str();
-  c.add_option("--progress-interval", progressInterval, "seconds between two progress lines in a log or a pipe")
-      ->capture_default_str();
-  c.add_option("--vtk-every", vtkEvery, "steps between VTK frames in DIR/vtk, also at step 0 and the end (0: none)")
-      ->capture_default_str();
-  c.add_option("--vtk-resolution", vtkResolution, "segments around a grain's spheres and cylinders in VTK frames")
-      ->capture_default_str();
-  c.add_option("--core-margin", coreMargin,
-               "phi_core, Z, Zc are measured in the ball of radius R - margin x (grain bounding diameter)")
-      ->capture_default_str();
-}
 
 std::string CompactionOptions::shapeLabel() const {
   if (!shape.shapeFile.empty()) return shape.libraryName;
@@ -95,12 +19,13 @@ std::string CompactionOptions::shapeLabel() const {
 }
 
 CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValue, const std::string& directory) const {
-  // Options read back from a checkpoint are blamed on it, by their saved key.
+  // Options read back from a checkpoint or given as Python keywords are blamed by their key.
   auto bad = [&](const std::string& option, const std::string& why) {
-    if (source == "<command line>") throw InputError(source, 0, option, why);
-    std::string key = option.substr(2);
+    if (origin == OptionOrigin::commandLine) throw InputError(source, 0, option, why);
+    std::string key = option.substr(option.find_first_not_of('-'));
     std::replace(key.begin(), key.end(), '-', '_');
-    throw InputError(source, 0, key, why + " (in the options saved there)");
+    throw InputError(source, 0, key,
+                     origin == OptionOrigin::savedOptions ? why + " (in the options saved there)" : why);
   };
   for (const auto& [option, value] : {std::pair<const char*, double>{"--alpha", alphaValue},
                                       {"--pressure", pressure},
@@ -161,7 +86,12 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (s.diameter == 0.0 && s.radius == 0.0) s.diameter = 1.0;
   if (elongatedKind) s.alpha = alphaValue;
   CompactionRun run;
-  run.settings.shape = s.build();
+  try {
+    run.settings.shape = s.build();
+  } catch (const InputError& e) {
+    if (origin == OptionOrigin::commandLine || e.file() != "<command line>") throw;
+    bad(e.key(), e.message());
+  }
   run.shapeLabel = shapeLabel();
   // alpha is reported for the elongated generators; other shapes are the alpha = 1 point.
   const bool elongated =
@@ -300,6 +230,31 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
     }
   });
   o.source = file;
+  o.origin = OptionOrigin::savedOptions;
+  return o;
+}
+
+CompactionOptions CompactionOptions::fromKeywords(const std::string& text, const std::string& caller) {
+  const nlohmann::json j = nlohmann::json::parse(text);
+  CompactionOptions o;
+  std::vector<std::string> known;
+  visitOptions(o, [&](const char* key, auto& value) {
+    known.emplace_back(key);
+    if (!j.contains(key)) return;
+    try {
+      j.at(key).get_to(value);
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(caller, 0, key, "has the wrong type (" + j.at(key).dump() + ")");
+    }
+  });
+  for (const auto& [key, value] : j.items())
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string names;
+      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+      throw InputError(caller, 0, key, "is not an option of a compaction; the options are " + names);
+    }
+  o.source = caller;
+  o.origin = OptionOrigin::keywords;
   return o;
 }
 

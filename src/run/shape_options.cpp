@@ -1,4 +1,4 @@
-#include "app/shape_options.hpp"
+#include "run/shape_options.hpp"
 
 #include <fstream>
 
@@ -8,22 +8,6 @@
 #include "io/rockable/shp_format.hpp"
 
 namespace rdem {
-
-void ShapeOptions::addTo(CLI::App& c, bool withAlpha) {
-  std::string names;
-  for (const auto& n : generatorNames()) names += (names.empty() ? "" : ", ") + n;
-  c.add_option("--shape", kind, "shape generator: " + names + ", or obj (with --obj)");
-  if (withAlpha) c.add_option("--alpha", alpha, "aspect ratio (L+d)/d >= 1 (hexapod, pentagon, spherocylinder)");
-  c.add_option("--L", length, "skeleton length L (alternative to --alpha)");
-  c.add_option("--d", diameter, "diameter d = 2R of the sweeping sphere");
-  c.add_option("--radius", radius, "rounding radius R (box, Platonic, obj; alternative to --d)");
-  c.add_option("--edge", edge, "core edge length (Platonic solids)");
-  c.add_option("--size", size, "core sides a b c (box)")->expected(3);
-  c.add_option("--obj", objFile, "OBJ polyhedron file (with --shape obj)");
-  c.add_option("--scale", scale, "scale factor of the OBJ coordinates");
-  c.add_option("--shape-file", shapeFile, "Rockable shape library (.shp)");
-  c.add_option("--name", libraryName, "name of the shape in the --shape-file library");
-}
 
 void ShapeOptions::refuseOptionsOfOtherShapes() const {
   const auto refuse = [&](const char* option, const std::string& which) {

@@ -1,9 +1,10 @@
-// The command-line options that describe one shape (--shape NAME with its sizes, or
-// --shape-file F.shp --name NAME), shared by the sub-commands that need a shape.
+// The options that describe one shape (--shape NAME with its sizes, or --shape-file F.shp
+// --name NAME), shared by the sub-commands that need a shape and by rdem.compact in Python.
+// app/shape_cli.hpp puts them on a command line; errors name the option (--alpha).
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "geometry/shape_generators.hpp"
 
@@ -15,8 +16,6 @@ struct ShapeOptions {
   std::vector<double> size;
   std::string objFile, shapeFile, libraryName;
 
-  /// withAlpha = false leaves --alpha to the caller (a sweep takes a list).
-  void addTo(CLI::App& command, bool withAlpha = true);
   /// The shape in its principal frame; `centerOfMass` receives its centre in the frame the
   /// shape was described in. Throws InputError naming the offending option.
   Shape build(Vec3* centerOfMass = nullptr, Mat3* principalAxes = nullptr) const;
