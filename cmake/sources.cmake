@@ -78,6 +78,7 @@ set(RDEM_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/run/progress_line.cpp
   ${CMAKE_SOURCE_DIR}/src/run/run_loop.cpp
   ${CMAKE_SOURCE_DIR}/src/run/shape_options.cpp
+  ${CMAKE_SOURCE_DIR}/src/run/sweep_run.cpp
   ${CMAKE_SOURCE_DIR}/src/run/trigger.cpp
 )
 set(RDEM_CLI_SOURCES

@@ -10,5 +10,7 @@ namespace rdem::python {
 void bindShapes(pybind11::module_& m);
 /// rdem.Simulation: a case loaded, stepped, its state as numpy views (simulation.cpp).
 void bindSimulation(pybind11::module_& m);
+/// rdem.compact and rdem.sweep (compaction.cpp; the keywords are read in __init__.py).
+void bindCompaction(pybind11::module_& m);
 
 }  // namespace rdem::python

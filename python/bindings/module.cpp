@@ -27,4 +27,5 @@ PYBIND11_MODULE(_rdem, m) {
   });
   rdem::python::bindShapes(m);
   rdem::python::bindSimulation(m);
+  rdem::python::bindCompaction(m);
 }

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "analysis/coordination.hpp"
+#include "analysis/packing_fraction.hpp"
 #include "analysis/stress_fabric.hpp"
 #include "bindings.hpp"
 #include "io/case_format.hpp"
@@ -230,6 +231,33 @@ py::dict coordination(const Simulation& sim, const std::array<double, 3>& centre
   return d;
 }
 
+/// analysis/packing_fraction.hpp as a dict: in the pressure sphere, Phi over its ball and
+/// Phi_core over the concentric ball of radius core_radius (sampled); in a periodic cell or a
+/// box of walls, the grains' volume over the cell's or the box's (core = global).
+py::dict packingFractionOf(const Simulation& sim, double coreRadius, int pointsAcrossCore) {
+  PackingFraction phi;
+  if (sim.hasPressureSphere()) {
+    if (!(coreRadius >= 0.0)) throw py::value_error("packing_fraction: core_radius must be >= 0");
+    if (pointsAcrossCore < 2) throw py::value_error("packing_fraction: points_across_core must be >= 2");
+    phi = measurePackingFraction(sim, coreRadius, pointsAcrossCore);
+  } else {
+    const double volume = averagingVolume(sim);
+    if (!(volume > 0.0))
+      throw py::value_error("packing_fraction: the case has no volume to measure it in (a pressure sphere, a "
+                            "periodic cell or a box of walls)");
+    double grains = 0.0;
+    for (int g = 0; g < sim.grains().size(); ++g) grains += sim.shapes()[sim.grains().shape[g]].volume;
+    phi.global = phi.core = grains / volume;
+  }
+  py::dict d;
+  d["phi"] = phi.global;
+  d["phi_core"] = phi.core;
+  d["core_radius"] = phi.coreRadius;
+  d["core_points"] = phi.corePoints;
+  d["phi_core_error"] = phi.coreError;
+  return d;
+}
+
 /// analysis/stress_fabric.hpp as a dict, over the volume the grains fill (the membrane's
 /// ball, a box of walls or the periodic cell; 0 and no stress when there is none).
 py::dict stressAndFabricOf(const Simulation& sim) {
@@ -297,6 +325,12 @@ void bindSimulation(py::module_& m) {
           py::arg("centre") = std::array<double, 3>{0.0, 0.0, 0.0}, py::arg("core_radius") = 0.0,
           "Z, Zc (eq. 8), rattlers, N_s/N_d/N_t... of the grains centred within core_radius of centre "
           "(all grains when core_radius <= 0), as `rdem compact` reports them")
+      .def(
+          "packing_fraction",
+          [](const S& s, double coreRadius, int points) { return packingFractionOf(s.sim(), coreRadius, points); },
+          py::arg("core_radius") = 0.0, py::arg("points_across_core") = 100,
+          "phi (grain volume / the pressure sphere's, the periodic cell's or the box's) and, in the pressure "
+          "sphere, phi_core sampled in the concentric ball of radius core_radius (paper, section 4.1)")
       .def(
           "stress_and_fabric", [](const S& s) { return stressAndFabricOf(s.sim()); },
           "the grains' average stress (3x3, compression positive; contact and kinetic parts) over the volume "

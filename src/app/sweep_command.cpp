@@ -5,39 +5,29 @@
 #include <omp.h>
 #include <cstdlib>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "app/commands.hpp"
 #include "app/compaction_cli.hpp"
 #include "app/pvpython.hpp"
 #include "app/tool_path.hpp"
-#include "io/atomic_file.hpp"
-#include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
 #include "run/interrupt.hpp"
+#include "run/sweep_run.hpp"
 #include "simulation/setup.hpp"
 #include "simulation/simulation.hpp"
 
 namespace rdem {
 namespace {
 
-std::string pointName(const std::string& shape, double alpha, std::uint64_t seed) {
-  std::ostringstream name;
-  name << shape << "_a" << alpha << "_s" << seed;
-  return name.str();
-}
+void logPoint(const std::string& what) { std::cerr << "rdem sweep: " << what << "\n"; }
 
 int runSweep(const CompactionOptions& options) {
   namespace fs = std::filesystem;
   std::vector<CompactionRun> runs;
   try {
-    for (double alpha : options.alphas)
-      for (std::uint64_t seed : options.seeds)
-        runs.push_back(options.toRun(
-            alpha, seed, (fs::path(options.outDirectory) / pointName(options.shapeLabel(), alpha, seed)).string()));
+    runs = sweepPoints(options);
   } catch (const InputError& e) {
     std::cerr << "rdem: error: " << e.what() << std::endl;
     return kExitBadInput;
@@ -46,28 +36,8 @@ int runSweep(const CompactionOptions& options) {
   installInterruptHandlers();
   std::vector<CompactionSummary> rows;
   for (const CompactionRun& run : runs) {
-    const std::string summary = (fs::path(run.outDirectory) / "summary.json").string();
     try {
-      if (fs::exists(summary)) {
-        rows.push_back(readSummary(summary));
-        if (!options.quiet) std::cerr << "rdem sweep: " << run.outDirectory << " already done, skipped\n";
-        continue;
-      }
-      // A point interrupted after a checkpoint goes on from it.
-      const std::string checkpointFile = checkpointPath(run.outDirectory);
-      Checkpoint checkpoint;
-      CompactionRun point = run;
-      if (fs::exists(checkpointFile)) {
-        checkpoint = readCheckpoint(checkpointFile);
-        if (CompactionOptions::fromJson(checkpoint.options, checkpointFile).physicsJson() !=
-            CompactionOptions::fromJson(run.optionsJson, checkpointFile).physicsJson())
-          throw InputError(checkpointFile, 0, "options",
-                           "saved by a sweep with other options; remove it or run the sweep with the same options");
-        point.resume = &checkpoint;
-      }
-      if (!options.quiet)
-        std::cerr << "rdem sweep: " << (point.resume ? "resuming " : "running ") << run.outDirectory << "\n";
-      rows.push_back(runCompaction(point));
+      rows.push_back(runSweepPoint(run, options.quiet ? nullptr : logPoint));
     } catch (const Interrupted& e) {
       // The point is saved; the sweep stops here (its later points and sweep.csv wait
       // for the same sweep command, which resumes the point and skips the finished ones).
@@ -84,12 +54,7 @@ int runSweep(const CompactionOptions& options) {
       return kExitBadInput;
     }
   }
-  std::ostringstream csv;
-  for (size_t k = 0; k < sweepColumns().size(); ++k) csv << (k ? "," : "") << sweepColumns()[k];
-  csv << "\n";
-  for (const CompactionSummary& s : rows) csv << sweepRow(s) << "\n";
-  const std::string csvPath = (fs::path(options.outDirectory) / "sweep.csv").string();
-  writeFileAtomically(csvPath, csv.str());
+  const std::string csvPath = writeSweepTable(options.outDirectory, rows);
   const std::string png = (fs::path(options.outDirectory) / "figure4.png").string();
   std::string script;
   try {

@@ -24,6 +24,17 @@ void installInterruptHandlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+ScopedInterruptHandlers::ScopedInterruptHandlers() {
+  sigaction(SIGINT, nullptr, &previousInterrupt_);
+  sigaction(SIGTERM, nullptr, &previousTerminate_);
+  installInterruptHandlers();
+}
+
+ScopedInterruptHandlers::~ScopedInterruptHandlers() {
+  sigaction(SIGINT, &previousInterrupt_, nullptr);
+  sigaction(SIGTERM, &previousTerminate_, nullptr);
+}
+
 int pendingInterrupt() { return received; }
 
 std::string interruptedMessage(int signalNumber, long step, const std::string& directory, const std::string& command) {

@@ -5,6 +5,8 @@
 // at once, as if no handler had been installed.
 #pragma once
 
+#include <signal.h>
+
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +14,20 @@ namespace rdem {
 
 /// Install the SIGINT and SIGTERM handlers (again after a signal was taken).
 void installInterruptHandlers();
+
+/// The handlers installed for its lifetime and the previous ones put back after: a host
+/// with its own (Python's KeyboardInterrupt) gets them back when the run is over.
+class ScopedInterruptHandlers {
+ public:
+  ScopedInterruptHandlers();
+  ~ScopedInterruptHandlers();
+  ScopedInterruptHandlers(const ScopedInterruptHandlers&) = delete;
+  ScopedInterruptHandlers& operator=(const ScopedInterruptHandlers&) = delete;
+
+ private:
+  struct sigaction previousInterrupt_ {
+  }, previousTerminate_{};
+};
 
 /// 0, or the number of the first signal received since the handlers were installed.
 int pendingInterrupt();

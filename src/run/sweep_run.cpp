@@ -1,0 +1,65 @@
+#include "run/sweep_run.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
+#include "io/input_error.hpp"
+#include "run/compaction_run.hpp"
+
+namespace rdem {
+
+namespace fs = std::filesystem;
+
+std::string sweepPointName(const std::string& shape, double alpha, std::uint64_t seed) {
+  std::ostringstream name;
+  name << shape << "_a" << alpha << "_s" << seed;
+  return name.str();
+}
+
+std::vector<CompactionRun> sweepPoints(const CompactionOptions& options) {
+  std::vector<CompactionRun> runs;
+  for (double alpha : options.alphas)
+    for (std::uint64_t seed : options.seeds)
+      runs.push_back(options.toRun(
+          alpha, seed, (fs::path(options.outDirectory) / sweepPointName(options.shapeLabel(), alpha, seed)).string()));
+  return runs;
+}
+
+CompactionSummary runSweepPoint(const CompactionRun& run, void (*log)(const std::string&)) {
+  const std::string summary = (fs::path(run.outDirectory) / "summary.json").string();
+  if (fs::exists(summary)) {
+    if (log) log(run.outDirectory + " already done, skipped");
+    return readSummary(summary);
+  }
+  return runOrResumeCompaction(run, log);
+}
+
+CompactionSummary runOrResumeCompaction(const CompactionRun& run, void (*log)(const std::string&)) {
+  const std::string checkpointFile = checkpointPath(run.outDirectory);
+  Checkpoint checkpoint;
+  CompactionRun point = run;
+  if (fs::exists(checkpointFile)) {
+    checkpoint = readCheckpoint(checkpointFile);
+    if (CompactionOptions::fromJson(checkpoint.options, checkpointFile).physicsJson() !=
+        CompactionOptions::fromJson(run.optionsJson, checkpointFile).physicsJson())
+      throw InputError(checkpointFile, 0, "options",
+                       "saved by a sweep with other options; remove it or run the sweep with the same options");
+    point.resume = &checkpoint;
+  }
+  if (log) log((point.resume ? "resuming " : "running ") + run.outDirectory);
+  return runCompaction(point);
+}
+
+std::string writeSweepTable(const std::string& directory, const std::vector<CompactionSummary>& rows) {
+  std::ostringstream csv;
+  for (size_t k = 0; k < sweepColumns().size(); ++k) csv << (k ? "," : "") << sweepColumns()[k];
+  csv << "\n";
+  for (const CompactionSummary& s : rows) csv << sweepRow(s) << "\n";
+  const std::string path = (fs::path(directory) / "sweep.csv").string();
+  writeFileAtomically(path, csv.str());
+  return path;
+}
+
+}  // namespace rdem
