@@ -6,6 +6,8 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "geometry/rshape_mesh.hpp"
+#include "io/rockable/shp_format.hpp"
 #include "io/shape_input.hpp"
 
 namespace py = pybind11;
@@ -45,6 +47,19 @@ Shape makeShape(const std::string& kind, const std::string& name, double alpha, 
   return makePreparedShape(spec);
 }
 
+/// The triangulated surface of geometry/rshape_mesh.hpp as (points (n, 3), triangles (m, 3)).
+py::tuple surface(const Shape& s, int resolution) {
+  if (resolution < kMinimumMeshResolution || resolution > kMaximumMeshResolution)
+    throw py::value_error("surface: resolution must be in [" + std::to_string(kMinimumMeshResolution) + ", " +
+                          std::to_string(kMaximumMeshResolution) + "], not " + std::to_string(resolution));
+  const RShapeMesh mesh = meshRShape(s, resolution);
+  py::array_t<int> triangles({static_cast<py::ssize_t>(mesh.surface.triangles.size()), py::ssize_t{3}});
+  auto rows = triangles.mutable_unchecked<2>();
+  for (size_t k = 0; k < mesh.surface.triangles.size(); ++k)
+    for (int a = 0; a < 3; ++a) rows(k, a) = mesh.surface.triangles[k][a];
+  return py::make_tuple(vectorRows(mesh.surface.points), triangles);
+}
+
 }  // namespace
 
 void bindShapes(py::module_& m) {
@@ -70,6 +85,10 @@ void bindShapes(py::module_& m) {
             return loops;
           },
           "skeleton faces, each a list of vertex indices (counter-clockwise seen from outside)")
+      .def("surface", &surface, py::arg("resolution") = kDefaultMeshResolution,
+           "the triangulated surface (points (n, 3), triangles (m, 3) counter-clockwise from outside) in the "
+           "shape's frame: a sphere per vertex, a cylinder per edge, a slab per face, `resolution` segments "
+           "around (the mesh of VTK output)")
       .def("__repr__", [](const Shape& s) {
         return "<rdem.Shape '" + s.name + "': " + std::to_string(s.vertexCount()) + " vertices, " +
                std::to_string(s.edgeCount()) + " edges, " + std::to_string(s.faceCount()) +
@@ -79,6 +98,8 @@ void bindShapes(py::module_& m) {
         py::arg("L") = 0.0, py::arg("d") = 0.0, py::arg("radius") = 0.0, py::arg("edge") = 0.0,
         py::arg("size") = std::array<double, 3>{0.0, 0.0, 0.0}, py::arg("file") = "", py::arg("scale") = 1.0,
         "A shape as a case's [[shape]] table describes it (same keys); see rdem.shapes");
+  m.def("read_shape_library", &readShapeFromLibrary, py::arg("file"), py::arg("name"),
+        "the shape called `name` in a Rockable shape library (.shp)");
   m.def("generator_names", &generatorNames, "the shape kinds rdem generates");
 }
 

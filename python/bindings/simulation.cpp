@@ -1,15 +1,20 @@
 // rdem.Simulation: a case (rdem's TOML or a Rockable conf) set up as `rdem run` sets it up,
 // stepped from Python. The grains' state is seen as numpy arrays that view the engine's own
-// arrays (no copy): each holds a reference to the simulation, so a view never outlives it,
-// and views are read-only. A view sees every later step; grains added or removed (inlets,
-// outlets) move the arrays, so take the views again after such a step.
+// arrays (no copy), read-only. A view sees every later step while the grains stay the same.
+// Views are handed out by generation (StateGeneration, the views' numpy base): it keeps the
+// simulation alive, so a view never outlives it; before grains come or go (add_grains,
+// remove_grains, a step of a case with inlets or outlets) the arrays the live views see are
+// retired into their generation, which keeps them (the state at that moment) for as long as
+// a view of it lives, and the engine goes on with copies: a view never dangles.
 #include <omp.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -36,6 +41,13 @@ namespace rdem::python {
 struct ContactRecord {
   std::int32_t i, j, type, boundary;
   double point[3], normal[3], overlap, force[3];
+};
+
+/// The owner of the views handed out since grains last came or went: the simulation (kept
+/// alive) and, once retired, the arrays those views point into.
+struct StateGeneration {
+  py::object simulation;
+  std::vector<std::shared_ptr<void>> retired;
 };
 
 namespace {
@@ -97,6 +109,8 @@ class PySimulation {
   void step(long n) {
     if (n < 0) throw py::value_error("step(n): n must be >= 0, not " + std::to_string(n));
     omp_set_num_threads(threads_);
+    const std::vector<Boundary>& b = sim_.boundaries();
+    if (std::any_of(b.begin(), b.end(), [](const Boundary& x) { return exchangesGrains(x); })) retireViews();
     bool interrupted = false;
     {
       py::gil_scoped_release released;
@@ -129,15 +143,95 @@ class PySimulation {
     return sim_.stepCount() - first;
   }
 
-  /// A view of one of the grains' vector arrays, shape (n, width).
+  /// A view of one of the grains' vector arrays, shape (n, width), its base the current
+  /// generation (made when there is none alive).
   template <class T>
-  py::array view(py::object self, const std::vector<T>& values, int width) const {
+  py::array view(py::object self, const std::vector<T>& values, int width) {
     static_assert(sizeof(T) % sizeof(double) == 0);
+    py::object generation = generation_ ? py::reinterpret_borrow<py::object>(generation_()) : py::object();
+    if (!generation || generation.is_none()) {
+      generation = py::cast(StateGeneration{self, {}});
+      generation_ = py::weakref(generation);
+    }
     const py::ssize_t n = static_cast<py::ssize_t>(values.size());
     py::array_t<double> a({n, py::ssize_t{width}}, {static_cast<py::ssize_t>(sizeof(T)), py::ssize_t{sizeof(double)}},
-                          reinterpret_cast<const double*>(values.data()), self);
+                          reinterpret_cast<const double*>(values.data()), generation);
     a.attr("flags").attr("writeable") = false;
     return a;
+  }
+
+  /// Before the grains' arrays may move or shrink: the live views' arrays are given to their
+  /// generation and the engine continues with copies (no live view: nothing to do).
+  void retireViews() {
+    if (!generation_) return;
+    py::object generation = py::reinterpret_borrow<py::object>(generation_());
+    generation_ = py::weakref();
+    if (generation.is_none()) return;
+    StateGeneration& owner = generation.cast<StateGeneration&>();
+    GrainSet& g = sim_.grains();
+    auto retire = [&](auto& field) {
+      using Field = std::decay_t<decltype(field)>;
+      auto kept = std::make_shared<Field>(std::move(field));
+      field = *kept;
+      owner.retired.push_back(kept);
+    };
+    retire(g.position);
+    retire(g.velocity);
+    retire(g.angularVelocity);
+    retire(g.orientation);
+    retire(g.force);
+    retire(g.torque);
+  }
+
+  /// Removes the grains `removed` and appends new ones of shape indices `shapes` at
+  /// `positions` (with velocities, and orientations [x, y, z, w] or identity), between steps.
+  void changeGrains(const std::vector<int>& removed, const std::vector<int>& shapes,
+                    const py::array_t<double, py::array::c_style | py::array::forcecast>& positions,
+                    const py::object& velocities, const py::object& quaternions) {
+    const py::ssize_t n = static_cast<py::ssize_t>(shapes.size());
+    auto rowsOf = [&](const char* what, const py::object& given, int width) {
+      using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
+      Rows a = given.is_none() ? Rows({n, py::ssize_t{width}}) : given.cast<Rows>();
+      if (given.is_none()) std::fill(a.mutable_data(), a.mutable_data() + a.size(), 0.0);
+      if (a.ndim() != 2 || a.shape(0) != n || a.shape(1) != width)
+        throw py::value_error(std::string("add_grains: ") + what + " must have shape (" + std::to_string(n) + ", " +
+                              std::to_string(width) + ")");
+      for (py::ssize_t k = 0; k < a.size(); ++k)
+        if (!std::isfinite(a.data()[k]))
+          throw py::value_error(std::string("add_grains: ") + what + " of new grain " + std::to_string(k / width) +
+                                " is not finite");
+      return a;
+    };
+    const auto x = rowsOf("positions", positions, 3);
+    const auto v = rowsOf("velocities", velocities, 3);
+    const auto q = rowsOf("quaternions", quaternions, 4);
+    std::vector<Simulation::NewGrain> added(n);
+    for (py::ssize_t k = 0; k < n; ++k) {
+      added[k].shape = shapes[k];
+      added[k].position = Vec3(x.at(k, 0), x.at(k, 1), x.at(k, 2));
+      added[k].velocity = Vec3(v.at(k, 0), v.at(k, 1), v.at(k, 2));
+      if (!quaternions.is_none()) {
+        const Quat o(q.at(k, 3), q.at(k, 0), q.at(k, 1), q.at(k, 2));
+        if (!(o.norm() > 0.5))
+          throw py::value_error("add_grains: the quaternion of new grain " + std::to_string(k) + " is not a rotation");
+        added[k].orientation = o;
+      }
+    }
+    retireViews();
+    try {
+      sim_.changeGrains(removed, added);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(std::string(removed.empty() ? "add_grains: " : "remove_grains: ") + e.what());
+    }
+  }
+
+  /// Sets the grains' positions from an (n, 3) array of finite numbers, between two steps.
+  void setPositions(const py::array_t<double, py::array::c_style | py::array::forcecast>& x) {
+    GrainSet& g = sim_.grains();
+    checkedRows("set_positions", x, g.size());
+    auto rows = x.unchecked<2>();
+    for (int k = 0; k < g.size(); ++k) g.position[k] = Vec3(rows(k, 0), rows(k, 1), rows(k, 2));
+    sim_.grainsMoved();
   }
 
   /// Every contact of the last step, grain contacts first, as a structured array (a copy).
@@ -173,13 +267,8 @@ class PySimulation {
   /// the next step's first half kick starts from them).
   void setVelocities(const py::array_t<double, py::array::c_style | py::array::forcecast>& v) {
     GrainSet& g = sim_.grains();
-    if (v.ndim() != 2 || v.shape(0) != g.size() || v.shape(1) != 3)
-      throw py::value_error("set_velocities: an array of shape (" + std::to_string(g.size()) + ", 3) is needed");
+    checkedRows("set_velocities", v, g.size());
     auto rows = v.unchecked<2>();
-    for (int k = 0; k < g.size(); ++k)
-      for (int a = 0; a < 3; ++a)
-        if (!std::isfinite(rows(k, a)))
-          throw py::value_error("set_velocities: the velocity of grain " + std::to_string(k) + " is not finite");
     for (int k = 0; k < g.size(); ++k) g.velocity[k] = Vec3(rows(k, 0), rows(k, 1), rows(k, 2));
   }
 
@@ -189,6 +278,17 @@ class PySimulation {
 
  private:
   explicit PySimulation(int threads) : threads_(checkedThreads(threads)) {}
+  /// An (n, 3) array of finite numbers, or a ValueError naming `what` and the grain.
+  static void checkedRows(const char* what, const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
+                          int n) {
+    if (a.ndim() != 2 || a.shape(0) != n || a.shape(1) != 3)
+      throw py::value_error(std::string(what) + ": an array of shape (" + std::to_string(n) + ", 3) is needed");
+    auto rows = a.unchecked<2>();
+    for (int k = 0; k < n; ++k)
+      for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(rows(k, c)))
+          throw py::value_error(std::string(what) + ": the value of grain " + std::to_string(k) + " is not finite");
+  }
   static int checkedThreads(int t) {
     if (t < 1 || t > kMaxThreads)
       throw py::value_error("threads must be in [1, " + std::to_string(kMaxThreads) + "], not " + std::to_string(t));
@@ -198,7 +298,8 @@ class PySimulation {
   Simulation sim_;
   int threads_ = 1;
   std::string caseFile_;
-  std::string caseText_;  ///< the case at its start, written whole, for checkpoints
+  std::string caseText_;    ///< the case at its start, written whole, for checkpoints
+  py::weakref generation_;  ///< the StateGeneration of the live views, if any
 };
 
 py::array_t<double> matrix(const Mat3& m) {
@@ -243,8 +344,9 @@ py::dict packingFractionOf(const Simulation& sim, double coreRadius, int pointsA
   } else {
     const double volume = averagingVolume(sim);
     if (!(volume > 0.0))
-      throw py::value_error("packing_fraction: the case has no volume to measure it in (a pressure sphere, a "
-                            "periodic cell or a box of walls)");
+      throw py::value_error(
+          "packing_fraction: the case has no volume to measure it in (a pressure sphere, a "
+          "periodic cell or a box of walls)");
     double grains = 0.0;
     for (int g = 0; g < sim.grains().size(); ++g) grains += sim.shapes()[sim.grains().shape[g]].volume;
     phi.global = phi.core = grains / volume;
@@ -279,7 +381,7 @@ py::dict stressAndFabricOf(const Simulation& sim) {
 template <class T>
 auto viewOf(std::vector<T> GrainSet::*field, int width) {
   return [field, width](py::object self) {
-    const PySimulation& s = self.cast<const PySimulation&>();
+    PySimulation& s = self.cast<PySimulation&>();
     return s.view(self, s.sim().grains().*field, width);
   };
 }
@@ -290,6 +392,9 @@ void bindSimulation(py::module_& m) {
   PYBIND11_NUMPY_DTYPE(ContactRecord, i, j, type, boundary, point, normal, overlap, force);
   m.attr("CONTACT_TYPES") = py::make_tuple("vertex_vertex", "vertex_edge", "edge_vertex", "vertex_face", "face_vertex",
                                            "edge_edge", "vertex_boundary");
+  py::class_<StateGeneration>(m, "StateGeneration",
+                              "the numpy base of the views handed out since grains last came or went; it keeps "
+                              "the simulation alive and, once grains came or went, the arrays of that moment");
   using S = PySimulation;
   py::class_<S>(m, "Simulation",
                 "A case set up as `rdem run` sets it up: Simulation(path, threads=1), then step(n) or run()")
@@ -337,6 +442,25 @@ void bindSimulation(py::module_& m) {
           "they fill, and the fabric tensor <n n> of the loaded grain contacts")
       .def("set_velocities", &S::setVelocities, py::arg("velocities"),
            "set every grain's velocity from an (n, 3) array of finite numbers, between two steps")
+      .def("set_positions", &S::setPositions, py::arg("positions"),
+           "set every grain's centre from an (n, 3) array of finite numbers, between two steps (the next step "
+           "rebuilds the neighbour lists)")
+      .def(
+          "add_grains",
+          [](S& s, const std::vector<int>& shapes,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& x, const py::object& v,
+             const py::object& q) { s.changeGrains({}, shapes, x, v, q); },
+          py::arg("shapes"), py::arg("positions"), py::arg("velocities") = py::none(),
+          py::arg("quaternions") = py::none(),
+          "append grains (shape indices into `shapes`, (k, 3) positions, optional (k, 3) velocities and (k, 4) "
+          "quaternions [x, y, z, w]); they are in the next step's contacts and forces")
+      .def(
+          "remove_grains",
+          [](S& s, const std::vector<int>& grains) {
+            s.changeGrains(grains, {}, py::array_t<double>(std::vector<py::ssize_t>{0, 3}), py::none(), py::none());
+          },
+          py::arg("grains"),
+          "remove the grains of these indices (the others keep their order, contacts and friction histories)")
       .def_property_readonly(
           "shape_indices",
           [](const S& s) {

@@ -5,7 +5,7 @@
     rdem.shapes.sphere(radius=0.5)
     rdem.shapes.obj("grain.obj", radius=0.05)
 """
-from ._rdem import make_shape
+from ._rdem import make_shape, read_shape_library
 
 
 def sphere(radius=0.0, d=0.0, name=""):
@@ -51,3 +51,8 @@ def obj(file, radius=0.0, d=0.0, scale=1.0, name=""):
 def stl(file, radius=0.0, d=0.0, scale=1.0, name=""):
     """A polyhedron read from an STL file (ASCII or binary), rounded by `radius`."""
     return make_shape("stl", file=str(file), radius=radius, d=d, scale=scale, name=name)
+
+
+def shp(file, name):
+    """The shape called `name` in a Rockable shape library (.shp), as a case's kind = "shp"."""
+    return read_shape_library(str(file), name)

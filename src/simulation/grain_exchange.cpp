@@ -41,6 +41,33 @@ void Simulation::exchangeGrains() {
   listsStale_ = true;
 }
 
+void Simulation::changeGrains(const std::vector<int>& removed, const std::vector<NewGrain>& added) {
+  if (!initialized_) throw std::logic_error("Simulation::changeGrains before initialize()");
+  const int before = grains_.size();
+  std::vector<char> gone(before, 0);
+  for (int g : removed) {
+    if (g < 0 || g >= before)
+      throw std::invalid_argument("grain " + std::to_string(g) + " does not exist (there are " +
+                                  std::to_string(before) + ")");
+    if (gone[g]) throw std::invalid_argument("grain " + std::to_string(g) + " is given twice");
+    gone[g] = 1;
+  }
+  for (const NewGrain& n : added)
+    if (n.shape < 0 || n.shape >= static_cast<int>(shapes_.size()))
+      throw std::invalid_argument("shape " + std::to_string(n.shape) + " does not exist (there are " +
+                                  std::to_string(shapes_.size()) + ")");
+  newIndex_.resize(before);
+  int kept = 0;
+  for (int g = 0; g < before; ++g) newIndex_[g] = gone[g] ? -1 : kept++;
+  if (kept < before) grains_.keep(newIndex_);
+  for (const NewGrain& n : added)
+    addGrain(n.shape, n.position, n.orientation.normalized(), n.velocity, n.angularVelocity);
+  grainContacts_.renumberGrains(newIndex_, true, false, grains_.size());
+  boundaryContacts_.renumberGrains(newIndex_, false, true, grains_.size());
+  prepareCaches();
+  listsStale_ = true;
+}
+
 int Simulation::pour(Inlet& inlet) {
   const int asked = inlet.dueAt(time_);
   if (asked == 0) return 0;

@@ -109,6 +109,24 @@ class Simulation {
   /// the state does not fit the shapes.
   void restore(const RestartState& state);
 
+  // ---- between two steps (the Python module) ----
+  /// A grain given to changeGrains: its shape's index, pose and velocities (world frame).
+  struct NewGrain {
+    int shape = 0;
+    Vec3 position = Vec3::Zero();
+    Quat orientation = Quat::Identity();
+    Vec3 velocity = Vec3::Zero(), angularVelocity = Vec3::Zero();
+  };
+  /// Removes the grains `removed` (indices, any order, each once) and appends `added`, as
+  /// stage 2b does for outlets and inlets: the grains kept keep their order, contacts and
+  /// histories; the neighbour lists are rebuilt at the next step, whose forces include the new
+  /// grains (their first half kick has no force). Throws std::invalid_argument, changing
+  /// nothing, for an index or a shape out of range or a repeated index.
+  void changeGrains(const std::vector<int>& removed, const std::vector<NewGrain>& added);
+  /// Grains moved from outside between two steps (positions set): the next step rebuilds the
+  /// neighbour lists (and wraps the grains into a periodic cell) before finding contacts.
+  void grainsMoved() { listsStale_ = true; }
+
   // ---- state ----
   const std::vector<Shape>& shapes() const { return shapes_; }
   const GrainSet& grains() const { return grains_; }
