@@ -58,11 +58,16 @@ class PySimulation {
  public:
   PySimulation(const std::string& path, int threads) : threads_(checkedThreads(threads)), caseFile_(path) {
     LoadedCase loaded = readCase(path, CaseFormat::Automatic);
-    case_ = std::move(loaded.description);
-    setUpSimulation(case_, sim_);
-    checkTimeStep(case_, sim_, loaded.timeStepKey, false);
-    sim_.initialize();
-    caseText_ = formatState(sim_, case_);
+    setUp(std::move(loaded.description), loaded.timeStepKey);
+  }
+
+  /// A case held in a string (rdem.Case.to_toml()); `name` stands for its file in messages,
+  /// relative paths are taken from the working directory.
+  static std::unique_ptr<PySimulation> fromText(const std::string& text, const std::string& name, int threads) {
+    auto out = std::unique_ptr<PySimulation>(new PySimulation(threads));
+    out->caseFile_ = name;
+    out->setUp(readCaseText(text, name), "simulation.time_step");
+    return out;
   }
 
   /// The run saved in directory/checkpoint.bin by save_checkpoint() or `rdem run`, continued
@@ -278,6 +283,13 @@ class PySimulation {
 
  private:
   explicit PySimulation(int threads) : threads_(checkedThreads(threads)) {}
+  void setUp(CaseDescription description, const std::string& timeStepKey) {
+    case_ = std::move(description);
+    setUpSimulation(case_, sim_);
+    checkTimeStep(case_, sim_, timeStepKey, false);
+    sim_.initialize();
+    caseText_ = formatState(sim_, case_);
+  }
   /// An (n, 3) array of finite numbers, or a ValueError naming `what` and the grain.
   static void checkedRows(const char* what, const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
                           int n) {
@@ -399,6 +411,8 @@ void bindSimulation(py::module_& m) {
   py::class_<S>(m, "Simulation",
                 "A case set up as `rdem run` sets it up: Simulation(path, threads=1), then step(n) or run()")
       .def(py::init<const std::string&, int>(), py::arg("path"), py::arg("threads") = 1)
+      .def_static("from_text", &S::fromText, py::arg("text"), py::arg("name") = "<rdem.Case>", py::arg("threads") = 1,
+                  "a case held in a string (rdem.Case.to_toml()); `name` stands for its file in error messages")
       .def_static("resume", &S::resume, py::arg("directory"), py::arg("threads") = 1,
                   "the run saved in directory/checkpoint.bin (save_checkpoint or `rdem run`), continued bitwise")
       .def("save_checkpoint", &S::saveCheckpoint, py::arg("directory"),

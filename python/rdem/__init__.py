@@ -18,9 +18,10 @@ command line does; rdem.SimulationError (a RuntimeError) a run that blew up.
 from ._rdem import CONTACT_TYPES, InputError, Shape, Simulation, SimulationError, generator_names  # noqa: F401
 from ._rdem import _compact, _sweep
 from . import shapes  # noqa: F401
+from .case import Case  # noqa: F401
 import json as _json
 
-__all__ = ["CONTACT_TYPES", "InputError", "Shape", "Simulation", "SimulationError", "compact", "generator_names",
+__all__ = ["CONTACT_TYPES", "Case", "InputError", "Shape", "Simulation", "SimulationError", "compact", "generator_names",
            "shapes", "sweep"]
 
 

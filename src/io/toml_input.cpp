@@ -90,9 +90,9 @@ double TomlTable::number(const std::string& key, double defaultValue, double lo,
   const bool belowHi = hiIncluded ? x <= hi : x < hi;
   if (!aboveLo || !belowHi) {
     std::string range =
-        std::string(loIncluded ? "[" : "(") + describe(lo) + ", " + describe(hi) + (hiIncluded ? "]" : ")");
+        "in " + std::string(loIncluded ? "[" : "(") + describe(lo) + ", " + describe(hi) + (hiIncluded ? "]" : ")");
     if (std::isinf(hi)) range = std::string(loIncluded ? ">= " : "> ") + describe(lo);
-    fail(key, "must be in " + range + " (got " + describe(x) + ")");
+    fail(key, "must be " + range + " (got " + describe(x) + ")");
   }
   return x;
 }
