@@ -13,23 +13,20 @@ This notebook builds a case (150 frictional spheres of three sizes poured into a
 walls under gravity), runs it with the engine itself (`import rdem`), shows the packing with
 matplotlib and computes the distribution of the contact normals.
 Run it from the repository with `PYTHONPATH=build/python jupyter notebook examples/python/packing.ipynb`."""),
-    new_code_cell("""import pathlib, tempfile
-import numpy as np
+    new_code_cell("""import numpy as np
 import matplotlib.pyplot as plt
 import rdem
 
 sizes = {"small": 0.4, "middle": 0.5, "large": 0.6}   # radii
-case = ["[simulation]\\nduration = 16.0\\ngravity = [0, 0, -1]\\nseed = 3\\n",
-        "[material]\\ndensity = 1.0\\nkn = 5000.0\\nen = 0.3\\nmu = 0.4\\n"]
+case = rdem.Case(duration=16.0, gravity=[0, 0, -1], seed=3)          # [simulation]
+case.set("material", density=1.0, kn=5000.0, en=0.3, mu=0.4)
 for name, r in sizes.items():
-    case.append(f'[[shape]]\\nname = "{name}"\\nkind = "sphere"\\nradius = {r}\\n')
-    case.append(f'[[insert]]\\nshape = "{name}"\\ncount = 50\\nbox_min = [-2.4, -2.4, 0.6]\\nbox_max = [2.4, 2.4, 24.0]\\n')
+    case.shape(name, rdem.shapes.sphere(radius=r))
+    case.add("insert", shape=name, count=50, box_min=[-2.4, -2.4, 0.6], box_max=[2.4, 2.4, 24.0])
 for point, normal in [((0, 0, 0), (0, 0, 1)), ((-3, 0, 0), (1, 0, 0)), ((3, 0, 0), (-1, 0, 0)),
                       ((0, -3, 0), (0, 1, 0)), ((0, 3, 0), (0, -1, 0))]:
-    case.append(f"[[wall]]\\npoint = {list(point)}\\nnormal = {list(normal)}\\n")
-path = pathlib.Path(tempfile.mkdtemp()) / "case.toml"
-path.write_text("\\n".join(case))
-sim = rdem.Simulation(str(path), threads=1)
+    case.add("wall", point=point, normal=normal)
+sim = case.simulation(threads=1)          # the TOML of case.to_toml(), read as rdem run reads it
 print(len(sim), "grains, time step", sim.time_step)"""),
     new_code_cell("""times, energies = [], []
 def record(s):
