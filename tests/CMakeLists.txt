@@ -67,6 +67,7 @@ set(RDEM_TEST_SOURCES
   run/test_compaction_options.cpp
   run/test_run_loop.cpp
   run/test_trigger.cpp
+  simulation/test_change_grains.cpp
   simulation/test_determinism.cpp
   simulation/test_stop_criterion.cpp
   simulation/test_stop_estimate.cpp
