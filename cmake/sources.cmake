@@ -76,6 +76,7 @@ set(RDEM_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/run/compaction_summary_observer.cpp
   ${CMAKE_SOURCE_DIR}/src/run/interrupt.cpp
   ${CMAKE_SOURCE_DIR}/src/run/progress_line.cpp
+  ${CMAKE_SOURCE_DIR}/src/run/run_checkpoint.cpp
   ${CMAKE_SOURCE_DIR}/src/run/run_loop.cpp
   ${CMAKE_SOURCE_DIR}/src/run/shape_options.cpp
   ${CMAKE_SOURCE_DIR}/src/run/sweep_run.cpp

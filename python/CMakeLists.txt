@@ -13,7 +13,7 @@ endif()
 
 file(GLOB RDEM_PYTHON_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp)
 pybind11_add_module(rdem_python MODULE ${RDEM_PYTHON_BINDINGS})
-target_link_libraries(rdem_python PRIVATE rdem_core nlohmann_json::nlohmann_json)
+target_link_libraries(rdem_python PRIVATE rdem_core)
 set(RDEM_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/rdem)
 set_target_properties(rdem_python PROPERTIES OUTPUT_NAME _rdem LIBRARY_OUTPUT_DIRECTORY ${RDEM_PYTHON_PACKAGE})
 

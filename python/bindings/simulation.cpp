@@ -15,7 +15,6 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "analysis/coordination.hpp"
@@ -28,6 +27,7 @@
 #include "io/input_error.hpp"
 #include "io/state_writer.hpp"
 #include "io/time_step_check.hpp"
+#include "run/run_checkpoint.hpp"
 #include "run/thread_limit.hpp"
 #include "simulation/setup.hpp"
 
@@ -75,22 +75,9 @@ class PySimulation {
   static std::unique_ptr<PySimulation> resume(const std::string& directory, int threads) {
     auto out = std::unique_ptr<PySimulation>(new PySimulation(threads));
     const std::string file = checkpointPath(directory);
-    const Checkpoint checkpoint = readCheckpoint(file);
-    if (checkpoint.command != "run")
-      throw InputError(file, 0, "command",
-                       "this checkpoint belongs to `rdem " + checkpoint.command + "`, not to a run of a case");
-    try {
-      const nlohmann::json j = nlohmann::json::parse(checkpoint.options);
-      out->caseText_ = j.at("case").get<std::string>();
-      out->caseFile_ = j.at("case_file").get<std::string>();
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(file, 0, "options", std::string("the saved options cannot be read: ") + e.what());
-    }
-    out->case_ = readCaseText(out->caseText_, file + " (its case)");
-    out->case_.grains.clear();
-    out->case_.insertions.clear();
-    setUpSimulation(out->case_, out->sim_);
-    out->sim_.restore(checkpoint.simulation);
+    const RunCheckpointOptions saved = restoreRunCheckpoint(file, readCheckpoint(file), out->case_, out->sim_);
+    out->caseText_ = saved.caseText;
+    out->caseFile_ = saved.caseFile;
     return out;
   }
 
@@ -98,15 +85,11 @@ class PySimulation {
   /// `rdem run --resume directory` continue bitwise; written atomically.
   void saveCheckpoint(const std::string& directory) const {
     std::filesystem::create_directories(directory);
-    nlohmann::json j;  // the options `rdem run` saves (app/run_command.cpp)
-    j["case_file"] = caseFile_;
-    j["case"] = caseText_;
-    j["max_steps"] = 0;
-    j["checkpoint_every"] = 0;
-    j["progress_interval"] = 5.0;
-    j["threads"] = threads_;
-    j["rockable"] = false;
-    writeCheckpoint(checkpointPath(directory), Checkpoint{"run", j.dump(1), sim_.restartState(), {}});
+    RunCheckpointOptions saved;  // as `rdem run` saves them
+    saved.caseFile = caseFile_;
+    saved.caseText = caseText_;
+    saved.threads = threads_;
+    writeCheckpoint(checkpointPath(directory), Checkpoint{"run", saved.toJson(), sim_.restartState(), {}});
   }
 
   /// n steps with the GIL released; Ctrl-C (or any pending Python signal) stops between two
@@ -138,8 +121,10 @@ class PySimulation {
   /// stops the run. Returns the steps made.
   long run(py::object self, double until, const py::object& callback, long every) {
     if (every < 1) throw py::value_error("run(): every must be >= 1, not " + std::to_string(every));
-    const double end = std::isnan(until) ? case_.startTime + case_.duration : until;
-    const long last = static_cast<long>(std::ceil((end - case_.startTime) / sim_.timeStep() - 1e-9)) + case_.startStep;
+    const long last =
+        std::isnan(until)
+            ? caseEndStep(case_, sim_.timeStep())
+            : case_.startStep + static_cast<long>(std::ceil((until - case_.startTime) / sim_.timeStep() - 1e-9));
     const long first = sim_.stepCount();
     while (sim_.stepCount() < last) {
       step(std::min(every, last - sim_.stepCount()));

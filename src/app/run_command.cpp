@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -16,7 +15,6 @@
 #include <optional>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
 
 #include "analysis/contact_counts.hpp"
 #include "app/commands.hpp"
@@ -34,6 +32,7 @@
 #include "run/checkpoint_observer.hpp"
 #include "run/interrupt.hpp"
 #include "run/progress_observer.hpp"
+#include "run/run_checkpoint.hpp"
 #include "run/run_loop.hpp"
 #include "run/timeseries_observer.hpp"
 #include "run/vtk_observer.hpp"
@@ -52,20 +51,6 @@ struct RunOptions {
   long vtkEvery = -1;      ///< -1: [output] vtk_every of the case
   int vtkResolution = -1;  ///< -1: [output] vtk_resolution of the case
 };
-
-/// What a checkpoint of `rdem run` keeps besides the simulation: the case as it was at the
-/// start, written out whole (shapes included), and the options that shape the run.
-std::string savedOptions(const std::string& caseText, const RunOptions& o) {
-  nlohmann::json j;
-  j["case_file"] = o.caseFile;
-  j["case"] = caseText;
-  j["max_steps"] = o.maxSteps;
-  j["checkpoint_every"] = o.checkpointEvery;
-  j["progress_interval"] = o.progressInterval;
-  j["threads"] = o.threads;
-  j["rockable"] = o.rockable;
-  return j.dump(1);
-}
 
 constexpr const char* kRockableSubdirectory = "rockable";
 
@@ -98,31 +83,15 @@ Prepared prepare(const CLI::App& command, RunOptions& o, Simulation& sim) {
   }
   refuseOptionsFixedByTheCheckpoint(command, checkpointPath(o.resumeDirectory));
   const std::string file = checkpointPath(o.resumeDirectory);
-  const Checkpoint checkpoint = readCheckpoint(file);
-  if (checkpoint.command != "run")
-    throw InputError(file, 0, "command",
-                     "this checkpoint belongs to `rdem " + checkpoint.command + "`; resume it with that command");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(checkpoint.options);
-    p.caseText = j.at("case").get<std::string>();
-    o.caseFile = j.at("case_file").get<std::string>();
-    // --max-steps is not inherited: a resumed run goes on to the case's duration unless told.
-    if (command.get_option("--checkpoint-every")->count() == 0)
-      o.checkpointEvery = j.at("checkpoint_every").get<long>();
-    if (command.get_option("--progress-interval")->count() == 0)
-      o.progressInterval = j.at("progress_interval").get<double>();
-    if (command.get_option("--threads")->count() == 0) o.threads = j.at("threads").get<int>();
-    o.rockable = j.at("rockable").get<bool>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file, 0, "options", std::string("the saved options cannot be read: ") + e.what());
-  }
-  p.c = readCaseText(p.caseText, file + " (its case)");
-  p.c.grains.clear();
-  p.c.insertions.clear();
+  const RunCheckpointOptions saved = restoreRunCheckpoint(file, readCheckpoint(file), p.c, sim);
+  p.caseText = saved.caseText;
+  o.caseFile = saved.caseFile;
+  // --max-steps is not inherited: a resumed run goes on to the case's duration unless told.
+  if (command.get_option("--checkpoint-every")->count() == 0) o.checkpointEvery = saved.checkpointEvery;
+  if (command.get_option("--progress-interval")->count() == 0) o.progressInterval = saved.progressInterval;
+  if (command.get_option("--threads")->count() == 0) o.threads = saved.threads;
+  o.rockable = saved.rockable;
   p.directory = o.resumeDirectory;
-  setUpSimulation(p.c, sim);
-  sim.restore(checkpoint.simulation);
   return p;
 }
 
@@ -178,7 +147,7 @@ int runCase(const CLI::App& command, RunOptions options) {
 
   const auto path = [&](const char* name) { return (std::filesystem::path(p.directory) / name).string(); };
   // The case's duration counts from its start (start_step), also when resumed.
-  const long endStep = c.startStep + static_cast<long>(std::ceil(c.duration / sim.timeStep() - 1e-9));
+  const long endStep = caseEndStep(c, sim.timeStep());
   const long lastStep = options.maxSteps > 0 ? std::min(endStep, c.startStep + options.maxSteps) : endStep;
   if (!options.quiet)
     std::cerr << "rdem: " << sim.grains().size() << " grains, " << sim.shapes().size() << " shape(s), time step "
@@ -187,7 +156,9 @@ int runCase(const CLI::App& command, RunOptions options) {
               << (resumed ? ", resumed from " + checkpointPath(p.directory) : "") << "\n";
   double grainVolume = 0.0;
   for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
-  const std::string optionsJson = savedOptions(p.caseText, options);
+  RunCheckpointOptions saved{options.caseFile,         p.caseText,      options.maxSteps, options.checkpointEvery,
+                             options.progressInterval, options.threads, options.rockable};
+  const std::string optionsJson = saved.toJson();
   RunLoop loop(sim, lastStep);
   loop.add<TimeSeriesObserver>(path("timeseries.csv"), sim, resumed,
                                Trigger::everySteps(c.output.every, c.startStep).orElse(Trigger::atStep(endStep)));
