@@ -15,7 +15,6 @@
 #include <optional>
 #include <sstream>
 
-
 #include "analysis/contact_counts.hpp"
 #include "app/commands.hpp"
 #include "app/resume_options.hpp"
