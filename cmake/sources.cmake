@@ -94,5 +94,6 @@ set(RDEM_CLI_SOURCES
   ${CMAKE_SOURCE_DIR}/src/app/shape_info_command.cpp
   ${CMAKE_SOURCE_DIR}/src/app/shape_cli.cpp
   ${CMAKE_SOURCE_DIR}/src/app/sweep_command.cpp
+  ${CMAKE_SOURCE_DIR}/src/app/thread_waiting.cpp
   ${CMAKE_SOURCE_DIR}/src/app/tool_path.cpp
 )

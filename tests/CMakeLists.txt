@@ -17,6 +17,7 @@ set(RDEM_TEST_SOURCES
   app/test_progress.cpp
   app/test_render_out.cpp
   app/test_resume.cpp
+  app/test_thread_waiting.cpp
   app/test_rockable_run.cpp
   app/test_vtk_commands.cpp
   boundary/test_boundary_contract.cpp
@@ -78,6 +79,7 @@ set(RDEM_TEST_SOURCES
 set(RDEM_NON_UNIT_TEST_SOURCES
   app/test_interrupt.cpp
   app/test_resume.cpp
+  app/test_thread_waiting.cpp
   app/test_vtk_commands.cpp
   io/vtk/test_vtk_paraview.cpp
   physics/test_binary_collision.cpp

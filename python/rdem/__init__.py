@@ -15,6 +15,28 @@ rdem.compact and rdem.sweep take the options of `rdem compact` as keywords, with
 Errors: rdem.InputError (a ValueError) names the file, line and key of bad input, as the
 command line does; rdem.SimulationError (a RuntimeError) a run that blew up.
 """
+import os as _os
+
+# How OpenMP threads wait, chosen before libgomp is loaded, as the rdem executable chooses
+# (src/app/thread_waiting.hpp): a short spin on an idle machine, an immediate sleep when other
+# tasks are runnable, unless the user chose.
+def _choose_thread_waiting():
+    if "OMP_WAIT_POLICY" in _os.environ or "GOMP_SPINCOUNT" in _os.environ:
+        return
+    running = 0
+    try:
+        with open("/proc/stat") as f:
+            running = next((int(line.split()[1]) for line in f if line.startswith("procs_running")), 0)
+    except (OSError, ValueError):
+        pass
+    if running > 1:
+        _os.environ["OMP_WAIT_POLICY"] = "passive"
+    else:
+        _os.environ["GOMP_SPINCOUNT"] = "1000"
+
+
+_choose_thread_waiting()
+
 from ._rdem import CONTACT_TYPES, InputError, Shape, Simulation, SimulationError, generator_names  # noqa: F401
 from ._rdem import _compact, _sweep
 from . import shapes  # noqa: F401

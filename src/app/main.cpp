@@ -1,3 +1,10 @@
+// The rdem executable. libgomp reads how its threads wait from the environment when it is
+// loaded, before main: when the user has not chosen, main sets rdem's choice
+// (app/thread_waiting.hpp) and starts itself again with it, once.
 #include "app/cli.hpp"
+#include "app/thread_waiting.hpp"
 
-int main(int argc, char** argv) { return rdem::runCommandLine(argc, argv); }
+int main(int argc, char** argv) {
+  rdem::restartWithThreadWaitingChosen(argv);
+  return rdem::runCommandLine(argc, argv);
+}
