@@ -309,8 +309,11 @@ py::array_t<double> matrix(const Mat3& m) {
 
 /// analysis/coordination.hpp as a dict: over the grains centred in the ball (centre,
 /// core_radius), all grains when core_radius <= 0.
-py::dict coordination(const Simulation& sim, const std::array<double, 3>& centre, double coreRadius) {
-  const Coordination c = measureCoordination(sim, Vec3(centre[0], centre[1], centre[2]), coreRadius);
+py::dict coordination(const Simulation& sim, const std::array<double, 3>& centre, double coreRadius,
+                      double forceThreshold) {
+  if (!(forceThreshold >= 0.0)) throw py::value_error("coordination: force_threshold must be >= 0");
+  const Coordination c =
+      measureCoordination(sim, Vec3(centre[0], centre[1], centre[2]), coreRadius, {}, forceThreshold);
   py::dict d;
   d["Z"] = c.Z;
   d["Zc"] = c.Zc;
@@ -423,12 +426,14 @@ void bindSimulation(py::module_& m) {
            "overlapping), force (on i)")
       .def(
           "coordination",
-          [](const S& s, const std::array<double, 3>& centre, double coreRadius) {
-            return coordination(s.sim(), centre, coreRadius);
+          [](const S& s, const std::array<double, 3>& centre, double coreRadius, double forceThreshold) {
+            return coordination(s.sim(), centre, coreRadius, forceThreshold);
           },
           py::arg("centre") = std::array<double, 3>{0.0, 0.0, 0.0}, py::arg("core_radius") = 0.0,
+          py::arg("force_threshold") = 0.0,
           "Z, Zc (eq. 8), rattlers, N_s/N_d/N_t... of the grains centred within core_radius of centre "
-          "(all grains when core_radius <= 0), as `rdem compact` reports them")
+          "(all grains when core_radius <= 0), as `rdem compact` reports them; contacts whose normal force is at "
+          "most force_threshold are left out")
       .def(
           "packing_fraction",
           [](const S& s, double coreRadius, int points) { return packingFractionOf(s.sim(), coreRadius, points); },

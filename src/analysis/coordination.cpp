@@ -29,7 +29,7 @@ constexpr int kMinimumContacts = 4;
 }  // namespace
 
 Coordination measureCoordination(const Simulation& sim, const Vec3& center, double coreRadius,
-                                 const ClassificationTolerances& tolerances) {
+                                 const ClassificationTolerances& tolerances, double forceThreshold) {
   const GrainSet& grains = sim.grains();
   const int n = grains.size();
   const std::vector<Contact>& contacts = sim.grainContacts().contacts();
@@ -54,7 +54,7 @@ Coordination measureCoordination(const Simulation& sim, const Vec3& center, doub
     const Contact* heaviest = nullptr;
     for (size_t m = k; m < end; ++m) {
       const Contact& c = contacts[m];
-      if (!(c.normalForce > 0.0)) continue;
+      if (!(c.normalForce > forceThreshold)) continue;
       if (c.geometry.weight >= 0.5f) pairLoaded.push_back(c);
       if (!heaviest || c.geometry.weight > heaviest->geometry.weight) heaviest = &c;
     }
@@ -87,7 +87,7 @@ Coordination measureCoordination(const Simulation& sim, const Vec3& center, doub
 
   std::vector<int> boundaryLoaded(n, 0);
   for (const Contact& c : sim.boundaryContacts().contacts())
-    if (c.normalForce > 0.0) {
+    if (c.normalForce > forceThreshold) {
       ++boundaryLoaded[c.i];
       ++result.boundaryContacts;
     }

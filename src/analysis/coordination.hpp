@@ -50,8 +50,9 @@ struct Coordination {
   double meanOverlapCore = 0.0, maxOverlapCore = 0.0;
 };
 
-/// coreRadius <= 0: the core means are those of all grains.
+/// coreRadius <= 0: the core means are those of all grains. A contact carries force when its
+/// normal force exceeds forceThreshold (0: any push; a larger one leaves out the weakest).
 Coordination measureCoordination(const Simulation& sim, const Vec3& center, double coreRadius,
-                                 const ClassificationTolerances& tolerances = {});
+                                 const ClassificationTolerances& tolerances = {}, double forceThreshold = 0.0);
 
 }  // namespace rdem

@@ -203,6 +203,10 @@ def test_a_cubic_lattice_has_its_closed_form_stress_fabric_and_coordination(tmp_
     assert sf["fabric_anisotropy"] == pytest.approx(0.0, abs=1e-12)
     z = sim.coordination()
     assert z["Z_all_grains"] == pytest.approx(6.0) and z["rattlers"] == 0
+    # Every contact carries f = k_n d: a threshold just below keeps them all, just above none.
+    assert sim.coordination(force_threshold=0.999 * kn * d)["Z_all_grains"] == pytest.approx(6.0)
+    below = sim.coordination(force_threshold=1.001 * kn * d)
+    assert below["Z_all_grains"] == 0.0 and below["rattlers"] == n**3
 
 
 def test_a_callback_stops_a_run(case):
