@@ -347,9 +347,7 @@ py::dict packingFractionOf(const Simulation& sim, double coreRadius, int pointsA
       throw py::value_error(
           "packing_fraction: the case has no volume to measure it in (a pressure sphere, a "
           "periodic cell or a box of walls)");
-    double grains = 0.0;
-    for (int g = 0; g < sim.grains().size(); ++g) grains += sim.shapes()[sim.grains().shape[g]].volume;
-    phi.global = phi.core = grains / volume;
+    phi.global = phi.core = totalGrainVolume(sim) / volume;
   }
   py::dict d;
   d["phi"] = phi.global;

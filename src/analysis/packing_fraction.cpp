@@ -40,13 +40,17 @@ bool insideRShape(const PosedShape& grain, const Vec3& x) {
   return insideEveryFace;  // solid skeleton (convex, outward normals): inside all planes
 }
 
+double totalGrainVolume(const Simulation& sim) {
+  double volume = 0.0;
+  for (int g = 0; g < sim.grains().size(); ++g) volume += sim.shapes()[sim.grains().shape[g]].volume;
+  return volume;
+}
+
 PackingFraction measurePackingFraction(const Simulation& sim, double coreRadius, int pointsAcrossCore) {
   const PressureSphere& sphere = sim.pressureSphere();
   const GrainSet& grains = sim.grains();
   PackingFraction p;
-  double volume = 0.0;
-  for (int g = 0; g < grains.size(); ++g) volume += sim.shapes()[grains.shape[g]].volume;
-  p.global = volume / sphere.volume();
+  p.global = totalGrainVolume(sim) / sphere.volume();
   p.coreRadius = coreRadius;
   if (coreRadius <= 0.0) return p;
 

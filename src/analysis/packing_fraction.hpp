@@ -18,6 +18,9 @@ struct PackingFraction {
   double coreError = 0.0;  ///< sqrt(core (1 - core) / corePoints), an order of magnitude
 };
 
+/// The sum of the grains' volumes.
+double totalGrainVolume(const Simulation& sim);
+
 /// Needs a pressure sphere. pointsAcrossCore: lattice points along the core's diameter.
 PackingFraction measurePackingFraction(const Simulation& sim, double coreRadius, int pointsAcrossCore = 100);
 

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "analysis/contact_counts.hpp"
+#include "analysis/packing_fraction.hpp"
 #include "app/commands.hpp"
 #include "app/resume_options.hpp"
 #include "io/atomic_file.hpp"
@@ -153,8 +154,7 @@ int runCase(const CLI::App& command, RunOptions options) {
               << sim.timeStep() << " (shortest collision time " << sim.shortestCollisionTime() << "), steps "
               << sim.stepCount() << " to " << lastStep
               << (resumed ? ", resumed from " + checkpointPath(p.directory) : "") << "\n";
-  double grainVolume = 0.0;
-  for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
+  const double grainVolume = totalGrainVolume(sim);
   RunCheckpointOptions saved{options.caseFile,         p.caseText,      options.maxSteps, options.checkpointEvery,
                              options.progressInterval, options.threads, options.rockable};
   const std::string optionsJson = saved.toJson();

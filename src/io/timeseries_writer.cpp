@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "analysis/contact_counts.hpp"
+#include "analysis/packing_fraction.hpp"
 #include "analysis/stress_fabric.hpp"
 #include "boundary/wall_box.hpp"
 #include "support/parallel.hpp"
@@ -52,7 +53,7 @@ TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const Simulation& si
       shearColumns_(sim.lattice().sheared() && averagingVolume(sim) > 0.0),
       exchangeColumns_(std::any_of(sim.boundaries().begin(), sim.boundaries().end(),
                                    [](const Boundary& b) { return exchangesGrains(b); })) {
-  grainVolume_ = grainVolume(sim);
+  grainVolume_ = totalGrainVolume(sim);
   std::string header =
       "step,time,kinetic_energy,elastic_energy,potential_energy,contacts,vertex_vertex,vertex_edge,vertex_face,"
       "edge_edge,wall_contacts,neighbor_pairs";
@@ -91,14 +92,8 @@ TimeSeriesWriter::TimeSeriesWriter(const std::string& path, const Simulation& si
   out_ << kept << std::setprecision(std::numeric_limits<double>::max_digits10);
 }
 
-double TimeSeriesWriter::grainVolume(const Simulation& sim) {
-  double volume = 0.0;
-  for (int g = 0; g < sim.grains().size(); ++g) volume += sim.shapes()[sim.grains().shape[g]].volume;
-  return volume;
-}
-
 void TimeSeriesWriter::write(const Simulation& sim) {
-  if (exchangeColumns_) grainVolume_ = grainVolume(sim);  // grains come and go
+  if (exchangeColumns_) grainVolume_ = totalGrainVolume(sim);  // grains come and go
   const ContactCounts n = countContacts(sim);
   out_ << sim.stepCount() << ',' << sim.time() << ',' << sim.kineticEnergy() << ',' << sim.elasticEnergy() << ','
        << sim.potentialEnergy() << ',' << n.grainGrain << ',' << n.of(ContactKind::VertexVertex) << ','

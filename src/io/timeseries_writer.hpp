@@ -39,7 +39,6 @@ class TimeSeriesWriter {
  private:
   void writeBoxColumns(const Simulation& sim, const StressAndFabric& sf);
   static bool isPlaneWall(const Boundary& b);
-  static double grainVolume(const Simulation& sim);
   std::string path_, partial_;
   std::ofstream out_;
   bool finished_ = false;

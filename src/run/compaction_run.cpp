@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "analysis/packing_fraction.hpp"
 #include "analysis/stress_fabric.hpp"
 #include "io/atomic_file.hpp"
 #include "io/earlier_run.hpp"
@@ -86,8 +87,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   if (run.vtkEvery > 0) loop.add<VtkObserver>(path("vtk"), sim, run.vtkEvery, run.vtkResolution, resumed);
   loop.add<TimeSeriesObserver>(path("timeseries.csv"), sim, resumed, Trigger::everySteps(run.sampleEvery));
   const StopObserver& sampled = loop.add<StopObserver>(stop, run.stop, run.sampleEvery);
-  double grainVolume = 0.0;
-  for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
+  const double grainVolume = totalGrainVolume(sim);
   loop.add<ProgressObserver>(
       run.quiet, run.progressInterval, Trigger::everySteps(run.sampleEvery),
       [&](const Simulation& sim, const RunControl& loop) {

@@ -15,8 +15,7 @@ void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunContro
   if (how != RunEnd::Completed) return;
   const CompactionSettings& s = run_.settings;
   const double wall = wallSeconds_();
-  double grainVolume = 0.0;
-  for (int g = 0; g < sim.grains().size(); ++g) grainVolume += sim.shapes()[sim.grains().shape[g]].volume;
+  const double grainVolume = totalGrainVolume(sim);
 
   // In the membrane: the core ball keeps off the wall. In a periodic cell every grain is in
   // the bulk: the core is the whole cell, Phi_core = Phi (exact, no sampling).
