@@ -12,6 +12,31 @@ namespace rdem {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+/// A point's summary made with other physics than the sweep asks for (the folder's name holds
+/// only the shape, alpha and seed) is refused rather than reused. Throws InputError.
+void refuseOtherPhysics(const std::string& file, const CompactionSummary& done, const CompactionSettings& asked) {
+  const auto differ = [&](const char* key, double made, double wanted) {
+    if (made == wanted) return;
+    std::ostringstream why;
+    why.precision(17);
+    why << "the point was made with " << key << " = " << made << ", this sweep asks for " << wanted
+        << "; remove its folder or run the sweep with the same options";
+    throw InputError(file, 0, key, why.str());
+  };
+  differ("np", done.np, asked.count);
+  differ("seed", static_cast<double>(done.seed), static_cast<double>(asked.seed));
+  differ("mu", done.mu, asked.friction);
+  differ("en", done.en, asked.restitution);
+  differ("pressure", done.pressure, asked.pressure);
+  differ("stiffness_level", done.stiffnessLevel, asked.stiffnessLevel);
+  differ("viscous_damping", done.viscousDamping, asked.viscousDamping);
+  differ("periodic", done.periodic, asked.periodic);
+}
+
+}  // namespace
+
 std::string sweepPointName(const std::string& shape, double alpha, std::uint64_t seed) {
   std::ostringstream name;
   name << shape << "_a" << alpha << "_s" << seed;
@@ -30,8 +55,10 @@ std::vector<CompactionRun> sweepPoints(const CompactionOptions& options) {
 CompactionSummary runSweepPoint(const CompactionRun& run, void (*log)(const std::string&)) {
   const std::string summary = (fs::path(run.outDirectory) / "summary.json").string();
   if (fs::exists(summary)) {
+    CompactionSummary done = readSummary(summary);
+    refuseOtherPhysics(summary, done, run.settings);
     if (log) log(run.outDirectory + " already done, skipped");
-    return readSummary(summary);
+    return done;
   }
   return runOrResumeCompaction(run, log);
 }

@@ -101,6 +101,11 @@ def test_a_sweep_writes_its_table_and_reads_back_the_points_done(tmp_path):
     assert float(table[1]["Zc"]) == rows[1]["Zc"]
     again = rdem.sweep([1.0, 2.0], seeds=[1], out=tmp_path / "sweep", shape="hexapod", np=40)
     assert again == rows  # read from the summaries, not rerun (the wall time would differ)
+    # A point made with other physics is refused, not reused (its folder name holds only
+    # the shape, alpha and seed).
+    with pytest.raises(rdem.InputError, match=r"summary\.json: key 'np': the point was made with np = 40, this "
+                                              r"sweep asks for 41"):
+        rdem.sweep([1.0, 2.0], seeds=[1], out=tmp_path / "sweep", shape="hexapod", np=41)
 
 
 def test_the_packing_fraction_of_a_periodic_cubic_lattice(tmp_path):
