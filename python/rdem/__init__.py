@@ -57,7 +57,8 @@ def compact(out="compaction", quiet=True, **options):
 
 def sweep(alphas, seeds=(1,), out="sweep", quiet=True, **options):
     """One compaction per aspect ratio and seed into out/<shape>_a<alpha>_s<seed>/, as
-    `rdem sweep` runs them (a point already done is read back, an interrupted one continued),
+    `rdem sweep` runs them (a point already done is read back, refused with rdem.InputError
+    when made with other physics; an interrupted one continued),
     and out/sweep.csv; returns the summaries as a list of dicts, alphas first, then seeds."""
     rows = _sweep(_json.dumps(dict(options, out=str(out), quiet=quiet)), [float(a) for a in alphas],
                   [int(s) for s in seeds])
