@@ -29,6 +29,10 @@ void addCompactionOptions(CLI::App& c, CompactionOptions& o, bool withAlphaList)
   c.add_option("--pressure", o.pressure, "confining pressure p (grain density is 1)")->capture_default_str();
   c.add_option("--stiffness-level", o.stiffnessLevel, "k_n / (p d); >= 1e3 keeps grains effectively rigid")
       ->capture_default_str();
+  c.add_option("--stiffen", o.stiffen,
+               "once the criterion holds, the contacts this many times stiffer (dt / sqrt of it) and the criterion "
+               "again: the packing's rigid-grain limit (1: no stiffening phase)")
+      ->capture_default_str();
   c.add_option("--threads", o.threads, "OpenMP threads for every stage of the step (the result does not depend on it)")
       ->capture_default_str();
   c.add_option("--max-steps", o.maxSteps, "stop after this many steps if the energy criterion has not")

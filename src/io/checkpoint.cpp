@@ -27,7 +27,9 @@ constexpr char kMagic[8] = {'R', 'D', 'E', 'M', 'C', 'K', 'P', 'T'};
 // resistance) after the boundary contacts; older files read with none.
 // Version 6 added the periodic cell's normal-stress control (boundary/periodic_cell.hpp,
 // archived after its earlier fields); older files read with none.
-constexpr std::uint32_t kVersion = 6;
+// Version 7 added the command's phase (the last field: a compaction's soft-phase record once
+// it is stiffened); older files read with none, the first phase.
+constexpr std::uint32_t kVersion = 7;
 constexpr std::uint32_t kByteOrder = 0x01020304;
 
 std::uint64_t fnv1a(const char* data, size_t size) {
@@ -270,6 +272,7 @@ std::string encodeCheckpoint(const Checkpoint& c) {
   e.put(c.stop.elasticChange);
   e.put(c.stop.reason);
   e.put(c.wallSeconds);
+  e.put(c.phase);
   const std::uint64_t sum = fnv1a(e.bytes().data(), e.bytes().size());
   e.put(sum);
   return std::move(e.bytes());
@@ -351,6 +354,10 @@ Checkpoint decodeCheckpoint(const std::string& bytes, const std::string& file) {
   if (version >= 3) {
     d.field("wall time");
     c.wallSeconds = d.get<double>();
+  }
+  if (version >= 7) {
+    d.field("phase");
+    c.phase = d.getString();
   }
   if (!d.atEnd()) d.fail("bytes left over after the last field");
   return c;

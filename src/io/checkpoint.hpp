@@ -24,6 +24,10 @@ struct Checkpoint {
   /// Wall time of the run from its start to this checkpoint, over all its legs, so that a
   /// resumed compaction reports the whole cost. Version 3; read as 0 from older files.
   double wallSeconds = 0.0;
+  /// Where a command of several phases is (JSON; empty in its first phase): a compaction's
+  /// record of its soft phase once its contacts are stiffened (run/compaction_run.hpp).
+  /// Version 7; read as empty from older files.
+  std::string phase{};
 };
 
 /// The checkpoint file of an output directory.

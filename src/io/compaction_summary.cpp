@@ -79,6 +79,7 @@ const std::vector<Field>& fields() {
       field("en", &CompactionSummary::en),
       field("pressure", &CompactionSummary::pressure),
       field("stiffness_level", &CompactionSummary::stiffnessLevel),
+      optionalField("stiffen", &CompactionSummary::stiffen),
       field("seed", &CompactionSummary::seed),
       field("threads", &CompactionSummary::threads),
       field("initial_packing_fraction", &CompactionSummary::initialPackingFraction),
@@ -121,6 +122,12 @@ const std::vector<Field>& fields() {
       field("max_overlap_over_d", &CompactionSummary::maxOverlapOverD),
       optionalField("mean_overlap_core_over_d", &CompactionSummary::meanOverlapCoreOverD),
       optionalField("max_overlap_core_over_d", &CompactionSummary::maxOverlapCoreOverD),
+      optionalField("steps_soft", &CompactionSummary::stepsSoft),
+      optionalField("phi_core_soft", &CompactionSummary::phiCoreSoft),
+      optionalField("Z_soft", &CompactionSummary::ZSoft),
+      optionalField("Zc_soft", &CompactionSummary::ZcSoft),
+      optionalField("isostaticity_soft", &CompactionSummary::isostaticitySoft),
+      optionalField("mean_overlap_over_d_soft", &CompactionSummary::meanOverlapOverDSoft),
       field("stopped_by", &CompactionSummary::stoppedBy),
       field("steps", &CompactionSummary::steps),
       field("simulated_time", &CompactionSummary::simulatedTime),
@@ -131,6 +138,15 @@ const std::vector<Field>& fields() {
 }
 
 }  // namespace
+
+void copySoftPhaseFromFinal(CompactionSummary& s) {
+  s.stepsSoft = s.steps;
+  s.phiCoreSoft = s.phiCore;
+  s.ZSoft = s.Z;
+  s.ZcSoft = s.Zc;
+  s.isostaticitySoft = s.isostaticity;
+  s.meanOverlapOverDSoft = s.meanOverlapOverD;
+}
 
 std::string toJson(const CompactionSummary& s) {
   nlohmann::ordered_json j;
@@ -154,6 +170,9 @@ CompactionSummary readSummary(const std::string& path) {
         throw std::runtime_error(path + ": field '" + f.name + "': " + e.what());
       }
     }
+    // A summary written before the stiffening phase existed describes one phase: its soft
+    // phase is its final packing.
+    if (!j.contains("Zc_soft")) copySoftPhaseFromFinal(s);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not a complete rdem summary: " + e.what());
   }

@@ -16,6 +16,9 @@ struct CompactionSummary {
   double alpha = 1.0, eta = 0.0, d = 1.0;
   int np = 0;
   double mu = 0.0, en = 0.0, pressure = 0.0, stiffnessLevel = 0.0;
+  /// The stiffening factor asked (run/compaction_run.hpp): once the criterion holds, k_n and
+  /// k_t were multiplied by it and the run went on to the criterion again; 1: one phase.
+  double stiffen = 1.0;
   std::uint64_t seed = 0;
   int threads = 1;
   double initialPackingFraction = 0.0, membraneMassRatio = 0.0, timeStep = 0.0;
@@ -38,11 +41,18 @@ struct CompactionSummary {
   double grainPressure = 0.0, grainDeviatoricStress = 0.0, fabricAnisotropy = 0.0;
   double meanOverlapOverD = 0.0, maxOverlapOverD = 0.0;
   double meanOverlapCoreOverD = 0.0, maxOverlapCoreOverD = 0.0;  ///< contacts of two core grains
+  /// The packing at the end of the soft phase (k_n / (p d) = stiffness_level), before the
+  /// stiffening; the final packing's values when there was no stiffening.
+  long stepsSoft = 0;
+  double phiCoreSoft = 0.0, ZSoft = 0.0, ZcSoft = 0.0, isostaticitySoft = 0.0, meanOverlapOverDSoft = 0.0;
   // The run.
   std::string stoppedBy;
   long steps = 0;
   double simulatedTime = 0.0, wallSeconds = 0.0, grainStepsPerSecond = 0.0;
 };
+
+/// Sets the soft phase's fields to the final packing's (a compaction of one phase).
+void copySoftPhaseFromFinal(CompactionSummary& s);
 
 std::string toJson(const CompactionSummary& s);
 void writeSummary(const std::string& path, const CompactionSummary& s);

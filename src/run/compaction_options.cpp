@@ -32,6 +32,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
                                       {"--mu", mu},
                                       {"--en", en},
                                       {"--stiffness-level", stiffnessLevel},
+                                      {"--stiffen", stiffen},
                                       {"--initial-packing-fraction", initialPackingFraction},
                                       {"--membrane-mass", membraneMassRatio},
                                       {"--membrane-speed-limit", membraneSpeedLimit},
@@ -58,6 +59,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   if (contactHandover != kContactHandoverNames[0] && contactHandover != kContactHandoverNames[1])
     bad("--contact-handover", "is \"" + contactHandover + "\"; it must be blend or paper");
   if (!(stiffnessLevel > 0.0)) bad("--stiffness-level", "must be > 0");
+  if (!(stiffen >= 1.0 && stiffen <= 1e4)) bad("--stiffen", "must be in [1, 1e4] (1: no stiffening phase)");
   if (threads < 1 || threads > kMaxThreads) bad("--threads", "must be in [1, " + std::to_string(kMaxThreads) + "]");
   if (maxSteps < 0) bad("--max-steps", "must be >= 0 (0: no limit)");
   if (!(initialPackingFraction >= 0.0 && initialPackingFraction < 0.5))
@@ -101,6 +103,7 @@ CompactionRun CompactionOptions::toRun(double alphaValue, std::uint64_t seedValu
   run.settings.count = np;
   run.settings.pressure = pressure;
   run.settings.stiffnessLevel = stiffnessLevel;
+  run.stiffen = stiffen;
   run.settings.restitution = en;
   run.settings.friction = mu;
   run.settings.contactHandover =
@@ -171,6 +174,7 @@ void visitOptions(Options& o, Visit visit) {
   visit("en", o.en);
   visit("pressure", o.pressure);
   visit("stiffness_level", o.stiffnessLevel);
+  visit("stiffen", o.stiffen);
   visit("threads", o.threads);
   visit("max_steps", o.maxSteps);
   visit("quiet", o.quiet);
@@ -215,6 +219,11 @@ CompactionOptions CompactionOptions::fromJson(const std::string& text, const std
   CompactionOptions o;
   visitOptions(o, [&](const char* key, auto& value) {
     if (!j.contains(key)) {
+      // A checkpoint from before the stiffening phase existed ran without one.
+      if (std::string(key) == "stiffen") {
+        o.stiffen = 1.0;
+        return;
+      }
       // Output cadences, the drag and the skin, added after a checkpoint was written, keep
       // their defaults (a checkpoint from before the drag existed ran without it).
       const std::string k = key;

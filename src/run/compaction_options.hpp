@@ -31,6 +31,9 @@ struct CompactionOptions {
   std::vector<std::uint64_t> seeds{1};  // sweep
   int np = 500;
   double mu = 0.0, en = 0.1, pressure = 1.0, stiffnessLevel = 1e3;
+  /// After the criterion, the contacts this many times stiffer and the criterion again
+  /// (run/compaction_run.hpp); 1: no stiffening phase.
+  double stiffen = 10.0;
   std::string frictionRule = "paper";     ///< eq. 3 (physics/coulomb_friction.hpp)
   std::string contactHandover = "blend";  ///< contact/handover_blend.hpp
   std::uint64_t seed = 1;

@@ -4,14 +4,20 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "analysis/packing_fraction.hpp"
 #include "analysis/stress_fabric.hpp"
 #include "io/atomic_file.hpp"
 #include "io/earlier_run.hpp"
+#include "io/input_error.hpp"
 #include "physics/net_motion.hpp"
 #include "run/checkpoint_observer.hpp"
 #include "run/compaction_summary_observer.hpp"
@@ -30,60 +36,89 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
+// A checkpoint's phase: empty in the soft phase; in the stiffened one, the soft phase's
+// analysis that the final summary reports beside its own.
+std::string phaseJson(const CompactionSummary* softPhase) {
+  if (!softPhase) return "";
+  nlohmann::json j;
+  j["stiffened"] = true;
+  j["steps_soft"] = softPhase->steps;
+  j["phi_core_soft"] = softPhase->phiCore;
+  j["Z_soft"] = softPhase->Z;
+  j["Zc_soft"] = softPhase->Zc;
+  j["isostaticity_soft"] = softPhase->isostaticity;
+  j["mean_overlap_over_d_soft"] = softPhase->meanOverlapOverD;
+  return j.dump();
+}
+
+std::optional<CompactionSummary> softPhaseOf(const Checkpoint& checkpoint, const std::string& file) {
+  if (checkpoint.phase.empty()) return std::nullopt;
+  CompactionSummary soft;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(checkpoint.phase);
+    j.at("steps_soft").get_to(soft.steps);
+    j.at("phi_core_soft").get_to(soft.phiCore);
+    j.at("Z_soft").get_to(soft.Z);
+    j.at("Zc_soft").get_to(soft.Zc);
+    j.at("isostaticity_soft").get_to(soft.isostaticity);
+    j.at("mean_overlap_over_d_soft").get_to(soft.meanOverlapOverD);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file, 0, "phase", std::string("not a compaction's phase record: ") + e.what());
+  }
+  return soft;
+}
+
 Checkpoint makeCheckpoint(const CompactionRun& run, const Simulation& sim, const StopCriterion& stop,
-                          double wallSeconds) {
+                          const CompactionSummary* softPhase, double wallSeconds) {
   Checkpoint c;
   c.wallSeconds = wallSeconds;
   c.command = "compact";
   c.options = run.optionsJson;
   c.simulation = sim.restartState();
   c.stop = stop.state();
+  c.phase = phaseJson(softPhase);
   return c;
 }
 
-}  // namespace
+// The time step of a phase: the fraction of the shortest collision time of its contacts.
+double compactionTimeStep(const CompactionSettings& s, const Simulation& sim) {
+  const double fraction = s.timeStepFraction > 0.0 ? s.timeStepFraction : timeStepFractionFor(s.shape);
+  return fraction * sim.shortestCollisionTime();
+}
 
-CompactionSummary runCompaction(const CompactionRun& run) {
-  const CompactionSettings& s = run.settings;
-  CaseDescription c = compactionCase(s);
-  prepareOutputDirectory(run.outDirectory);
-  if (!run.resume && clearEarlierRun(run.outDirectory, "compact") && !run.quiet)
-    std::cerr << "rdem compact: " << run.outDirectory << " held an earlier run's results: removed\n";
+// The stiffened phase's simulation: the soft phase's state restored into the stiffened case
+// (simulation/compaction_case.hpp), as a resume from a checkpoint of the stiffened phase
+// does, so that both continue alike. The tangential springs are shortened by the factor, so
+// that every contact keeps its tangential force (a stiffer spring holds it stretched less);
+// the normal forces grow by it (the overlaps are the grains' poses) until the packing
+// relaxes.
+void stiffen(std::unique_ptr<Simulation>& sim, const CompactionRun& run, const CaseDescription& stiffCase) {
+  RestartState state = sim->restartState();
+  for (auto* contacts : {&state.grainContacts, &state.boundaryContacts})
+    for (Contact& c : *contacts) c.tangentialSpring /= run.stiffen;
+  sim = std::make_unique<Simulation>();
+  setUpSimulation(stiffCase, *sim);
+  sim->restore(state);
+  stiffenMembrane(sim->boundaries(), run.stiffen);
+  sim->setTimeStep(compactionTimeStep(run.settings, *sim));
+}
+
+struct Leg {
+  RunOutcome outcome;
+  std::optional<CompactionSummary> summary;
+  bool written = false;
+};
+
+// One phase's run loop with its observers; softPhase: the soft phase's analysis when this is
+// the stiffened phase.
+Leg runLeg(Simulation& sim, const CompactionRun& run, const CaseDescription& c, StopCriterion& stop, bool resumed,
+           const CompactionSummary* softPhase, const std::function<double()>& wallSoFar) {
   const auto path = [&](const char* name) { return (std::filesystem::path(run.outDirectory) / name).string(); };
-
-  const auto start = Clock::now();
-  // The wall time of the legs before this one (a resumed run reports its whole cost).
-  const double earlierLegs = run.resume ? run.resume->wallSeconds : 0.0;
-  const auto wallSoFar = [&] { return earlierLegs + seconds(start, Clock::now()); };
-  Simulation sim;
-  StopCriterion stop(run.stop);
-  if (run.resume) {
-    c.insertions.clear();  // the grains come from the checkpoint
-    setUpSimulation(c, sim);
-    sim.restore(run.resume->simulation);
-    stop.restore(run.resume->stop);
-  } else {
-    setUpSimulation(c, sim);
-    removeNetMotion(sim.grains());
-    const double fraction = s.timeStepFraction > 0.0 ? s.timeStepFraction : timeStepFractionFor(s.shape);
-    sim.setTimeStep(fraction * sim.shortestCollisionTime());
-    sim.initialize();
-  }
-  const double placing = seconds(start, Clock::now());
-  if (!run.quiet) {
-    std::cerr << "rdem compact: " << s.count << " " << run.shapeLabel << " (alpha " << run.alpha << ") ";
-    if (run.resume)
-      std::cerr << "resumed at step " << sim.stepCount() << " from " << checkpointPath(run.outDirectory);
-    else
-      std::cerr << "placed in " << placing << " s "
-                << (sim.hasPressureSphere() ? "inside R = " : "in a periodic cell of side ")
-                << (sim.hasPressureSphere() ? sim.pressureSphere().radius : std::cbrt(averagingVolume(sim)));
-    std::cerr << "; dt = " << sim.timeStep() << ", k_n/(p d) = " << s.stiffnessLevel << "\n";
-  }
-
+  // The stiffened phase follows a soft phase that meets the criterion (not one stopped by
+  // --max-steps).
+  const bool anotherPhaseFollows = !softPhase && run.stiffen > 1.0;
   // No last step: the stop criterion ends the run (its max_steps included).
   RunLoop loop(sim, std::numeric_limits<long>::max());
-  const bool resumed = run.resume != nullptr;
   if (run.vtkEvery > 0) loop.add<VtkObserver>(path("vtk"), sim, run.vtkEvery, run.vtkResolution, resumed);
   loop.add<TimeSeriesObserver>(path("timeseries.csv"), sim, resumed, Trigger::everySteps(run.sampleEvery));
   const StopObserver& sampled = loop.add<StopObserver>(stop, run.stop, run.sampleEvery);
@@ -98,19 +133,90 @@ CompactionSummary runCompaction(const CompactionRun& run) {
         const double kinetic = sampled.kinetic(), elastic = sampled.elastic();
         std::ostringstream line;
         line.precision(4);
-        line << "step " << sim.stepCount() << "  t " << sim.time() << "  phi " << grainVolume / averagingVolume(sim)
-             << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts "
-             << sim.grainContacts().size() << "  " << rate << " steps/s  ~" << formatDuration(left / rate) << " left";
+        line << (softPhase ? "stiffened " : "") << "step " << sim.stepCount() << "  t " << sim.time() << "  phi "
+             << grainVolume / averagingVolume(sim) << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY)
+             << "  contacts " << sim.grainContacts().size() << "  " << rate << " steps/s  ~"
+             << formatDuration(left / rate) << " left" << (anotherPhaseFollows ? " in the soft phase" : "");
         return line.str();
       },
       /*atStop=*/true);
-  loop.add<CheckpointObserver>(checkpointPath(run.outDirectory), run.checkpointEvery,
-                               [&](const Simulation& sim) { return makeCheckpoint(run, sim, stop, wallSoFar()); });
-  const auto& summary = loop.add<CompactionSummaryObserver>(run, c, stop, wallSoFar);
-  const RunOutcome outcome = loop.run();
-  if (outcome.end == RunEnd::Interrupted)
-    throw Interrupted(outcome.signal, interruptedMessage(outcome.signal, sim.stepCount(), run.outDirectory, "compact"));
-  return *summary.summary();
+  loop.add<CheckpointObserver>(
+      checkpointPath(run.outDirectory), run.checkpointEvery,
+      [&](const Simulation& sim) { return makeCheckpoint(run, sim, stop, softPhase, wallSoFar()); },
+      /*lastPhase=*/[&] { return !(anotherPhaseFollows && stop.energyCriterionMet()); });
+  const auto& summary = loop.add<CompactionSummaryObserver>(run, c, stop, wallSoFar, softPhase);
+  Leg leg;
+  leg.outcome = loop.run();
+  leg.summary = summary.summary();
+  leg.written = summary.written();
+  return leg;
+}
+
+}  // namespace
+
+CompactionSummary runCompaction(const CompactionRun& run) {
+  const CompactionSettings& s = run.settings;
+  const std::optional<CompactionSummary> resumedSoftPhase =
+      run.resume ? softPhaseOf(*run.resume, checkpointPath(run.outDirectory)) : std::nullopt;
+  CaseDescription c = compactionCase(s);
+  CaseDescription stiffCase = c;
+  stiffenCompaction(stiffCase, run.stiffen);
+  prepareOutputDirectory(run.outDirectory);
+  if (!run.resume && clearEarlierRun(run.outDirectory, "compact") && !run.quiet)
+    std::cerr << "rdem compact: " << run.outDirectory << " held an earlier run's results: removed\n";
+
+  const auto start = Clock::now();
+  // The wall time of the legs before this one (a resumed run reports its whole cost).
+  const double earlierLegs = run.resume ? run.resume->wallSeconds : 0.0;
+  const std::function<double()> wallSoFar = [&] { return earlierLegs + seconds(start, Clock::now()); };
+  auto sim = std::make_unique<Simulation>();
+  StopCriterion stop(run.stop);
+  if (run.resume) {
+    CaseDescription& phaseCase = resumedSoftPhase ? stiffCase : c;
+    phaseCase.insertions.clear();  // the grains come from the checkpoint
+    setUpSimulation(phaseCase, *sim);
+    sim->restore(run.resume->simulation);
+    stop.restore(run.resume->stop);
+  } else {
+    setUpSimulation(c, *sim);
+    removeNetMotion(sim->grains());
+    sim->setTimeStep(compactionTimeStep(s, *sim));
+    sim->initialize();
+  }
+  const double placing = seconds(start, Clock::now());
+  if (!run.quiet) {
+    std::cerr << "rdem compact: " << s.count << " " << run.shapeLabel << " (alpha " << run.alpha << ") ";
+    if (run.resume)
+      std::cerr << "resumed at step " << sim->stepCount() << (resumedSoftPhase ? ", stiffened phase," : "") << " from "
+                << checkpointPath(run.outDirectory);
+    else
+      std::cerr << "placed in " << placing << " s "
+                << (sim->hasPressureSphere() ? "inside R = " : "in a periodic cell of side ")
+                << (sim->hasPressureSphere() ? sim->pressureSphere().radius : std::cbrt(averagingVolume(*sim)));
+    std::cerr << "; dt = " << sim->timeStep()
+              << ", k_n/(p d) = " << s.stiffnessLevel * (resumedSoftPhase ? run.stiffen : 1.0) << "\n";
+  }
+
+  const auto interrupted = [&](const RunOutcome& outcome) {
+    return Interrupted(outcome.signal,
+                       interruptedMessage(outcome.signal, sim->stepCount(), run.outDirectory, "compact"));
+  };
+  std::optional<CompactionSummary> softPhase = resumedSoftPhase;
+  if (!softPhase) {
+    const Leg soft = runLeg(*sim, run, c, stop, run.resume != nullptr, nullptr, wallSoFar);
+    if (soft.outcome.end == RunEnd::Interrupted) throw interrupted(soft.outcome);
+    if (soft.written) return *soft.summary;
+    softPhase = soft.summary;
+    stiffen(sim, run, stiffCase);
+    stop = StopCriterion(run.stop);
+    if (!run.quiet)
+      std::cerr << "rdem compact: soft phase done at step " << sim->stepCount() << " (Zc " << softPhase->Zc
+                << ", Phi_core " << softPhase->phiCore << "); contacts stiffened x" << run.stiffen
+                << ": k_n/(p d) = " << s.stiffnessLevel * run.stiffen << ", dt = " << sim->timeStep() << "\n";
+  }
+  const Leg stiffened = runLeg(*sim, run, stiffCase, stop, true, &*softPhase, wallSoFar);
+  if (stiffened.outcome.end == RunEnd::Interrupted) throw interrupted(stiffened.outcome);
+  return *stiffened.summary;
 }
 
 }  // namespace rdem

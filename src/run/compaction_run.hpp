@@ -1,6 +1,10 @@
 // One radial compaction from settings to DIR/summary.json, DIR/timeseries.csv and
 // DIR/state.toml: shared by `rdem compact` and `rdem sweep`. The output directory is
 // checked before any work; results are written atomically at the end.
+// Two phases: the soft one at k_n / (p d) = stiffnessLevel to the stop criterion, then (with
+// stiffen > 1) the stiffened one, the contacts `stiffen` times stiffer (the time step / and
+// the membrane's terminal speed x sqrt(stiffen)), to the criterion again: the packing the
+// soft phase found, brought towards the rigid-grain limit (experiments/rigid_limit).
 #pragma once
 
 #include <string>
@@ -29,6 +33,9 @@ struct CompactionRun {
   const Checkpoint* resume = nullptr;  ///< continue this checkpoint's run instead of starting one
   long vtkEvery = 0;                   ///< steps between VTK frames in DIR/vtk (0: none); also step 0 and the end
   int vtkResolution = kDefaultMeshResolution;
+  /// The stiffening phase's factor (>= 1; 1: none). rdem compact's default is
+  /// CompactionOptions::stiffen.
+  double stiffen = 1.0;
 };
 
 /// Runs it (or, with `resume`, continues it: the results are then bitwise those of the run

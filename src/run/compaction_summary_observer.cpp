@@ -11,10 +11,9 @@
 
 namespace rdem {
 
-void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunControl& loop) {
-  if (how != RunEnd::Completed) return;
-  const CompactionSettings& s = run_.settings;
-  const double wall = wallSeconds_();
+CompactionSummary summarizeCompaction(const Simulation& sim, const CompactionRun& run, const CaseDescription& c,
+                                      const StopCriterion& stop, double wall, long legSteps, double legSeconds) {
+  const CompactionSettings& s = run.settings;
   const double grainVolume = totalGrainVolume(sim);
 
   // In the membrane: the core ball keeps off the wall. In a periodic cell every grain is in
@@ -34,7 +33,7 @@ void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunContro
   } else {
     const PressureSphere& sphere = sim.pressureSphere();
     const double boundingDiameter = 2.0 * s.shape.boundingRadius;
-    coreRadius = std::max(0.0, sphere.radius - run_.coreMargin * boundingDiameter);
+    coreRadius = std::max(0.0, sphere.radius - run.coreMargin * boundingDiameter);
     phi = measurePackingFraction(sim, coreRadius);
     z = measureCoordination(sim, sphere.center, coreRadius);
     size = sphere.radius;
@@ -44,20 +43,21 @@ void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunContro
   const double d = sweepingDiameter(s.shape);
 
   CompactionSummary out;
-  out.shape = run_.shapeLabel;
-  out.alpha = run_.alpha;
-  out.eta = 1.0 - 1.0 / run_.alpha;
+  out.shape = run.shapeLabel;
+  out.alpha = run.alpha;
+  out.eta = 1.0 - 1.0 / run.alpha;
   out.d = d;
   out.np = s.count;
   out.mu = s.friction;
   out.en = s.restitution;
   out.pressure = s.pressure;
   out.stiffnessLevel = s.stiffnessLevel;
+  out.stiffen = run.stiffen;
   out.seed = s.seed;
-  out.threads = run_.threads;
+  out.threads = run.threads;
   out.initialPackingFraction =
       s.initialPackingFraction > 0 ? s.initialPackingFraction : initialPackingFractionFor(s.shape);
-  out.membraneMassRatio = membraneMass / (grainVolume * case_.density);
+  out.membraneMassRatio = membraneMass / (grainVolume * c.density);
   out.viscousDamping = s.viscousDamping;
   out.timeStep = sim.timeStep();
   out.phi = phi.global;
@@ -80,7 +80,7 @@ void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunContro
   out.rattlers = z.rattlerFraction;
   const double elastic = sim.elasticEnergy();
   out.kineticOverElastic = elastic > 0 ? sim.kineticEnergy() / elastic : INFINITY;
-  out.elasticChange = stop_.elasticChange();
+  out.elasticChange = stop.elasticChange();
   out.pressureBalance = pressureBalance;
   const StressAndFabric stress = stressAndFabric(sim, volume);
   out.grainPressure = stress.pressure();
@@ -90,12 +90,30 @@ void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunContro
   out.maxOverlapOverD = z.maxOverlap / d;
   out.meanOverlapCoreOverD = z.meanOverlapCore / d;
   out.maxOverlapCoreOverD = z.maxOverlapCore / d;
-  out.stoppedBy = stop_.reason();
+  out.stoppedBy = stop.reason();
   out.steps = sim.stepCount();
   out.simulatedTime = sim.time();
   out.wallSeconds = wall;
-  out.grainStepsPerSecond = static_cast<double>(sim.stepCount() - loop.firstStep()) * s.count / loop.elapsedSeconds();
+  out.grainStepsPerSecond = static_cast<double>(legSteps) * s.count / legSeconds;
+  copySoftPhaseFromFinal(out);
+  return out;
+}
 
+void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunControl& loop) {
+  if (how != RunEnd::Completed) return;
+  CompactionSummary out = summarizeCompaction(sim, run_, case_, stop_, wallSeconds_(),
+                                              sim.stepCount() - loop.firstStep(), loop.elapsedSeconds());
+  if (softPhase_) {
+    out.stepsSoft = softPhase_->steps;
+    out.phiCoreSoft = softPhase_->phiCore;
+    out.ZSoft = softPhase_->Z;
+    out.ZcSoft = softPhase_->Zc;
+    out.isostaticitySoft = softPhase_->isostaticity;
+    out.meanOverlapOverDSoft = softPhase_->meanOverlapOverD;
+  }
+  summary_ = out;
+  // A soft phase that met the criterion is followed by the stiffened one, which writes.
+  if (!softPhase_ && run_.stiffen > 1.0 && stop_.energyCriterionMet()) return;
   // The state is a case `rdem run` continues for as long again (duration must be > 0), into
   // a folder of its own inside this one (io/earlier_run: a folder holds one run).
   CaseDescription forState = case_;
@@ -104,7 +122,7 @@ void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunContro
   const auto path = [&](const char* name) { return (std::filesystem::path(run_.outDirectory) / name).string(); };
   writeState(path("state.toml"), sim, forState);
   writeSummary(path("summary.json"), out);
-  summary_ = out;
+  written_ = true;
 }
 
 }  // namespace rdem

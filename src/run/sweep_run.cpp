@@ -16,7 +16,8 @@ namespace {
 
 /// A point's summary made with other physics than the sweep asks for (the folder's name holds
 /// only the shape, alpha and seed) is refused rather than reused. Throws InputError.
-void refuseOtherPhysics(const std::string& file, const CompactionSummary& done, const CompactionSettings& asked) {
+void refuseOtherPhysics(const std::string& file, const CompactionSummary& done, const CompactionRun& run) {
+  const CompactionSettings& asked = run.settings;
   const auto differ = [&](const char* key, double made, double wanted) {
     if (made == wanted) return;
     std::ostringstream why;
@@ -31,6 +32,7 @@ void refuseOtherPhysics(const std::string& file, const CompactionSummary& done, 
   differ("en", done.en, asked.restitution);
   differ("pressure", done.pressure, asked.pressure);
   differ("stiffness_level", done.stiffnessLevel, asked.stiffnessLevel);
+  differ("stiffen", done.stiffen, run.stiffen);
   differ("viscous_damping", done.viscousDamping, asked.viscousDamping);
   differ("periodic", done.periodic, asked.periodic);
 }
@@ -56,7 +58,7 @@ CompactionSummary runSweepPoint(const CompactionRun& run, void (*log)(const std:
   const std::string summary = (fs::path(run.outDirectory) / "summary.json").string();
   if (fs::exists(summary)) {
     CompactionSummary done = readSummary(summary);
-    refuseOtherPhysics(summary, done, run.settings);
+    refuseOtherPhysics(summary, done, run);
     if (log) log(run.outDirectory + " already done, skipped");
     return done;
   }

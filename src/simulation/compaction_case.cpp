@@ -102,4 +102,19 @@ CaseDescription compactionCase(const CompactionSettings& s) {
   return c;
 }
 
+void stiffenCompaction(CaseDescription& c, double factor) {
+  if (!(factor >= 1.0)) throw std::invalid_argument("the stiffening factor must be >= 1");
+  LinearSpringDashpot& law = std::get<LinearSpringDashpot>(c.law);
+  law.normalStiffness *= factor;
+  law.tangentialStiffness *= factor;
+  stiffenMembrane(c.boundaries, factor);
+}
+
+void stiffenMembrane(std::vector<Boundary>& boundaries, double factor) {
+  for (Boundary& b : boundaries) {
+    if (auto* sphere = std::get_if<PressureSphere>(&b)) sphere->terminalSpeed *= std::sqrt(factor);
+    if (auto* cell = std::get_if<PeriodicCell>(&b)) cell->terminalSpeed *= std::sqrt(factor);
+  }
+}
+
 }  // namespace rdem

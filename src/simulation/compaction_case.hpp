@@ -73,4 +73,13 @@ double membraneMass(const CompactionSettings& settings, double initialRadius);
 /// Throws std::invalid_argument on settings out of range (the CLI checks them first).
 CaseDescription compactionCase(const CompactionSettings& settings);
 
+/// The stiffening of a compaction's last phase (run/compaction_run.hpp): the contacts
+/// `factor` times stiffer (k_n and k_t; e_n and mu unchanged, so the damping follows) and the
+/// membrane's or cell's terminal speed v* times sqrt(factor), so that v* stays the same
+/// fraction of d sqrt(k_n / m). factor >= 1.
+void stiffenCompaction(CaseDescription& c, double factor);
+/// The same terminal speeds in a running simulation's boundaries (a restored boundary
+/// carries its own v*, archived with its state).
+void stiffenMembrane(std::vector<Boundary>& boundaries, double factor);
+
 }  // namespace rdem

@@ -32,6 +32,8 @@ class StopCriterion {
   /// Feed a sample; true when the run should stop. reason() then says why.
   bool update(long step, double kinetic, double elastic);
   const std::string& reason() const { return reason_; }
+  /// Whether the last verdict was the energy criterion's (not the step limit's).
+  bool energyCriterionMet() const { return reason_ == "energy"; }
   /// Largest relative change of E_el over the window at the last sample (inf before a full window).
   double elasticChange() const { return change_; }
   State state() const;

@@ -72,6 +72,25 @@ TEST_F(Resume, CompactionStoppedAtACheckpointEndsAsTheRunStraightThrough) {
   EXPECT_GT(rdem::readCheckpoint((split / "checkpoint.bin").string()).wallSeconds, firstLeg);
 }
 
+// A compaction's stiffening phase (--stiffen, default 10) continues a resume too: a run stopped
+// in its soft phase and one stopped in its stiffened phase (whose checkpoint holds the soft
+// phase's record) both end as the run straight through, which stiffens at step 13 600.
+TEST_F(Resume, ACompactionStoppedOnEitherSideOfItsStiffeningEndsAsTheRunStraightThrough) {
+  const std::string spheres = "compact --np 60 --periodic --seed 4 --quiet --checkpoint-every 5000 ";
+  const fs::path straight = dir_ / "straight";
+  ASSERT_EQ(runRdem(spheres + "--out " + straight.string()).exitCode, 0);
+  const std::string summary = slurp(straight / "summary.json");
+  ASSERT_NE(summary.find("\"steps_soft\": 13600"), std::string::npos) << summary;
+  for (const long stopAt : {10000L, 30000L}) {
+    const fs::path split = dir_ / ("split" + std::to_string(stopAt));
+    ASSERT_EQ(runRdem(spheres + "--max-steps " + std::to_string(stopAt) + " --out " + split.string()).exitCode, 0);
+    EXPECT_EQ(rdem::readCheckpoint((split / "checkpoint.bin").string()).phase.empty(), stopAt < 13600);
+    const auto o = runRdem("compact --resume " + split.string() + " --max-steps 3000000 --threads 2");
+    ASSERT_EQ(o.exitCode, 0) << o.stderrText;
+    expectSameResults(straight, split, {"state.toml", "timeseries.csv", "summary.json"});
+  }
+}
+
 // A resumed compaction's wall_seconds adds the earlier legs' wall time, as the checkpoint
 // keeps it: here set to a day, far more than the legs can take.
 TEST_F(Resume, ResumedCompactionReportsTheWallTimeOfAllItsLegs) {

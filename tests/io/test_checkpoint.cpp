@@ -285,7 +285,8 @@ TEST(Checkpoint, VersionFiveFilesReadAPeriodicCellWithoutItsNormalStressControl)
   sim.addGrain(sphere, Vec3(1.0, 1.0, 1.0), Quat::Identity());
   sim.initialize();
   const std::string bytes = encodeCheckpoint(Checkpoint{"run", "{}", sim.restartState(), {}});
-  std::string body = bytes.substr(0, bytes.size() - 8);  // without the checksum
+  // Without the checksum and the (empty) phase of version 7: a string's 8-byte length.
+  std::string body = bytes.substr(0, bytes.size() - 8 - 8);
   const std::string name = PeriodicCell::name;
   const size_t fields = archivedFields(Boundary(PeriodicCell{})).size();  // doubles, the new two last
   const size_t at = body.find(name);
@@ -299,4 +300,28 @@ TEST(Checkpoint, VersionFiveFilesReadAPeriodicCellWithoutItsNormalStressControl)
   EXPECT_EQ(read.simulation.grains.position, sim.grains().position);
   // The same bytes marked version 6 are refused: the control's fields are missing.
   EXPECT_THROW(decodeCheckpoint(asVersion(body, 6), "v5.bin"), InputError);
+}
+
+// Version 7 keeps the phase of a command of several phases (a compaction's soft-phase record,
+// run/compaction_run.cpp) as its last field; a version 6 file is the same bytes without it,
+// and reads as the first phase.
+TEST(Checkpoint, ThePhaseRoundTripsAndVersionSixFilesReadWithoutOne) {
+  Simulation sim;
+  sim.setForceLaw(LinearSpringDashpot{});
+  ShapeSpec ball;
+  ball.kind = "sphere";
+  ball.radius = 0.5;
+  sim.addGrain(sim.addShape(makePreparedShape(ball)), Vec3(1.0, 1.0, 1.0), Quat::Identity());
+  sim.initialize();
+  Checkpoint saved{"compact", "{}", sim.restartState(), {}};
+  saved.phase = R"({"stiffened":true,"Zc_soft":12.5})";
+  const std::string bytes = encodeCheckpoint(saved);
+  EXPECT_EQ(decodeCheckpoint(bytes, "v7.bin").phase, saved.phase);
+  saved.phase.clear();
+  const std::string firstPhase = encodeCheckpoint(saved);
+  const Checkpoint v6 = decodeCheckpoint(asVersion(firstPhase.substr(0, firstPhase.size() - 8 - 8), 6), "v6.bin");
+  EXPECT_TRUE(v6.phase.empty());
+  EXPECT_EQ(v6.simulation.grains.position, sim.grains().position);
+  // A version 7 file without its phase is short: refused.
+  EXPECT_THROW(decodeCheckpoint(asVersion(firstPhase.substr(0, firstPhase.size() - 8 - 8), 7), "v7.bin"), InputError);
 }

@@ -30,6 +30,10 @@ CompactionSummary sample() {
   s.contactsByKind = {1, 2, 3, 4};
   s.stoppedBy = "energy";
   s.steps = 63900;
+  s.Zc = 12.1;
+  s.stiffen = 10.0;
+  s.stepsSoft = 41000;
+  s.ZcSoft = 12.8;
   return s;
 }
 
@@ -54,6 +58,22 @@ TEST_F(CompactionSummaryFile, OlderSummaryWithoutTheDragReadsWithNoDrag) {
   EXPECT_EQ(back.steps, 63900);
   j.erase("phi");
   EXPECT_THROW(readSummary(write(j.dump(), "incomplete.json")), std::runtime_error);
+}
+
+// A summary written before the stiffening phase existed is of one phase at its stiffness:
+// stiffen 1, and its soft phase is its final packing.
+TEST_F(CompactionSummaryFile, OlderSummaryWithoutTheStiffeningReadsAsOnePhase) {
+  nlohmann::json j = nlohmann::json::parse(toJson(sample()));
+  for (const char* key :
+       {"stiffen", "steps_soft", "phi_core_soft", "Z_soft", "Zc_soft", "isostaticity_soft", "mean_overlap_over_d_soft"})
+    j.erase(key);
+  const CompactionSummary back = readSummary(write(j.dump(), "summary.json"));
+  EXPECT_EQ(back.stiffen, 1.0);
+  EXPECT_EQ(back.ZcSoft, 12.1);
+  EXPECT_EQ(back.stepsSoft, 63900);
+  const CompactionSummary now = readSummary(write(toJson(sample()), "now.json"));
+  EXPECT_EQ(now.ZcSoft, 12.8);
+  EXPECT_EQ(now.stepsSoft, 41000);
 }
 
 // fuzz/regressions/summary/float_for_an_integer_field.json: a float where an integer is

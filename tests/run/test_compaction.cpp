@@ -16,7 +16,7 @@ namespace rdem {
 namespace {
 
 CompactionSummary compact(const std::string& kind, double alpha, int np, double coreMargin, std::uint64_t seed = 1,
-                          bool periodic = false) {
+                          bool periodic = false, double stiffen = 1.0) {
   ShapeSpec spec;
   spec.kind = kind;
   spec.alpha = alpha;
@@ -31,6 +31,7 @@ CompactionSummary compact(const std::string& kind, double alpha, int np, double 
   run.shapeLabel = kind;
   run.alpha = alpha;
   run.coreMargin = coreMargin;
+  run.stiffen = stiffen;
   run.quiet = true;
   run.stop.maxSteps = 2000000;
   run.outDirectory = (std::filesystem::temp_directory_path() /
@@ -88,6 +89,37 @@ TEST(Compaction, FrictionlessSpheresInAPeriodicCellJamAtRandomClosePackingEveryw
   EXPECT_EQ(s.boundaryContacts, 0);
   const double affine = 3.0 * 0.639 * s.meanOverlapOverD;
   EXPECT_NEAR(s.phi - affine, 0.639, 0.015);
+}
+
+// The stiffening phase (rdem compact --stiffen) on the packing of the test above: the
+// contacts 10 times stiffer, then the criterion again. Two closed forms hold at pressure p:
+// - the virial, p = (1/3V) sum_c f_c l_c with f_c = k_n delta_c and l_c = d - delta_c, fixes
+//   N_c <delta> = 3 p V / (k_n d) to O(delta/d) (1e-3 here): stiffened F times, <delta>
+//   falls F times but for the change in the number of contacts N_c, which for frictionless
+//   spheres (Z = Zc, 1 % rattlers) goes as Zc. Within 3 %: the rattlers' few contacts,
+//   which Zc leaves out, and the pressure balance (1e-2, checked in compact()).
+// - the excess contacts over isostaticity go as the square root of the overlap, Z - 6 =
+//   Z0 (phi - phi_J)^beta with beta = 0.50 (O'Hern et al. 2003, Fig. 5, 0.49 +- 0.03 over
+//   four decades; a single packing of 500 spheres scatters about that fit: beta in
+//   [0.4, 0.6] here), so the excess shrinks 10^beta times, between 2.5 and 4.0.
+// The packing fraction is the soft one's but for the affine relaxation, 3 phi delta / d
+// (3e-3 at most; 5e-3 with a rearrangement's share).
+TEST(Compaction, StiffeningFrictionlessSpheresShrinksTheirExcessContactsAsTheSquareRootOfTheOverlap) {
+  const double factor = 10.0;
+  const CompactionSummary s = compact("sphere", 1.0, 500, 2.0, 1, /*periodic=*/true, factor);
+  EXPECT_EQ(s.stiffen, factor);
+  EXPECT_GT(s.steps, s.stepsSoft);
+  const double standardError = 1.5 / std::sqrt(500.0);
+  const double softExcess = 7.7 * std::sqrt(3.0 * 0.639 * s.meanOverlapOverDSoft);
+  EXPECT_GT(s.ZcSoft, 6.0 - 3.0 * standardError);
+  EXPECT_LT(s.ZcSoft, 6.0 + softExcess + 3.0 * standardError);
+  const double contactsRatio = s.Zc / s.ZcSoft;
+  EXPECT_NEAR(s.meanOverlapOverDSoft / s.meanOverlapOverD, factor * contactsRatio, 0.03 * factor * contactsRatio);
+  ASSERT_GT(s.Zc, 6.0) << "below isostaticity: not a jammed packing";
+  const double shrink = (s.ZcSoft - 6.0) / (s.Zc - 6.0);
+  EXPECT_GT(shrink, std::pow(factor, 0.4));
+  EXPECT_LT(shrink, std::pow(factor, 0.6));
+  EXPECT_NEAR(s.phiCore, s.phiCoreSoft, 5e-3);
 }
 
 // Paper, Figure 4(a): Phi(alpha = 1.5) ~ 0.68 > Phi0 ~ 0.62 > Phi(alpha = 5) ~ 0.40.
