@@ -3,6 +3,7 @@
 # Runs small compactions with the defaults, with dt halved and doubled, the membrane mass
 # doubled and the stop criterion ten times tighter, over several seeds, two at a time, then
 # prints one table (bench/time_to_solution_table.py). The figures are in BENCHMARKS.md.
+# One phase each (--stiffen 1): the defaults compared are those of the compaction itself.
 #
 #   [JOBS=2] bash bench/time_to_solution.sh [RDEM] [OUT] [NP]   (defaults: build/rdem, tts, 300)
 set -euo pipefail
@@ -33,6 +34,6 @@ printf '%s\n' "${jobs[@]}" | xargs -P "${JOBS:-2}" -L 1 sh -c '
   dir="'"$out"'/${shape}_a${alpha}_${variant}_s${seed}"
   [ -f "$dir/summary.json" ] && exit 0
   "'"$rdem"'" compact --shape "$shape" --alpha "$alpha" --np '"$np"' --seed "$seed" \
-      --max-steps 300000 --quiet --out "$dir" "$@" || true'
+      --max-steps 300000 --stiffen 1 --quiet --out "$dir" "$@" || true'
 
 python3 "$here/time_to_solution_table.py" "$out"

@@ -50,6 +50,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"compact --shape sphere --np -5", "--np"}, BadOption{"compact --shape trapezoid", "trapezoid"},
         BadOption{"compact --shape sphere --en 1.5", "--en"}, BadOption{"compact --shape sphere --mu -0.1", "--mu"},
         BadOption{"compact --shape sphere --viscous-damping -1", "--viscous-damping"},
+        BadOption{"compact --shape sphere --stiffen 0.5", "--stiffen"},
         BadOption{"sweep --shape hexapod --alpha 1,0.5 --np 10", "alpha"},
         BadOption{"compact --shape-file /nonexistent.shp --name x", "/nonexistent.shp"},
         BadOption{"compact --shape sphere --pressure inf", "--pressure"},
