@@ -14,7 +14,7 @@ JOBS  ?= $(shell nproc)
 DEBIAN_PACKAGES = g++ cmake make libeigen3-dev libcli11-dev libtoml11-dev nlohmann-json3-dev \
                   libgtest-dev libbenchmark-dev python3 python3-numpy python3-matplotlib \
                   zlib1g-dev paraview xvfb clang-format pybind11-dev python3-dev python3-pytest \
-                  python3-nbclient python3-nbformat python3-ipykernel
+                  python3-nbclient python3-nbformat python3-ipykernel parallel
 # The asan-ubsan preset builds with clang (faster to compile with sanitizers than g++) and its
 # libFuzzer and OpenMP runtimes.
 ASAN_PACKAGES = clang libclang-rt-14-dev libomp-14-dev

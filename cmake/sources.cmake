@@ -50,6 +50,7 @@ set(RDEM_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/io/case_reader.cpp
   ${CMAKE_SOURCE_DIR}/src/io/checkpoint.cpp
   ${CMAKE_SOURCE_DIR}/src/io/compaction_summary.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/directory_lock.cpp
   ${CMAKE_SOURCE_DIR}/src/io/earlier_run.cpp
   ${CMAKE_SOURCE_DIR}/src/io/force_law_input.cpp
   ${CMAKE_SOURCE_DIR}/src/io/obj_reader.cpp
@@ -94,6 +95,7 @@ set(RDEM_CLI_SOURCES
   ${CMAKE_SOURCE_DIR}/src/app/shape_info_command.cpp
   ${CMAKE_SOURCE_DIR}/src/app/shape_cli.cpp
   ${CMAKE_SOURCE_DIR}/src/app/sweep_command.cpp
+  ${CMAKE_SOURCE_DIR}/src/app/sweep_plan.cpp
   ${CMAKE_SOURCE_DIR}/src/app/thread_waiting.cpp
   ${CMAKE_SOURCE_DIR}/src/app/tool_path.cpp
 )

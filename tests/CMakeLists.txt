@@ -17,6 +17,7 @@ set(RDEM_TEST_SOURCES
   app/test_progress.cpp
   app/test_render_out.cpp
   app/test_resume.cpp
+  app/test_sweep_plan.cpp
   app/test_thread_waiting.cpp
   app/test_rockable_run.cpp
   app/test_vtk_commands.cpp
@@ -109,7 +110,7 @@ add_dependencies(rdem_tests rdem)
 set_target_properties(rdem_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 set(RDEM_VALIDATION_TESTS
-  Compaction.* VtkParaView.* VtkCommands.* Interrupt.* Resume.* NarrowPhase.DistanceMatchesBruteForceOnRandomPoses)
+  Compaction.* VtkParaView.* VtkCommands.* Interrupt.* Resume.* SweepOnAScheduler.* NarrowPhase.DistanceMatchesBruteForceOnRandomPoses)
 set(RDEM_PHYSICS_TESTS
   *BinaryCollision.* *EnergyConservation.* *ForceLawContract* FreeRotation.* Incline.* RestingStack.* ViscousDamping.*
   LinearSpringDashpot.* Determinism.* FrictionRules.* HertzMindlin.* Cohesion.* RollingResistance.*)

@@ -2,7 +2,8 @@
 // pressure (section 3.2), with the packing analysis of section 4 in DIR/summary.json.
 // Every option is checked before any work is done. `--resume DIR` continues the run saved
 // in DIR/checkpoint.bin with the options saved there; only the cadences of output, the
-// step limit and the thread count may change.
+// step limit and the thread count may change. `--continue` resumes or skips the run in --out
+// as a sweep does its points (the lines of `rdem sweep --plan`).
 #include <omp.h>
 #include <iostream>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "io/input_error.hpp"
 #include "run/compaction_run.hpp"
 #include "run/interrupt.hpp"
+#include "run/sweep_run.hpp"
 #include "simulation/setup.hpp"
 #include "simulation/simulation.hpp"
 
@@ -41,6 +43,8 @@ CompactionOptions resumedOptions(const CLI::App& command, const CompactionOption
   return o;
 }
 
+void logPoint(const std::string& what) { std::cerr << "rdem compact: " << what << "\n"; }
+
 }  // namespace
 
 Command addCompactCommand(CLI::App& app) {
@@ -48,10 +52,15 @@ Command addCompactCommand(CLI::App& app) {
   auto options = std::make_shared<CompactionOptions>();
   auto resume = std::make_shared<std::string>();
   addCompactionOptions(*c, *options, /*withAlphaList=*/false);
-  c->add_option(
+  auto* resumeOption = c->add_option(
       "--resume", *resume,
       "continue the run saved in DIR/checkpoint.bin (written with --checkpoint-every) and write its results in DIR");
-  return {c, [c, options, resume]() {
+  auto continueRun = std::make_shared<bool>(false);
+  c->add_flag("--continue", *continueRun,
+              "if --out holds this run's summary, print it and stop; if it holds its checkpoint, resume from it; "
+              "else start (a line of rdem sweep --plan)")
+      ->excludes(resumeOption);
+  return {c, [c, options, resume, continueRun]() {
             CompactionRun run;
             Checkpoint checkpoint;
             try {
@@ -70,7 +79,7 @@ Command addCompactCommand(CLI::App& app) {
             omp_set_num_threads(run.threads);
             installInterruptHandlers();
             try {
-              const CompactionSummary s = runCompaction(run);
+              const CompactionSummary s = *continueRun ? runSweepPoint(run, logPoint) : runCompaction(run);
               if (!run.quiet) std::cout << toJson(s);
             } catch (const Interrupted& e) {
               std::cerr << "\nrdem: " << e.what() << std::endl;

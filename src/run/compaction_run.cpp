@@ -16,6 +16,7 @@
 #include "analysis/packing_fraction.hpp"
 #include "analysis/stress_fabric.hpp"
 #include "io/atomic_file.hpp"
+#include "io/directory_lock.hpp"
 #include "io/earlier_run.hpp"
 #include "io/input_error.hpp"
 #include "physics/net_motion.hpp"
@@ -35,6 +36,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+void logWaiting(const std::string& directory) {
+  std::cerr << "rdem compact: another rdem process is working in " << directory << "; waiting for it\n";
+}
 
 // A checkpoint's phase: empty in the soft phase; in the stiffened one, the soft phase's
 // analysis that the final summary reports beside its own.
@@ -162,6 +167,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   CaseDescription stiffCase = c;
   stiffenCompaction(stiffCase, run.stiffen);
   prepareOutputDirectory(run.outDirectory);
+  const DirectoryLock lock(run.outDirectory, run.quiet ? nullptr : logWaiting);
   if (!run.resume && clearEarlierRun(run.outDirectory, "compact") && !run.quiet)
     std::cerr << "rdem compact: " << run.outDirectory << " held an earlier run's results: removed\n";
 

@@ -1,10 +1,12 @@
 #include "run/sweep_run.hpp"
 
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
+#include "io/directory_lock.hpp"
 #include "io/input_error.hpp"
 #include "run/compaction_run.hpp"
 
@@ -13,6 +15,10 @@ namespace rdem {
 namespace fs = std::filesystem;
 
 namespace {
+
+void logWaiting(const std::string& directory) {
+  std::cerr << "rdem: another rdem process is working in " << directory << "; waiting for it\n";
+}
 
 /// A point's summary made with other physics than the sweep asks for (the folder's name holds
 /// only the shape, alpha and seed) is refused rather than reused. Throws InputError.
@@ -55,6 +61,9 @@ std::vector<CompactionRun> sweepPoints(const CompactionOptions& options) {
 }
 
 CompactionSummary runSweepPoint(const CompactionRun& run, void (*log)(const std::string&)) {
+  // Held from the look at the folder to the end of the run: a second process given the same
+  // point waits, then finds it done.
+  const DirectoryLock lock(run.outDirectory, run.quiet ? nullptr : logWaiting);
   const std::string summary = (fs::path(run.outDirectory) / "summary.json").string();
   if (fs::exists(summary)) {
     CompactionSummary done = readSummary(summary);
@@ -79,6 +88,26 @@ CompactionSummary runOrResumeCompaction(const CompactionRun& run, void (*log)(co
   }
   if (log) log((point.resume ? "resuming " : "running ") + run.outDirectory);
   return runCompaction(point);
+}
+
+std::vector<CompactionSummary> collectSweepPoints(const std::vector<CompactionRun>& runs) {
+  std::string missing;
+  size_t count = 0;
+  for (const CompactionRun& run : runs)
+    if (!fs::exists(fs::path(run.outDirectory) / "summary.json")) {
+      missing += (count++ ? ", " : "") + run.outDirectory;
+    }
+  if (count > 0)
+    throw InputError("<command line>", 0, "--collect",
+                     std::to_string(count) + " of " + std::to_string(runs.size()) +
+                         " points have no summary.json yet (run their lines of the plan): " + missing);
+  std::vector<CompactionSummary> rows;
+  for (const CompactionRun& run : runs) {
+    const std::string summary = (fs::path(run.outDirectory) / "summary.json").string();
+    rows.push_back(readSummary(summary));
+    refuseOtherPhysics(summary, rows.back(), run);
+  }
+  return rows;
 }
 
 std::string writeSweepTable(const std::string& directory, const std::vector<CompactionSummary>& rows) {

@@ -26,6 +26,11 @@ CompactionSummary runOrResumeCompaction(const CompactionRun& run, void (*log)(co
 /// done, skipped"), else runOrResumeCompaction.
 CompactionSummary runSweepPoint(const CompactionRun& run, void (*log)(const std::string&) = nullptr);
 
+/// The summaries of points run elsewhere (a plan's lines, rdem sweep --plan), each checked as
+/// runSweepPoint checks a finished one. Throws InputError (key --collect) naming the points
+/// that have no summary.json yet, before reading any.
+std::vector<CompactionSummary> collectSweepPoints(const std::vector<CompactionRun>& runs);
+
 /// DIR/sweep.csv with one row per summary (io/compaction_summary.hpp), written atomically;
 /// returns its path.
 std::string writeSweepTable(const std::string& directory, const std::vector<CompactionSummary>& rows);
