@@ -16,6 +16,7 @@
 
 #include "io/checkpoint.hpp"
 #include "io/vtk/vtk_frame_writer.hpp"
+#include "support/file_text.hpp"
 #include "support/run_rdem.hpp"
 #include "support/scratch_directory.hpp"
 
@@ -24,12 +25,7 @@ using rdem::support::runRdem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return rdem::support::fileText(p); }
 
 /// The file without the lines containing any of `skip` (the output directory's name,
 /// timings): what must be identical between two runs.

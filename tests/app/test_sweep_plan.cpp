@@ -16,6 +16,7 @@
 
 #include "app/sweep_plan.hpp"
 #include "run/sweep_run.hpp"
+#include "support/file_text.hpp"
 #include "support/run_rdem.hpp"
 #include "support/scratch_directory.hpp"
 
@@ -24,12 +25,7 @@ using rdem::support::runRdem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return rdem::support::fileText(p); }
 
 std::vector<std::string> lines(const std::string& text) {
   std::istringstream in(text);
