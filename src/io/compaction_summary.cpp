@@ -139,13 +139,13 @@ const std::vector<Field>& fields() {
 
 }  // namespace
 
-void copySoftPhaseFromFinal(CompactionSummary& s) {
-  s.stepsSoft = s.steps;
-  s.phiCoreSoft = s.phiCore;
-  s.ZSoft = s.Z;
-  s.ZcSoft = s.Zc;
-  s.isostaticitySoft = s.isostaticity;
-  s.meanOverlapOverDSoft = s.meanOverlapOverD;
+void copySoftPhase(CompactionSummary& to, const CompactionSummary& soft) {
+  to.stepsSoft = soft.steps;
+  to.phiCoreSoft = soft.phiCore;
+  to.ZSoft = soft.Z;
+  to.ZcSoft = soft.Zc;
+  to.isostaticitySoft = soft.isostaticity;
+  to.meanOverlapOverDSoft = soft.meanOverlapOverD;
 }
 
 std::string toJson(const CompactionSummary& s) {
@@ -156,27 +156,33 @@ std::string toJson(const CompactionSummary& s) {
 
 void writeSummary(const std::string& path, const CompactionSummary& s) { writeFileAtomically(path, toJson(s)); }
 
-CompactionSummary readSummary(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read");
+CompactionSummary summaryFromJson(const std::string& text, const std::string& source) {
   CompactionSummary s;
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = nlohmann::json::parse(text);
     for (const Field& f : fields()) {
       if (f.optional && !j.contains(f.name)) continue;
       try {
         f.set(s, j.at(f.name));
       } catch (const std::domain_error& e) {
-        throw std::runtime_error(path + ": field '" + f.name + "': " + e.what());
+        throw std::runtime_error(source + ": field '" + f.name + "': " + e.what());
       }
     }
     // A summary written before the stiffening phase existed describes one phase: its soft
     // phase is its final packing.
-    if (!j.contains("Zc_soft")) copySoftPhaseFromFinal(s);
+    if (!j.contains("Zc_soft")) copySoftPhase(s, s);
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path + ": not a complete rdem summary: " + e.what());
+    throw std::runtime_error(source + ": not a complete rdem summary: " + e.what());
   }
   return s;
+}
+
+CompactionSummary readSummary(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  std::stringstream text;
+  text << in.rdbuf();
+  return summaryFromJson(text.str(), path);
 }
 
 const std::vector<std::string>& sweepColumns() {

@@ -51,13 +51,16 @@ struct CompactionSummary {
   double simulatedTime = 0.0, wallSeconds = 0.0, grainStepsPerSecond = 0.0;
 };
 
-/// Sets the soft phase's fields to the final packing's (a compaction of one phase).
-void copySoftPhaseFromFinal(CompactionSummary& s);
+/// Sets to's soft-phase fields to soft's final packing (soft = to: a compaction of one phase).
+void copySoftPhase(CompactionSummary& to, const CompactionSummary& soft);
 
 std::string toJson(const CompactionSummary& s);
 void writeSummary(const std::string& path, const CompactionSummary& s);
 /// Throws std::runtime_error naming the file when it cannot be read or lacks a field.
 CompactionSummary readSummary(const std::string& path);
+/// The same from the JSON text itself (a checkpoint keeps its soft phase's summary so);
+/// `source` names it in errors.
+CompactionSummary summaryFromJson(const std::string& text, const std::string& source);
 
 /// The columns of sweep.csv, in order, and one summary as a row.
 const std::vector<std::string>& sweepColumns();

@@ -11,8 +11,6 @@
 #include <optional>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "analysis/packing_fraction.hpp"
 #include "analysis/stress_fabric.hpp"
 #include "io/atomic_file.hpp"
@@ -42,35 +40,17 @@ void logWaiting(const std::string& directory) {
 }
 
 // A checkpoint's phase: empty in the soft phase; in the stiffened one, the soft phase's
-// analysis that the final summary reports beside its own.
-std::string phaseJson(const CompactionSummary* softPhase) {
-  if (!softPhase) return "";
-  nlohmann::json j;
-  j["stiffened"] = true;
-  j["steps_soft"] = softPhase->steps;
-  j["phi_core_soft"] = softPhase->phiCore;
-  j["Z_soft"] = softPhase->Z;
-  j["Zc_soft"] = softPhase->Zc;
-  j["isostaticity_soft"] = softPhase->isostaticity;
-  j["mean_overlap_over_d_soft"] = softPhase->meanOverlapOverD;
-  return j.dump();
-}
+// summary (its analysis when it met the criterion), which the final summary reports beside
+// its own.
+std::string phaseJson(const CompactionSummary* softPhase) { return softPhase ? toJson(*softPhase) : ""; }
 
 std::optional<CompactionSummary> softPhaseOf(const Checkpoint& checkpoint, const std::string& file) {
   if (checkpoint.phase.empty()) return std::nullopt;
-  CompactionSummary soft;
   try {
-    const nlohmann::json j = nlohmann::json::parse(checkpoint.phase);
-    j.at("steps_soft").get_to(soft.steps);
-    j.at("phi_core_soft").get_to(soft.phiCore);
-    j.at("Z_soft").get_to(soft.Z);
-    j.at("Zc_soft").get_to(soft.Zc);
-    j.at("isostaticity_soft").get_to(soft.isostaticity);
-    j.at("mean_overlap_over_d_soft").get_to(soft.meanOverlapOverD);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file, 0, "phase", std::string("not a compaction's phase record: ") + e.what());
+    return summaryFromJson(checkpoint.phase, file + ", its phase");
+  } catch (const std::runtime_error& e) {
+    throw InputError(file, 0, "phase", std::string("not a compaction's soft-phase summary: ") + e.what());
   }
-  return soft;
 }
 
 Checkpoint makeCheckpoint(const CompactionRun& run, const Simulation& sim, const StopCriterion& stop,

@@ -95,7 +95,7 @@ CompactionSummary summarizeCompaction(const Simulation& sim, const CompactionRun
   out.simulatedTime = sim.time();
   out.wallSeconds = wall;
   out.grainStepsPerSecond = static_cast<double>(legSteps) * s.count / legSeconds;
-  copySoftPhaseFromFinal(out);
+  copySoftPhase(out, out);
   return out;
 }
 
@@ -103,14 +103,7 @@ void CompactionSummaryObserver::end(const Simulation& sim, RunEnd how, RunContro
   if (how != RunEnd::Completed) return;
   CompactionSummary out = summarizeCompaction(sim, run_, case_, stop_, wallSeconds_(),
                                               sim.stepCount() - loop.firstStep(), loop.elapsedSeconds());
-  if (softPhase_) {
-    out.stepsSoft = softPhase_->steps;
-    out.phiCoreSoft = softPhase_->phiCore;
-    out.ZSoft = softPhase_->Z;
-    out.ZcSoft = softPhase_->Zc;
-    out.isostaticitySoft = softPhase_->isostaticity;
-    out.meanOverlapOverDSoft = softPhase_->meanOverlapOverD;
-  }
+  if (softPhase_) copySoftPhase(out, *softPhase_);
   summary_ = out;
   // A soft phase that met the criterion is followed by the stiffened one, which writes.
   if (!softPhase_ && run_.stiffen > 1.0 && stop_.energyCriterionMet()) return;
