@@ -69,6 +69,7 @@ set(RDEM_TEST_SOURCES
   run/test_compaction_options.cpp
   run/test_run_loop.cpp
   run/test_trigger.cpp
+  simulation/test_compaction_stiffening.cpp
   simulation/test_change_grains.cpp
   simulation/test_determinism.cpp
   simulation/test_stop_criterion.cpp

@@ -71,21 +71,14 @@ double compactionTimeStep(const CompactionSettings& s, const Simulation& sim) {
   return fraction * sim.shortestCollisionTime();
 }
 
-// The stiffened phase's simulation: the soft phase's state restored into the stiffened case
-// (simulation/compaction_case.hpp), as a resume from a checkpoint of the stiffened phase
-// does, so that both continue alike. The tangential springs are shortened by the factor, so
-// that every contact keeps its tangential force (a stiffer spring holds it stretched less);
-// the normal forces grow by it (the overlaps are the grains' poses) until the packing
-// relaxes.
+// The stiffened phase's simulation from the soft one's (simulation/compaction_case.hpp), as a
+// resume from a checkpoint of the stiffened phase sets it up, so that both continue alike.
 void stiffen(std::unique_ptr<Simulation>& sim, const CompactionRun& run, const CaseDescription& stiffCase) {
   RestartState state = sim->restartState();
-  for (auto* contacts : {&state.grainContacts, &state.boundaryContacts})
-    for (Contact& c : *contacts) c.tangentialSpring /= run.stiffen;
   sim = std::make_unique<Simulation>();
-  setUpSimulation(stiffCase, *sim);
-  sim->restore(state);
-  stiffenMembrane(sim->boundaries(), run.stiffen);
-  sim->setTimeStep(compactionTimeStep(run.settings, *sim));
+  const CompactionSettings& s = run.settings;
+  restoreStiffened(*sim, std::move(state), stiffCase, run.stiffen,
+                   s.timeStepFraction > 0.0 ? s.timeStepFraction : timeStepFractionFor(s.shape));
 }
 
 struct Leg {

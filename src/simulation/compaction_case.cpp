@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "simulation/setup.hpp"
+
 namespace rdem {
 
 double sweepingDiameter(const Shape& shape) { return 2.0 * shape.radius; }
@@ -102,6 +104,17 @@ CaseDescription compactionCase(const CompactionSettings& s) {
   return c;
 }
 
+namespace {
+
+void stiffenMembrane(std::vector<Boundary>& boundaries, double factor) {
+  for (Boundary& b : boundaries) {
+    if (auto* sphere = std::get_if<PressureSphere>(&b)) sphere->terminalSpeed *= std::sqrt(factor);
+    if (auto* cell = std::get_if<PeriodicCell>(&b)) cell->terminalSpeed *= std::sqrt(factor);
+  }
+}
+
+}  // namespace
+
 void stiffenCompaction(CaseDescription& c, double factor) {
   if (!(factor >= 1.0)) throw std::invalid_argument("the stiffening factor must be >= 1");
   LinearSpringDashpot& law = std::get<LinearSpringDashpot>(c.law);
@@ -110,11 +123,17 @@ void stiffenCompaction(CaseDescription& c, double factor) {
   stiffenMembrane(c.boundaries, factor);
 }
 
-void stiffenMembrane(std::vector<Boundary>& boundaries, double factor) {
-  for (Boundary& b : boundaries) {
-    if (auto* sphere = std::get_if<PressureSphere>(&b)) sphere->terminalSpeed *= std::sqrt(factor);
-    if (auto* cell = std::get_if<PeriodicCell>(&b)) cell->terminalSpeed *= std::sqrt(factor);
-  }
+void restoreStiffened(Simulation& into, RestartState soft, const CaseDescription& stiffCase, double factor,
+                      double timeStepFraction) {
+  for (auto* contacts : {&soft.grainContacts, &soft.boundaryContacts})
+    for (Contact& c : *contacts) c.tangentialSpring /= factor;
+  CaseDescription placed = stiffCase;
+  placed.insertions.clear();  // the grains are the soft phase's
+  setUpSimulation(placed, into);
+  into.restore(soft);
+  // The restored boundaries carry the soft phase's v*, archived with their state.
+  stiffenMembrane(into.boundaries(), factor);
+  into.setTimeStep(timeStepFraction * into.shortestCollisionTime());
 }
 
 }  // namespace rdem

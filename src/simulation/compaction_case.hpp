@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "simulation/case_description.hpp"
+#include "simulation/simulation.hpp"
 
 namespace rdem {
 
@@ -78,8 +79,14 @@ CaseDescription compactionCase(const CompactionSettings& settings);
 /// membrane's or cell's terminal speed v* times sqrt(factor), so that v* stays the same
 /// fraction of d sqrt(k_n / m). factor >= 1.
 void stiffenCompaction(CaseDescription& c, double factor);
-/// The same terminal speeds in a running simulation's boundaries (a restored boundary
-/// carries its own v*, archived with its state).
-void stiffenMembrane(std::vector<Boundary>& boundaries, double factor);
+/// The stiffened phase's simulation, set up in `into` (a fresh Simulation): the soft phase's
+/// state restored into stiffCase (stiffenCompaction of the soft case by `factor`; its
+/// insertions are not run), each contact's tangential spring divided by the factor so that it
+/// keeps its tangential force (a stiffer spring holds it stretched less; the normal forces
+/// grow by the factor, the overlaps being the grains' poses, until the packing relaxes), the
+/// membrane's terminal speed times sqrt(factor), and the time step `timeStepFraction` of the
+/// new shortest collision time.
+void restoreStiffened(Simulation& into, RestartState soft, const CaseDescription& stiffCase, double factor,
+                      double timeStepFraction);
 
 }  // namespace rdem
