@@ -196,7 +196,7 @@ if(Python3_FOUND)
       # The small Figure 4 of examples/python, from a clean folder: three aspect ratios, one seed.
       set(RDEM_FIGURE4_PYTHON ${CMAKE_BINARY_DIR}/examples_python_figure4)
       add_test(NAME Python.TheFigure4SweepScriptRuns COMMAND sh -c "rm -rf '${RDEM_FIGURE4_PYTHON}' && \
-${Python3_EXECUTABLE} '${CMAKE_SOURCE_DIR}/examples/python/figure4_sweep.py' --np 80 --alphas 1,1.5,3 --seeds 1 \
+${Python3_EXECUTABLE} '${CMAKE_SOURCE_DIR}/examples/python/figure4_sweep.py' --np 80 --alphas 1,1.5,3 --seeds 1 --threads 1 \
 --out '${RDEM_FIGURE4_PYTHON}' && test -s '${RDEM_FIGURE4_PYTHON}/figure4.png'")
       set_tests_properties(Python.TheFigure4SweepScriptRuns PROPERTIES LABELS validation TIMEOUT 600 ENVIRONMENT
         "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
