@@ -11,6 +11,8 @@
 #include <optional>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "analysis/packing_fraction.hpp"
 #include "analysis/stress_fabric.hpp"
 #include "io/atomic_file.hpp"
@@ -44,11 +46,26 @@ void logWaiting(const std::string& directory) {
 // its own.
 std::string phaseJson(const CompactionSummary* softPhase) { return softPhase ? toJson(*softPhase) : ""; }
 
+// The first builds with the stiffening phase (704fd2b to 7a4eb2a) wrote its record as six
+// keys; their checkpoints still resume.
+CompactionSummary softPhaseOfSixKeys(const nlohmann::json& j) {
+  CompactionSummary soft;
+  j.at("steps_soft").get_to(soft.steps);
+  j.at("phi_core_soft").get_to(soft.phiCore);
+  j.at("Z_soft").get_to(soft.Z);
+  j.at("Zc_soft").get_to(soft.Zc);
+  j.at("isostaticity_soft").get_to(soft.isostaticity);
+  j.at("mean_overlap_over_d_soft").get_to(soft.meanOverlapOverD);
+  return soft;
+}
+
 std::optional<CompactionSummary> softPhaseOf(const Checkpoint& checkpoint, const std::string& file) {
   if (checkpoint.phase.empty()) return std::nullopt;
   try {
+    const nlohmann::json j = nlohmann::json::parse(checkpoint.phase);
+    if (j.is_object() && j.contains("steps_soft") && !j.contains("steps")) return softPhaseOfSixKeys(j);
     return summaryFromJson(checkpoint.phase, file + ", its phase");
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {
     throw InputError(file, 0, "phase", std::string("not a compaction's soft-phase summary: ") + e.what());
   }
 }

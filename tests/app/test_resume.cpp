@@ -14,6 +14,8 @@
 #include <sstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "io/checkpoint.hpp"
 #include "io/vtk/vtk_frame_writer.hpp"
 #include "support/file_text.hpp"
@@ -77,10 +79,21 @@ TEST_F(Resume, ACompactionStoppedOnEitherSideOfItsStiffeningEndsAsTheRunStraight
   ASSERT_EQ(runRdem(spheres + "--out " + straight.string()).exitCode, 0);
   const std::string summary = slurp(straight / "summary.json");
   ASSERT_NE(summary.find("\"steps_soft\": 13600"), std::string::npos) << summary;
-  for (const long stopAt : {10000L, 30000L}) {
-    const fs::path split = dir_ / ("split" + std::to_string(stopAt));
+  // The third: the stiffened phase's record as the first builds with it wrote it, six keys.
+  for (const auto& [stopAt, sixKeys] : {std::pair{10000L, false}, {30000L, false}, {30000L, true}}) {
+    const fs::path split = dir_ / ("split" + std::to_string(stopAt) + (sixKeys ? "_six_keys" : ""));
     ASSERT_EQ(runRdem(spheres + "--max-steps " + std::to_string(stopAt) + " --out " + split.string()).exitCode, 0);
-    EXPECT_EQ(rdem::readCheckpoint((split / "checkpoint.bin").string()).phase.empty(), stopAt < 13600);
+    const std::string file = (split / "checkpoint.bin").string();
+    EXPECT_EQ(rdem::readCheckpoint(file).phase.empty(), stopAt < 13600);
+    if (sixKeys) {
+      rdem::Checkpoint saved = rdem::readCheckpoint(file);
+      const nlohmann::json soft = nlohmann::json::parse(saved.phase);
+      nlohmann::json old;
+      for (const char* key : {"steps", "phi_core", "Z", "Zc", "isostaticity", "mean_overlap_over_d"})
+        old[std::string(key) + "_soft"] = soft.at(key);
+      saved.phase = old.dump();
+      rdem::writeCheckpoint(file, saved);
+    }
     const auto o = runRdem("compact --resume " + split.string() + " --max-steps 3000000 --threads 2");
     ASSERT_EQ(o.exitCode, 0) << o.stderrText;
     expectSameResults(straight, split, {"state.toml", "timeseries.csv", "summary.json"});
