@@ -66,6 +66,23 @@ target_compile_definitions(rdem_core PUBLIC $<$<CONFIG:Debug>:RDEM_ENABLE_ASSERT
 target_compile_features(rdem_core PUBLIC cxx_std_20)
 set_target_properties(rdem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The run over MPI ranks (distributed/): Debian's OpenMPI (libopenmpi-dev), when found.
+option(RDEM_BUILD_MPI "Build the run over MPI ranks (needs libopenmpi-dev)" ON)
+option(RDEM_REQUIRE_MPI "Fail when MPI is not found (CI)" OFF)
+set(RDEM_MPI_BUILT OFF)
+if(RDEM_BUILD_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    add_library(rdem_distributed STATIC ${RDEM_DISTRIBUTED_SOURCES})
+    target_link_libraries(rdem_distributed PUBLIC rdem_core MPI::MPI_CXX)
+    set(RDEM_MPI_BUILT ON)
+  elseif(RDEM_REQUIRE_MPI)
+    message(FATAL_ERROR "rdem: RDEM_REQUIRE_MPI, but no MPI found (install libopenmpi-dev)")
+  else()
+    message(STATUS "rdem: no MPI found: the run over MPI ranks is not built")
+  endif()
+endif()
+
 # The command line (app/), with CLI11 private to it.
 add_library(rdem_cli STATIC ${RDEM_CLI_SOURCES})
 target_link_libraries(rdem_cli PUBLIC rdem_core PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -14,7 +14,8 @@ JOBS  ?= $(shell nproc)
 DEBIAN_PACKAGES = g++ cmake make libeigen3-dev libcli11-dev libtoml11-dev nlohmann-json3-dev \
                   libgtest-dev libbenchmark-dev python3 python3-numpy python3-matplotlib \
                   zlib1g-dev paraview xvfb clang-format pybind11-dev python3-dev python3-pytest \
-                  python3-nbclient python3-nbformat python3-ipykernel parallel
+                  python3-nbclient python3-nbformat python3-ipykernel parallel \
+                  libopenmpi-dev openmpi-bin
 # The asan-ubsan preset builds with clang (faster to compile with sanitizers than g++) and its
 # libFuzzer and OpenMP runtimes.
 ASAN_PACKAGES = clang libclang-rt-14-dev libomp-14-dev
@@ -59,7 +60,7 @@ asan:
 # plates, about 9 min on one thread): CI builds the asan-ubsan preset beside them.
 ci:
 	$(MAKE) deps EXTRA_PACKAGES="$(ASAN_PACKAGES)"
-	$(MAKE) build CMAKE_FLAGS="-DRDEM_WERROR=ON -DRDEM_BUILD_BENCH=OFF -DRDEM_REQUIRE_PYTHON=ON"
+	$(MAKE) build CMAKE_FLAGS="-DRDEM_WERROR=ON -DRDEM_BUILD_BENCH=OFF -DRDEM_REQUIRE_PYTHON=ON -DRDEM_REQUIRE_MPI=ON"
 	cmake --preset asan-ubsan
 	(cmake --build --preset asan-ubsan -j $(JOBS) > build-asan/build.log 2>&1; echo $$? > build-asan/build.rc) & \
 	  (cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE fuzz); tests=$$?; wait; \

@@ -40,6 +40,7 @@ set(RDEM_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/simulation/stop_criterion.cpp
   ${CMAKE_SOURCE_DIR}/src/simulation/stop_estimate.cpp
   ${CMAKE_SOURCE_DIR}/src/simulation/validation.cpp
+  ${CMAKE_SOURCE_DIR}/src/distributed/domain_grid.cpp
   ${CMAKE_SOURCE_DIR}/src/analysis/contact_classification.cpp
   ${CMAKE_SOURCE_DIR}/src/analysis/contact_counts.cpp
   ${CMAKE_SOURCE_DIR}/src/analysis/coordination.cpp
@@ -98,4 +99,10 @@ set(RDEM_CLI_SOURCES
   ${CMAKE_SOURCE_DIR}/src/app/sweep_plan.cpp
   ${CMAKE_SOURCE_DIR}/src/app/thread_waiting.cpp
   ${CMAKE_SOURCE_DIR}/src/app/tool_path.cpp
+)
+
+# The run over MPI ranks (distributed/), built when MPI is found (CMakeLists.txt); its grid,
+# pure geometry, is in the core.
+set(RDEM_DISTRIBUTED_SOURCES
+  ${CMAKE_SOURCE_DIR}/src/distributed/distributed_simulation.cpp
 )

@@ -33,6 +33,7 @@ set(RDEM_TEST_SOURCES
   contact/test_feature_pair_list.cpp
   contact/test_narrow_phase.cpp
   contact/test_neighbor_list.cpp
+  distributed/test_domain_grid.cpp
   geometry/test_mass_properties.cpp
   geometry/test_morton_order.cpp
   geometry/test_rshape_mesh.cpp
@@ -133,6 +134,24 @@ foreach(label IN ITEMS unit physics validation)
   gtest_discover_tests(rdem_tests TEST_FILTER "${filter}" DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 1500 LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
+
+# The run over MPI ranks (distributed/): its own binary, started by mpirun with 1, 2 and 3
+# ranks (oversubscribed on a 2-core machine; allowed as root, as CI runs).
+set(RDEM_MPI_TEST_SOURCES
+  distributed/test_distributed_simulation.cpp
+)
+if(RDEM_MPI_BUILT)
+  add_executable(rdem_mpi_tests ${RDEM_MPI_TEST_SOURCES})
+  target_include_directories(rdem_mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(rdem_mpi_tests PRIVATE rdem_distributed GTest::gtest)
+  set_target_properties(rdem_mpi_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  foreach(ranks IN ITEMS 1 2 3)
+    add_test(NAME Mpi.DistributedSimulationOn${ranks}Ranks
+      COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:rdem_mpi_tests>)
+    set_tests_properties(Mpi.DistributedSimulationOn${ranks}Ranks PROPERTIES LABELS "unit;mpi" TIMEOUT 600
+      PROCESSORS ${ranks} ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+endif()
 
 # Installing rdem and building a program against it (find_package(rdem)).
 if(NOT RDEM_TESTS STREQUAL "unit")

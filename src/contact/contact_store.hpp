@@ -93,6 +93,14 @@ class ContactStore {
   /// per grain i over `grainCount` grains when `groupedByGrain` (boundary contacts), else a
   /// single one: the next carryOverHistory() then merges by (i, j).
   void renumberGrains(const std::vector<int>& newIndex, bool partnerIsGrain, bool groupedByGrain, int grainCount);
+  /// Histories handed over from elsewhere (another rank's copy of these contacts): each of
+  /// `records` (in any order) gives its spring, and angular[k] its angular springs when
+  /// they are kept, to the contact of the array with the same identity (i, j, type,
+  /// features), which is added when there is none; the next carryOverHistory() passes them
+  /// on. Call between two fills, after renumberGrains; the groups become as renumberGrains
+  /// makes them.
+  void adopt(const std::vector<Contact>& records, const std::vector<AngularSprings>& angular, bool groupedByGrain,
+             int grainCount);
   void clear() {
     current_.clear();
     previous_.clear();
@@ -104,6 +112,7 @@ class ContactStore {
 
  private:
   void mergeHistory();
+  void regroup(bool groupedByGrain, int grainCount);
   /// Contact k inherits previous contact q's history.
   void inherit(size_t k, size_t q) {
     current_[k].tangentialSpring = previous_[q].tangentialSpring;

@@ -39,6 +39,19 @@ void GrainSet::keep(const std::vector<int>& newIndex) {
   compact(torque);
 }
 
+void GrainSet::append(const GrainSet& from, int g) {
+  shape.push_back(from.shape[g]);
+  mass.push_back(from.mass[g]);
+  principalInertia.push_back(from.principalInertia[g]);
+  position.push_back(from.position[g]);
+  velocity.push_back(from.velocity[g]);
+  angularMomentum.push_back(from.angularMomentum[g]);
+  orientation.push_back(from.orientation[g]);
+  angularVelocity.push_back(from.angularVelocity[g]);
+  force.push_back(from.force[g]);
+  torque.push_back(from.torque[g]);
+}
+
 Vec3 GrainSet::computeAngularVelocity(int g) const {
   if (isIsotropic(principalInertia[g])) return angularMomentum[g] / principalInertia[g].x();
   const Mat3 r = orientation[g].toRotationMatrix();

@@ -42,6 +42,8 @@ struct GrainSet {
   /// Keep the grains g with newIndex[g] >= 0, grain g becoming grain newIndex[g] (the kept
   /// ones in their order: newIndex increasing over them, 0 to the number kept - 1).
   void keep(const std::vector<int>& newIndex);
+  /// Append a copy of grain g of `from` (every column, the accumulators included).
+  void append(const GrainSet& from, int g);
 
   /// World angular velocity of grain g from its angular momentum.
   Vec3 computeAngularVelocity(int g) const;

@@ -68,6 +68,38 @@ void Simulation::changeGrains(const std::vector<int>& removed, const std::vector
   listsStale_ = true;
 }
 
+void Simulation::replaceGrains(GrainSet next, const std::vector<int>& newIndex) {
+  const int before = grains_.size();
+  if (static_cast<int>(newIndex.size()) != before)
+    throw std::invalid_argument("replaceGrains: " + std::to_string(newIndex.size()) + " new indices for " +
+                                std::to_string(before) + " grains");
+  int last = -1;
+  for (int g = 0; g < before; ++g) {
+    if (newIndex[g] < 0) continue;
+    if (newIndex[g] <= last || newIndex[g] >= next.size())
+      throw std::invalid_argument("replaceGrains: the grains kept do not keep their order");
+    last = newIndex[g];
+  }
+  for (int g = 0; g < next.size(); ++g)
+    if (next.shape[g] < 0 || next.shape[g] >= static_cast<int>(shapes_.size()))
+      throw std::invalid_argument("replaceGrains: grain " + std::to_string(g) + " has shape " +
+                                  std::to_string(next.shape[g]) + ", but there are " + std::to_string(shapes_.size()));
+  grains_ = std::move(next);
+  if (!initialized_) return;  // initialize() builds the caches
+  grainContacts_.renumberGrains(newIndex, true, false, grains_.size());
+  boundaryContacts_.renumberGrains(newIndex, false, true, grains_.size());
+  prepareCaches();
+  listsStale_ = true;
+}
+
+void Simulation::adoptContactHistories(const std::vector<Contact>& grainContacts,
+                                       const std::vector<AngularSprings>& grainAngular,
+                                       const std::vector<Contact>& boundaryContacts,
+                                       const std::vector<AngularSprings>& boundaryAngular) {
+  grainContacts_.adopt(grainContacts, grainAngular, false, grains_.size());
+  boundaryContacts_.adopt(boundaryContacts, boundaryAngular, true, grains_.size());
+}
+
 int Simulation::pour(Inlet& inlet) {
   const int asked = inlet.dueAt(time_);
   if (asked == 0) return 0;

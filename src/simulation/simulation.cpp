@@ -138,15 +138,20 @@ double Simulation::shortestAngularSpringTime() const {
 
 void Simulation::initialize() {
   if (dt_ <= 0.0) dt_ = shortestCollisionTime() / 25.0;
-  double smallestRadius = 1e300;
-  for (const Shape& s : shapes_) smallestRadius = std::min(smallestRadius, s.radius);
-  if (skin_ < 0.0) skin_ = 0.5 * smallestRadius;
+  skin_ = effectiveNeighborSkin();
   prepareCaches();
   grains_.updateAngularVelocities();
   poseGrains();
   detectContacts();
   computeForces();  // checks the initial state (fail() then blames the placement)
   initialized_ = true;
+}
+
+double Simulation::effectiveNeighborSkin() const {
+  if (skin_ >= 0.0) return skin_;
+  double smallestRadius = 1e300;
+  for (const Shape& s : shapes_) smallestRadius = std::min(smallestRadius, s.radius);
+  return 0.5 * smallestRadius;
 }
 
 void Simulation::refreshLattice() {
@@ -638,6 +643,10 @@ void Simulation::step() {
   if (exchanges_) {
     StageTimer timer(times_.integration);
     exchangeGrains();
+  }
+  if (haloExchange_) {
+    StageTimer timer(times_.halo);
+    haloExchange_();
   }
   poseGrains();
   detectContacts();

@@ -4,6 +4,8 @@
 //   2. drift           x, q  advance by dt; boundaries move      physics/integrator, boundary/
 //   2b. exchange       outlets take grains away, inlets pour     boundary/outlet, boundary/inlet,
 //                      new ones (only in cases that have them)   simulation/grain_exchange
+//   2c. halo           a distributed run's ghost copies brought  distributed/ (the hook set by
+//                      up to date, grains handed between ranks   setHaloExchange; none otherwise)
 //   3. pose            world vertices and normals of each grain contact/posed_shape
 //   4. broadPhase      Verlet list rebuilt only when needed      contact/neighbor_list
 //   5. narrowPhase     elementary contacts, history carried over contact/narrow_phase, contact_store
@@ -16,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -44,7 +47,8 @@ struct SimulationError : std::runtime_error {
 /// Wall-clock seconds spent in each stage since the start (for benchmarks and reports).
 struct StageTimes {
   double integration = 0.0, pose = 0.0, broadPhase = 0.0, narrowPhase = 0.0, forces = 0.0;
-  double total() const { return integration + pose + broadPhase + narrowPhase + forces; }
+  double halo = 0.0;  ///< stage 2c: a distributed run's communication and hand-over
+  double total() const { return integration + pose + broadPhase + narrowPhase + forces + halo; }
 };
 
 class Simulation {
@@ -123,6 +127,27 @@ class Simulation {
   /// grains (their first half kick has no force). Throws std::invalid_argument, changing
   /// nothing, for an index or a shape out of range or a repeated index.
   void changeGrains(const std::vector<int>& removed, const std::vector<NewGrain>& added);
+  /// Stage 2c: called after the drift and stage 2b, before the pose, by a distributed run
+  /// (distributed/distributed_simulation.hpp), which overwrites its ghost grains' state there
+  /// and may replace the grains (replaceGrains). Empty: no stage 2c.
+  void setHaloExchange(std::function<void()> exchange) { haloExchange_ = std::move(exchange); }
+  /// The grains replaced by `next` (before initialize(), or within stage 2c): old grain g is
+  /// next's newIndex[g], -1 if it is gone; newIndex increases over the grains kept, which
+  /// keep their contacts and histories; the grains of `next` no old grain maps to are new.
+  /// The neighbour lists are rebuilt before the next contact search. Throws
+  /// std::invalid_argument, changing nothing, for a mapping that does not fit or a shape
+  /// out of range.
+  void replaceGrains(GrainSet next, const std::vector<int>& newIndex);
+  /// Histories handed over with grains (a distributed run's migrants): each contact given
+  /// (grain indices i < j, or grain i and boundary j) takes its tangential spring, and its
+  /// angular springs when the case keeps them (`angular`, one per contact or empty), into the
+  /// contact found at the next step with the same i, j, type and features. Call after
+  /// replaceGrains, within stage 2c.
+  void adoptContactHistories(const std::vector<Contact>& grainContacts, const std::vector<AngularSprings>& grainAngular,
+                             const std::vector<Contact>& boundaryContacts,
+                             const std::vector<AngularSprings>& boundaryAngular);
+  /// The neighbour skin the run uses: set, or the default (half the smallest sweeping radius).
+  double effectiveNeighborSkin() const;
   /// Grains moved from outside between two steps (positions set): the next step rebuilds the
   /// neighbour lists (and wraps the grains into a periodic cell) before finding contacts.
   void grainsMoved() { listsStale_ = true; }
@@ -266,11 +291,12 @@ class Simulation {
   std::vector<Quat> orientationsAtListBuild_;
   long listBuildOffset_ = 0;  // builds before a restore, so that the count survives it
   StageTimes times_;
-  bool pointsOnly_ = false;    // every shape isPoint(): the narrow phase skips the candidates
-  bool exchanges_ = false;     // an inlet or an outlet among the boundaries: stage 2b runs
-  std::vector<int> outlets_;   // the boundaries that are outlets, in order
-  std::vector<int> newIndex_;  // stage 2b's renumbering of the grains (grain_exchange.cpp)
-  bool listsStale_ = false;    // grains came or went since the last build: rebuild at the next step
+  bool pointsOnly_ = false;             // every shape isPoint(): the narrow phase skips the candidates
+  bool exchanges_ = false;              // an inlet or an outlet among the boundaries: stage 2b runs
+  std::vector<int> outlets_;            // the boundaries that are outlets, in order
+  std::vector<int> newIndex_;           // stage 2b's renumbering of the grains (grain_exchange.cpp)
+  bool listsStale_ = false;             // grains came or went since the last build: rebuild at the next step
+  std::function<void()> haloExchange_;  // stage 2c, or empty
   bool initialized_ = false;
 };
 

@@ -1,0 +1,323 @@
+#include "distributed/distributed_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "distributed/mpi_exchange.hpp"
+
+namespace rdem {
+namespace {
+
+std::array<double, 3> asArray(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 asVec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+GrainRecord recordOf(const GrainSet& grains, int g, long id) {
+  GrainRecord r;
+  r.id = id;
+  r.shape = grains.shape[g];
+  r.mass = grains.mass[g];
+  r.principalInertia = asArray(grains.principalInertia[g]);
+  r.position = asArray(grains.position[g]);
+  r.velocity = asArray(grains.velocity[g]);
+  r.angularMomentum = asArray(grains.angularMomentum[g]);
+  r.angularVelocity = asArray(grains.angularVelocity[g]);
+  const Quat& q = grains.orientation[g];
+  r.orientation = {q.x(), q.y(), q.z(), q.w()};
+  return r;
+}
+
+void appendRecord(GrainSet& grains, const GrainRecord& r) {
+  grains.shape.push_back(r.shape);
+  grains.mass.push_back(r.mass);
+  grains.principalInertia.push_back(asVec3(r.principalInertia));
+  grains.position.push_back(asVec3(r.position));
+  grains.velocity.push_back(asVec3(r.velocity));
+  grains.angularMomentum.push_back(asVec3(r.angularMomentum));
+  grains.angularVelocity.push_back(asVec3(r.angularVelocity));
+  grains.orientation.push_back(Quat(r.orientation[3], r.orientation[0], r.orientation[1], r.orientation[2]));
+  grains.force.push_back(Vec3::Zero());  // the next force stage sets them
+  grains.torque.push_back(Vec3::Zero());
+}
+
+/// The part of a grain's state that changes every step: what a ghost's refresh sends.
+struct GhostState {
+  std::array<double, 3> position{}, velocity{}, angularMomentum{}, angularVelocity{};
+  std::array<double, 4> orientation{};
+};
+
+ContactRecord contactRecordOf(const Contact& c, const std::vector<long>& ids, bool withBoundary,
+                              const AngularSprings* angular) {
+  ContactRecord r;
+  r.i = ids[c.i];
+  r.j = withBoundary ? c.j : ids[c.j];
+  r.withBoundary = withBoundary ? 1 : 0;
+  r.type = static_cast<int>(c.geometry.type);
+  r.featureI = c.geometry.featureI;
+  r.featureJ = c.geometry.featureJ;
+  r.tangentialSpring = asArray(c.tangentialSpring);
+  if (angular)
+    r.angularSprings = {angular->rolling.x(), angular->rolling.y(), angular->rolling.z(), angular->twisting,
+                        angular->torque.x(),  angular->torque.y(),  angular->torque.z()};
+  return r;
+}
+
+bool supportedBoundary(const Boundary& b, std::string& why) {
+  if (std::holds_alternative<PressureSphere>(b)) why = "the pressure-controlled membrane";
+  if (std::holds_alternative<ServoWall>(b)) why = "a servo wall";
+  if (std::holds_alternative<Inlet>(b)) why = "an inlet";
+  if (std::holds_alternative<Outlet>(b)) why = "an outlet";
+  if (const PeriodicCell* cell = std::get_if<PeriodicCell>(&b))
+    if (cell->controlled() || cell->lattice.sheared()) why = "a pressure-controlled or sheared periodic cell";
+  return why.empty();
+}
+
+}  // namespace
+
+DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, std::array<int, 3> counts)
+    : comm_(comm), sim_(std::move(whole)) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &ranks_);
+  for (const Boundary& b : sim_.boundaries()) {
+    std::string why;
+    if (!supportedBoundary(b, why))
+      throw std::invalid_argument("a run on several MPI ranks does not support " + why + " yet");
+  }
+  const int cell = sim_.firstBoundaryOf<PeriodicCell>();
+  if (cell >= 0) lattice_ = std::get<PeriodicCell>(sim_.boundaries()[cell]).lattice;
+  // The domain: the periodic cell along its axes, the box of the centres along the others.
+  const GrainSet& all = sim_.grains();
+  Vec3 lower = Vec3::Constant(1e300), upper = Vec3::Constant(-1e300);
+  for (int g = 0; g < all.size(); ++g) {
+    lower = lower.cwiseMin(all.position[g]);
+    upper = upper.cwiseMax(all.position[g]);
+  }
+  if (all.size() == 0) lower = upper = Vec3::Zero();
+  std::array<bool, 3> periodic{};
+  for (int a = 0; a < 3; ++a) {
+    periodic[a] = lattice_.periodic[a];
+    if (periodic[a]) {
+      lower[a] = lattice_.origin[a];
+      upper[a] = lattice_.origin[a] + lattice_.size[a];
+    }
+  }
+  const Vec3 extent = (upper - lower).cwiseMax(Vec3::Constant(1e-300));
+  if (counts == std::array<int, 3>{0, 0, 0}) counts = gridCountsFor(ranks_, extent);
+  if (counts[0] * counts[1] * counts[2] != ranks_)
+    throw std::invalid_argument("a grid of " + std::to_string(counts[0]) + " x " + std::to_string(counts[1]) + " x " +
+                                std::to_string(counts[2]) + " boxes for " + std::to_string(ranks_) + " ranks");
+  grid_ = DomainGrid(lower, extent, counts, periodic);
+  // The halo of the invariant in the header.
+  double largest = 0.0;
+  for (const Shape& s : sim_.shapes()) largest = std::max(largest, s.boundingRadius);
+  const double skin = sim_.effectiveNeighborSkin();
+  sim_.setNeighborSkin(skin);
+  halo_ = 2.0 * largest + skin + sim_.cohesion().range;
+  // This rank keeps its own grains; the ghosts come with the first hand-over.
+  GrainSet mine;
+  std::vector<int> newIndex(all.size(), -1);
+  for (int g = 0; g < all.size(); ++g) {
+    if (grid_.owner(all.position[g]) != rank_) continue;
+    newIndex[g] = mine.size();
+    mine.append(all, g);
+    ids_.push_back(g);
+  }
+  owned_.assign(ids_.size(), 1);
+  sim_.replaceGrains(std::move(mine), newIndex);
+  sim_.setHaloExchange([this] { haloStage(); });
+}
+
+void DistributedSimulation::initialize() {
+  handOver();
+  sim_.initialize();
+}
+
+void DistributedSimulation::step() { sim_.step(); }
+
+int DistributedSimulation::ownedCount() const {
+  return static_cast<int>(std::count(owned_.begin(), owned_.end(), char{1}));
+}
+
+double DistributedSimulation::largestOwnedMove2() const {
+  const GrainSet& grains = sim_.grains();
+  double largest = 0.0;
+  for (int g = 0; g < grains.size(); ++g) {
+    if (!owned_[g]) continue;
+    Vec3 d = grains.position[g] - positionAtHandOver_[g];
+    for (int a = 0; a < 3; ++a)
+      if (lattice_.periodic[a]) d[a] -= lattice_.size[a] * std::round(d[a] / lattice_.size[a]);
+    largest = std::max(largest, d.squaredNorm());
+  }
+  return largest;
+}
+
+void DistributedSimulation::haloStage() {
+  double move2 = largestOwnedMove2();
+  MPI_Allreduce(MPI_IN_PLACE, &move2, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  const double allowed = 0.5 * sim_.neighborSkin();
+  if (move2 > allowed * allowed)
+    handOver();
+  else
+    refreshGhosts();
+}
+
+void DistributedSimulation::refreshGhosts() {
+  GrainSet& grains = sim_.grains();
+  std::vector<std::vector<GhostState>> outgoing(ranks_);
+  for (int r = 0; r < ranks_; ++r)
+    for (int g : sendTo_[r]) {
+      const Quat& q = grains.orientation[g];
+      outgoing[r].push_back({asArray(grains.position[g]),
+                             asArray(grains.velocity[g]),
+                             asArray(grains.angularMomentum[g]),
+                             asArray(grains.angularVelocity[g]),
+                             {q.x(), q.y(), q.z(), q.w()}});
+    }
+  const std::vector<std::vector<GhostState>> incoming = exchangeAllToAll(comm_, outgoing);
+  for (int r = 0; r < ranks_; ++r) {
+    if (incoming[r].size() != receiveFrom_[r].size())
+      throw std::logic_error("rank " + std::to_string(rank_) + ": ghost refresh from rank " + std::to_string(r) +
+                             " does not match the last hand-over");
+    for (size_t k = 0; k < incoming[r].size(); ++k) {
+      const int g = receiveFrom_[r][k];
+      const GhostState& s = incoming[r][k];
+      // The owner may have wrapped the grain into the cell at its own list build: keep the
+      // copy continuous with the one this rank's lists were built with.
+      Vec3 x = asVec3(s.position);
+      for (int a = 0; a < 3; ++a)
+        if (lattice_.periodic[a])
+          x[a] += lattice_.size[a] * std::round((grains.position[g][a] - x[a]) / lattice_.size[a]);
+      grains.position[g] = x;
+      grains.velocity[g] = asVec3(s.velocity);
+      grains.angularMomentum[g] = asVec3(s.angularMomentum);
+      grains.angularVelocity[g] = asVec3(s.angularVelocity);
+      grains.orientation[g] = Quat(s.orientation[3], s.orientation[0], s.orientation[1], s.orientation[2]);
+    }
+  }
+}
+
+void DistributedSimulation::handOver() {
+  const GrainSet& grains = sim_.grains();
+  const int n = grains.size();
+  // Round 1: the owned grains that left this rank's box go to their new owner, with the
+  // histories of their contacts.
+  std::vector<int> destination(n, -1);
+  std::vector<std::vector<GrainRecord>> migrants(ranks_);
+  for (int g = 0; g < n; ++g) {
+    if (!owned_[g]) continue;
+    const int owner = grid_.owner(grains.position[g]);
+    if (owner == rank_) continue;
+    destination[g] = owner;
+    migrants[owner].push_back(recordOf(grains, g, ids_[g]));
+  }
+  std::vector<std::vector<ContactRecord>> histories(ranks_);
+  const ContactStore& pairs = sim_.grainContacts();
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const Contact& c = pairs.contacts()[k];
+    const int to = destination[c.i], alsoTo = destination[c.j];
+    if (to < 0 && alsoTo < 0) continue;
+    const AngularSprings* angular = pairs.keepsAngularSprings() ? &pairs.angularSprings()[k] : nullptr;
+    const ContactRecord record = contactRecordOf(c, ids_, false, angular);
+    if (to >= 0) histories[to].push_back(record);
+    if (alsoTo >= 0 && alsoTo != to) histories[alsoTo].push_back(record);
+  }
+  const ContactStore& walls = sim_.boundaryContacts();
+  for (size_t k = 0; k < walls.size(); ++k) {
+    const Contact& c = walls.contacts()[k];
+    if (destination[c.i] < 0) continue;
+    const AngularSprings* angular = walls.keepsAngularSprings() ? &walls.angularSprings()[k] : nullptr;
+    histories[destination[c.i]].push_back(contactRecordOf(c, ids_, true, angular));
+  }
+  const std::vector<std::vector<GrainRecord>> arrived = exchangeAllToAll(comm_, migrants);
+  const std::vector<std::vector<ContactRecord>> arrivedHistories = exchangeAllToAll(comm_, histories);
+
+  // This rank's grains now, by id: those it kept and those that arrived.
+  std::vector<GrainRecord> owned;
+  for (int g = 0; g < n; ++g)
+    if (owned_[g] && destination[g] < 0) owned.push_back(recordOf(grains, g, ids_[g]));
+  for (const auto& from : arrived) {
+    owned.insert(owned.end(), from.begin(), from.end());
+    migrantsReceived_ += static_cast<long>(from.size());
+  }
+  const auto byId = [](const GrainRecord& a, const GrainRecord& b) { return a.id < b.id; };
+  std::sort(owned.begin(), owned.end(), byId);
+
+  // Round 2: every owned grain within the halo of another rank's box is a ghost there.
+  std::vector<std::vector<GrainRecord>> ghostsOut(ranks_);
+  for (const GrainRecord& r : owned)
+    for (int to = 0; to < ranks_; ++to)
+      if (to != rank_ && grid_.distance(asVec3(r.position), to) <= halo_) ghostsOut[to].push_back(r);
+  const std::vector<std::vector<GrainRecord>> ghostsIn = exchangeAllToAll(comm_, ghostsOut);
+
+  // The new local grains, by id: owned then ghosts merged; a grain already here keeps its
+  // contacts (its old index maps to its new one).
+  struct Entry {
+    const GrainRecord* record;
+    bool owned;
+    int from;  // sender rank of a ghost
+  };
+  std::vector<Entry> entries;
+  for (const GrainRecord& r : owned) entries.push_back({&r, true, rank_});
+  for (int from = 0; from < ranks_; ++from)
+    for (const GrainRecord& r : ghostsIn[from]) entries.push_back({&r, false, from});
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.record->id < b.record->id; });
+  GrainSet next;
+  std::vector<long> nextIds;
+  std::vector<char> nextOwned;
+  std::vector<int> newIndex(n, -1);
+  for (const Entry& e : entries) {
+    const auto old = std::lower_bound(ids_.begin(), ids_.end(), e.record->id);
+    if (old != ids_.end() && *old == e.record->id) newIndex[old - ids_.begin()] = next.size();
+    appendRecord(next, *e.record);
+    nextIds.push_back(e.record->id);
+    nextOwned.push_back(e.owned ? 1 : 0);
+  }
+  // Who sends this rank's ghosts, and whom it sends, in the order of round 2.
+  const auto localOf = [&](long id) {
+    const auto at = std::lower_bound(nextIds.begin(), nextIds.end(), id);
+    return at != nextIds.end() && *at == id ? static_cast<int>(at - nextIds.begin()) : -1;
+  };
+  std::vector<std::vector<int>> sendTo(ranks_), receiveFrom(ranks_);
+  for (int to = 0; to < ranks_; ++to)
+    for (const GrainRecord& r : ghostsOut[to]) sendTo[to].push_back(localOf(r.id));
+  for (int from = 0; from < ranks_; ++from)
+    for (const GrainRecord& r : ghostsIn[from]) receiveFrom[from].push_back(localOf(r.id));
+  // The arrived grains' histories, in local indices (a partner that is not here cannot touch).
+  std::vector<Contact> pairHistories, wallHistories;
+  std::vector<AngularSprings> pairAngular, wallAngular;
+  for (const auto& from : arrivedHistories)
+    for (const ContactRecord& r : from) {
+      Contact c;
+      c.i = localOf(r.i);
+      c.j = r.withBoundary ? static_cast<int>(r.j) : localOf(r.j);
+      if (c.i < 0 || c.j < 0) continue;
+      c.geometry.type = static_cast<ContactType>(r.type);
+      c.geometry.featureI = r.featureI;
+      c.geometry.featureJ = r.featureJ;
+      c.tangentialSpring = asVec3(r.tangentialSpring);
+      const auto& a = r.angularSprings;
+      const AngularSprings springs{Vec3(a[0], a[1], a[2]), a[3], Vec3(a[4], a[5], a[6])};
+      (r.withBoundary ? wallHistories : pairHistories).push_back(c);
+      (r.withBoundary ? wallAngular : pairAngular).push_back(springs);
+    }
+  sim_.replaceGrains(std::move(next), newIndex);
+  ids_ = std::move(nextIds);
+  owned_ = std::move(nextOwned);
+  sendTo_ = std::move(sendTo);
+  receiveFrom_ = std::move(receiveFrom);
+
+  sim_.adoptContactHistories(pairHistories, pairAngular, wallHistories, wallAngular);
+  positionAtHandOver_ = sim_.grains().position;
+  ++handOvers_;
+}
+
+std::vector<GrainRecord> DistributedSimulation::gatherOwned() const {
+  std::vector<GrainRecord> mine;
+  for (int g = 0; g < sim_.grains().size(); ++g)
+    if (owned_[g]) mine.push_back(recordOf(sim_.grains(), g, ids_[g]));
+  std::vector<GrainRecord> all = gatherAll(comm_, mine);
+  std::sort(all.begin(), all.end(), [](const GrainRecord& a, const GrainRecord& b) { return a.id < b.id; });
+  return all;
+}
+
+}  // namespace rdem

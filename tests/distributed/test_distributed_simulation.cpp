@@ -1,0 +1,302 @@
+// A run split over MPI ranks (distributed/distributed_simulation.hpp) against closed forms
+// and against one process. Run under mpirun with 1, 2 and 3 ranks (tests/CMakeLists.txt);
+// every rank runs every test, so that the collectives meet.
+//  - A frictionless gas in a periodic cell keeps its total momentum to rounding, as one
+//    process does (each pair force is added to i and taken from j, across the faces too, on
+//    the rank that owns each grain); every step, every grain is owned by exactly one rank.
+//  - The ranks evaluate each contact with the same i and j, the same history and the same
+//    inputs as one process, and each grain's sum over its contacts in the same order: without
+//    periodic axes the trajectory is the one process's bit for bit (frictional plates poured
+//    on a floor, their tangential springs handed over with the grains that change rank).
+//  - A sphere rolling without slipping down a slope (a floor under gravity tilted by g_x,
+//    tan theta = 0.2 < 7/2 mu) accelerates at a = 5/7 g_x (solid sphere, I = 2/5 m R^2); its
+//    floor contact sticks, so its tangential spring holds f_t = 2/7 m g_x: a row of them
+//    rolling across the boxes keeps that speed and the one process's trajectory bit for bit
+//    only if the springs of the floor contacts travel with the spheres.
+//  - In a periodic cell a grain is wrapped through a face when its rank rebuilds its lists,
+//    and x - L + v dt rounds otherwise than x + v dt - L: one process wrapping at other steps
+//    (another skin) gives another trajectory at rounding level. A compressed simple cubic
+//    lattice of frictional spheres (fixed contacts, overlap 0.02 R) drifting through the cell
+//    under a small perturbation then agrees with one process within 10 x the difference the
+//    skin alone makes (and within 1e-9, far below the 1e-3 that a lost tangential spring or
+//    a missed contact gives).
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "distributed/distributed_simulation.hpp"
+#include "geometry/mass_properties.hpp"
+#include "geometry/shape_generators.hpp"
+#include "simulation/setup.hpp"
+#include "support/frictional_pour.hpp"
+
+namespace rdem {
+namespace {
+
+CaseDescription periodicGas(int count, double side, double friction, double restitution) {
+  CaseDescription c;
+  c.shapes.push_back(makeHexapod(1.0, 0.2));
+  moveToPrincipalFrame(c.shapes.back());
+  LinearSpringDashpot law;
+  law.normalStiffness = 1e4;
+  law.restitution = restitution;
+  law.friction = friction;
+  law.tangentialStiffness = friction > 0.0 ? 5e3 : 0.0;
+  c.law = law;
+  PeriodicCell cell;
+  cell.lattice.periodic = {true, true, true};
+  cell.lattice.size = Vec3::Constant(side);
+  c.boundaries.push_back(cell);
+  RandomInsertion in;
+  in.shape = 0;
+  in.count = count;
+  in.region.boxMin = Vec3::Zero();
+  in.region.boxMax = Vec3::Constant(side);
+  in.maxSpeed = 3.0;
+  in.maxAngularSpeed = 3.0;
+  c.insertions.push_back(in);
+  c.seed = 11;
+  return c;
+}
+
+/// A simple cubic lattice of n^3 frictional spheres of radius R at spacing 2R - overlap,
+/// filling a periodic cell, drifting as a whole at (0.7, 0.4, 0.9) with a perturbation of
+/// 1 % of that in velocity and spins of 0.1 / s.
+CaseDescription driftingLattice(int n, double radius, double overlap) {
+  CaseDescription c;
+  c.shapes.push_back(makeSphere(radius));
+  moveToPrincipalFrame(c.shapes.back());
+  LinearSpringDashpot law;
+  law.normalStiffness = 1e4;
+  law.restitution = 0.7;
+  law.friction = 0.4;
+  law.tangentialStiffness = 5e3;
+  c.law = law;
+  const double spacing = 2.0 * radius - overlap;
+  PeriodicCell cell;
+  cell.lattice.periodic = {true, true, true};
+  cell.lattice.size = Vec3::Constant(n * spacing);
+  c.boundaries.push_back(cell);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int k = 0; k < n; ++k) {
+        GrainPlacement p;
+        p.position = spacing * Vec3(a + 0.5, b + 0.5, k + 0.5);
+        p.velocity = Vec3(0.7, 0.4, 0.9) + 0.007 * Vec3(u(rng), u(rng), u(rng));
+        p.angularVelocity = 0.1 * Vec3(u(rng), u(rng), u(rng));
+        c.grains.push_back(p);
+      }
+  return c;
+}
+
+Simulation setUp(const CaseDescription& c) {
+  Simulation sim;
+  setUpSimulation(c, sim);
+  return sim;
+}
+
+int ranks() {
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+/// Every grain's id appears once among the ranks' owned grains.
+bool eachGrainOwnedOnce(const DistributedSimulation& run, int count) {
+  const std::vector<GrainRecord> all = run.gatherOwned();
+  if (static_cast<int>(all.size()) != count) return false;
+  for (int g = 0; g < count; ++g)
+    if (all[g].id != g) return false;
+  return true;
+}
+
+/// One process's grains as records (id = index).
+std::vector<GrainRecord> gathered(const GrainSet& grains) {
+  std::vector<GrainRecord> all;
+  for (int g = 0; g < grains.size(); ++g) {
+    GrainRecord r;
+    r.id = g;
+    r.mass = grains.mass[g];
+    for (int a = 0; a < 3; ++a) {
+      r.position[a] = grains.position[g][a];
+      r.velocity[a] = grains.velocity[g][a];
+      r.angularMomentum[a] = grains.angularMomentum[g][a];
+    }
+    r.orientation = {grains.orientation[g].x(), grains.orientation[g].y(), grains.orientation[g].z(),
+                     grains.orientation[g].w()};
+    all.push_back(r);
+  }
+  return all;
+}
+
+/// The largest difference between the gathered state and one process's, over positions
+/// (along the periodic axes of `lattice`, the nearest image's), velocities, angular momenta
+/// and orientations.
+double largestDifference(const std::vector<GrainRecord>& all, const GrainSet& serial,
+                         const PeriodicLattice& lattice = {}) {
+  double largest = 0.0;
+  for (const GrainRecord& r : all) {
+    const int g = static_cast<int>(r.id);
+    for (int a = 0; a < 3; ++a) {
+      double dx = r.position[a] - serial.position[g][a];
+      if (lattice.periodic[a]) dx -= lattice.size[a] * std::round(dx / lattice.size[a]);
+      largest = std::max(largest, std::abs(dx));
+      largest = std::max(largest, std::abs(r.velocity[a] - serial.velocity[g][a]));
+      largest = std::max(largest, std::abs(r.angularMomentum[a] - serial.angularMomentum[g][a]));
+    }
+    const Quat& q = serial.orientation[g];
+    largest = std::max({largest, std::abs(r.orientation[0] - q.x()), std::abs(r.orientation[1] - q.y()),
+                        std::abs(r.orientation[2] - q.z()), std::abs(r.orientation[3] - q.w())});
+  }
+  return largest;
+}
+
+long migrationsOf(const DistributedSimulation& run) {
+  long local = run.migrantsReceived(), total = 0;
+  MPI_Allreduce(&local, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  return total;
+}
+
+}  // namespace
+
+TEST(DistributedSimulation, AFrictionlessGasInAPeriodicCellKeepsItsMomentumAndEveryGrainOnce) {
+  const int count = 150;
+  DistributedSimulation run(MPI_COMM_WORLD, setUp(periodicGas(count, 9.0, 0.0, 0.7)));
+  run.initialize();
+  auto momentum = [&] {
+    Vec3 p = Vec3::Zero();
+    for (const GrainRecord& r : run.gatherOwned()) p += r.mass * Vec3(r.velocity[0], r.velocity[1], r.velocity[2]);
+    return p;
+  };
+  double scale = 0.0;  // sum of |m v|: the rounding of the sum is relative to it
+  for (const GrainRecord& r : run.gatherOwned())
+    scale += r.mass * Vec3(r.velocity[0], r.velocity[1], r.velocity[2]).norm();
+  const Vec3 p0 = momentum();
+  int badSteps = 0;
+  long contacts = 0;
+  for (int s = 0; s < 10000; ++s) {
+    run.step();
+    badSteps += !eachGrainOwnedOnce(run, count);
+    contacts += static_cast<long>(run.local().grainContacts().size());
+  }
+  EXPECT_EQ(badSteps, 0) << "steps where a grain was lost or owned twice";
+  EXPECT_GT(contacts, 1000);
+  EXPECT_LT((momentum() - p0).norm(), 1e-12 * scale);
+  if (ranks() > 1) {
+    EXPECT_GT(migrationsOf(run), 20) << "too few grains changed rank to test the hand-over";
+  }
+}
+
+TEST(DistributedSimulation, ADriftingFrictionalLatticeInAPeriodicCellFollowsOneProcessToRounding) {
+  const CaseDescription c = driftingLattice(6, 0.5, 0.02);
+  const double radius = 0.5;
+  Simulation serial = setUp(c), otherSkin = setUp(c);
+  otherSkin.setNeighborSkin(0.13 * radius);  // the default is 0.5 R: lists rebuilt at other steps
+  serial.initialize();
+  otherSkin.initialize();
+  DistributedSimulation run(MPI_COMM_WORLD, setUp(c));
+  run.initialize();
+  const PeriodicLattice& lattice = std::get<PeriodicCell>(c.boundaries[0]).lattice;
+  double ranksApart = 0.0, skinsApart = 0.0;
+  for (int s = 0; s < 4000; ++s) {
+    serial.step();
+    otherSkin.step();
+    run.step();
+    if (s % 100 == 99) {
+      ranksApart = std::max(ranksApart, largestDifference(run.gatherOwned(), serial.grains(), lattice));
+      skinsApart = std::max(skinsApart, largestDifference(gathered(otherSkin.grains()), serial.grains(), lattice));
+    }
+  }
+  EXPECT_GT(serial.grainContacts().size(), 3u * 6 * 6 * 6 - 1) << "a contact of the lattice opened";
+  EXPECT_GT(skinsApart, 0.0) << "the skin made no difference: the case does not cross the faces";
+  EXPECT_LE(ranksApart, 10.0 * skinsApart);
+  EXPECT_LT(ranksApart, 1e-9);
+  if (ranks() > 1) {
+    EXPECT_GT(migrationsOf(run), 50) << run.handOvers() << " hand-overs, halo " << run.haloWidth() << " counts "
+                                     << run.grid().counts()[0] << run.grid().counts()[1] << run.grid().counts()[2]
+                                     << " owned " << run.ownedCount() << " ghosts " << run.ghostCount();
+  }
+}
+
+TEST(DistributedSimulation, FrictionalPlatesPouredOnAFloorFollowOneProcessBitForBit) {
+  CaseDescription c = support::frictionalPentagonPour(3);
+  c.insertions[0].count = 120;
+  c.insertions[0].region.boxMin = Vec3(-2.5, -2.5, 0.0);
+  c.insertions[0].region.boxMax = Vec3(2.5, 2.5, 2.0);
+  c.gravity = Vec3(6.0, 0.0, -9.81);  // a floor steeper than the friction angle: the plates slide along x
+  Simulation serial = setUp(c);
+  serial.initialize();
+  DistributedSimulation run(MPI_COMM_WORLD, setUp(c), {ranks(), 1, 1});  // cut across the slope
+  run.initialize();
+  double largest = 0.0;
+  for (int s = 0; s < 8000; ++s) {
+    serial.step();
+    run.step();
+    if (s % 100 == 99) largest = std::max(largest, largestDifference(run.gatherOwned(), serial.grains()));
+  }
+  EXPECT_EQ(largest, 0.0);
+  EXPECT_GT(serial.boundaryContacts().size(), 0u);
+  if (ranks() > 1) {
+    EXPECT_GT(migrationsOf(run), 10);
+  }
+}
+
+TEST(DistributedSimulation, SpheresRollingDownASlopeAcrossTheBoxesKeepTheirSpeedAndTheOneProcessTrajectory) {
+  const double radius = 0.1, gx = 2.0;
+  CaseDescription c;
+  c.shapes.push_back(makeSphere(radius));
+  moveToPrincipalFrame(c.shapes.back());
+  c.density = 1000.0;
+  LinearSpringDashpot law;
+  law.normalStiffness = 1e5;
+  law.restitution = 0.3;
+  law.friction = 0.5;
+  law.tangentialStiffness = 5e4;
+  c.law = law;
+  c.gravity = Vec3(gx, 0.0, -9.81);
+  c.boundaries.push_back(Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()});
+  for (int k = 0; k < 12; ++k) {
+    GrainPlacement p;
+    p.position = Vec3(-1.5 + 0.25 * k, 0.3 * k, radius);
+    c.grains.push_back(p);
+  }
+  Simulation serial = setUp(c);
+  serial.initialize();
+  DistributedSimulation run(MPI_COMM_WORLD, setUp(c), {ranks(), 1, 1});  // cut across the slope
+  run.initialize();
+  double largest = 0.0;
+  const int steps = static_cast<int>(2.0 / serial.timeStep());
+  for (int s = 0; s < steps; ++s) {
+    serial.step();
+    run.step();
+    if (s % 100 == 99) largest = std::max(largest, largestDifference(run.gatherOwned(), serial.grains()));
+  }
+  EXPECT_EQ(largest, 0.0);
+  const double rolling = 5.0 / 7.0 * gx * serial.time();
+  for (const GrainRecord& r : run.gatherOwned()) EXPECT_NEAR(r.velocity[0], rolling, 0.01 * rolling) << r.id;
+  if (ranks() > 1) {
+    EXPECT_GE(migrationsOf(run), 6) << "the spheres of the first box cross into the next";
+  }
+}
+
+}  // namespace rdem
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0) {  // one report: rank 0's (a failure on another rank still fails the run)
+    ::testing::TestEventListeners& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  int failed = RUN_ALL_TESTS() != 0 ? 1 : 0, anyFailed = 0;
+  MPI_Allreduce(&failed, &anyFailed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return anyFailed;
+}
