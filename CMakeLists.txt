@@ -135,6 +135,12 @@ if(RDEM_BUILD_BENCH)
       target_compile_definitions(${name} PRIVATE RDEM_BENCH_CACHE="${CMAKE_SOURCE_DIR}/bench_cache")
     endforeach()
   endif()
+  if(RDEM_MPI_BUILT)  # the run over MPI ranks: bench/mpi/, a plain program under mpirun
+    add_executable(bench_mpi_scaling ${CMAKE_SOURCE_DIR}/bench/mpi/mpi_scaling.cpp)
+    target_include_directories(bench_mpi_scaling PRIVATE ${CMAKE_SOURCE_DIR}/bench)
+    target_link_libraries(bench_mpi_scaling PRIVATE rdem_distributed)
+    target_compile_definitions(bench_mpi_scaling PRIVATE RDEM_BENCH_CACHE="${CMAKE_SOURCE_DIR}/bench_cache")
+  endif()
 endif()
 
 if(RDEM_BUILD_FUZZ)

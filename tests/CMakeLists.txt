@@ -136,7 +136,8 @@ foreach(label IN ITEMS unit physics validation)
 endforeach()
 
 # The run over MPI ranks (distributed/): its own binary, started by mpirun with 1, 2 and 3
-# ranks (oversubscribed on a 2-core machine; allowed as root, as CI runs).
+# ranks (oversubscribed on a 2-core machine, where waiting ranks must yield their core: busy
+# polling made a 10 s test take over 90 s beside two other processes; allowed as root, as CI runs).
 set(RDEM_MPI_TEST_SOURCES
   distributed/test_distributed_simulation.cpp
 )
@@ -145,11 +146,19 @@ if(RDEM_MPI_BUILT)
   target_include_directories(rdem_mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(rdem_mpi_tests PRIVATE rdem_distributed GTest::gtest)
   set_target_properties(rdem_mpi_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-  foreach(ranks IN ITEMS 1 2 3)
+  set(mpi_environment "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_mpi_yield_when_idle=1")
+  set(mpi_rank_counts 1 2 3)
+  if(RDEM_SANITIZE)
+    # 2 ranks only (every hand-over path; 1 rank takes 160 s under the sanitizers), and no
+    # leak check: OpenMPI keeps its own allocations to the end (rdem_tests checks rdem's).
+    set(mpi_rank_counts 2)
+    list(APPEND mpi_environment "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  foreach(ranks IN LISTS mpi_rank_counts)
     add_test(NAME Mpi.DistributedSimulationOn${ranks}Ranks
       COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:rdem_mpi_tests>)
-    set_tests_properties(Mpi.DistributedSimulationOn${ranks}Ranks PROPERTIES LABELS "unit;mpi" TIMEOUT 600
-      PROCESSORS ${ranks} ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+    set_tests_properties(Mpi.DistributedSimulationOn${ranks}Ranks PROPERTIES LABELS "unit;mpi" TIMEOUT 900
+      PROCESSORS ${ranks} ENVIRONMENT "${mpi_environment}")
   endforeach()
 endif()
 

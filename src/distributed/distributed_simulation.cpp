@@ -63,12 +63,10 @@ ContactRecord contactRecordOf(const Contact& c, const std::vector<long>& ids, bo
 }
 
 bool supportedBoundary(const Boundary& b, std::string& why) {
-  if (std::holds_alternative<PressureSphere>(b)) why = "the pressure-controlled membrane";
-  if (std::holds_alternative<ServoWall>(b)) why = "a servo wall";
   if (std::holds_alternative<Inlet>(b)) why = "an inlet";
   if (std::holds_alternative<Outlet>(b)) why = "an outlet";
   if (const PeriodicCell* cell = std::get_if<PeriodicCell>(&b))
-    if (cell->controlled() || cell->lattice.sheared()) why = "a pressure-controlled or sheared periodic cell";
+    if (cell->lattice.sheared()) why = "a sheared periodic cell";
   return why.empty();
 }
 
@@ -101,12 +99,13 @@ DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, st
       upper[a] = lattice_.origin[a] + lattice_.size[a];
     }
   }
-  const Vec3 extent = (upper - lower).cwiseMax(Vec3::Constant(1e-300));
+  const Vec3 extent = upper - lower;  // 0 along an axis where every centre is alike: any cut
   if (counts == std::array<int, 3>{0, 0, 0}) counts = gridCountsFor(ranks_, extent);
   if (counts[0] * counts[1] * counts[2] != ranks_)
     throw std::invalid_argument("a grid of " + std::to_string(counts[0]) + " x " + std::to_string(counts[1]) + " x " +
                                 std::to_string(counts[2]) + " boxes for " + std::to_string(ranks_) + " ranks");
   grid_ = DomainGrid(lower, extent, counts, periodic);
+  followsTheCell_ = cell >= 0 && std::get<PeriodicCell>(sim_.boundaries()[cell]).controlled();
   // The halo of the invariant in the header.
   double largest = 0.0;
   for (const Shape& s : sim_.shapes()) largest = std::max(largest, s.boundingRadius);
@@ -125,6 +124,7 @@ DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, st
   owned_.assign(ids_.size(), 1);
   sim_.replaceGrains(std::move(mine), newIndex);
   sim_.setHaloExchange([this] { haloStage(); });
+  sim_.setLoadSharing({&owned_, &ids_, [this](const std::vector<double>& mine) { return gatherAll(comm_, mine); }});
 }
 
 void DistributedSimulation::initialize() {
@@ -152,6 +152,10 @@ double DistributedSimulation::largestOwnedMove2() const {
 }
 
 void DistributedSimulation::haloStage() {
+  if (followsTheCell_) {  // the boxes are cut from the cell as it is now
+    lattice_ = sim_.lattice();
+    grid_ = DomainGrid(lattice_.origin, lattice_.size, grid_.counts(), lattice_.periodic);
+  }
   double move2 = largestOwnedMove2();
   MPI_Allreduce(MPI_IN_PLACE, &move2, 1, MPI_DOUBLE, MPI_MAX, comm_);
   const double allowed = 0.5 * sim_.neighborSkin();

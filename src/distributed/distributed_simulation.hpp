@@ -52,8 +52,9 @@ class DistributedSimulation {
   /// boundaries, grains; not initialised); its grain g has id g. The grid is cut from the
   /// periodic cell along its periodic axes and from the box of the grains' centres along the
   /// others, into the counts of gridCountsFor. Throws std::invalid_argument for a boundary a
-  /// distributed run does not support yet: those driven by the grains' load (the membrane,
-  /// servo walls, a pressure-controlled or sheared cell), inlets and outlets. `counts`, when
+  /// distributed run does not support yet: a sheared cell, inlets and outlets. Boundaries
+  /// driven by the grains' load (the membrane, servo walls, a pressure-controlled cell) take
+  /// it summed over the ranks (Simulation::LoadSharing). `counts`, when
   /// given (their product the number of ranks), chooses the grid instead.
   DistributedSimulation(MPI_Comm comm, Simulation whole, std::array<int, 3> counts = {0, 0, 0});
   DistributedSimulation(const DistributedSimulation&) = delete;  // the local stage 2c points at it
@@ -94,7 +95,8 @@ class DistributedSimulation {
   int rank_ = 0, ranks_ = 1;
   Simulation sim_;
   DomainGrid grid_;
-  PeriodicLattice lattice_;  ///< of the whole system's periodic cell (fixed)
+  PeriodicLattice lattice_;      ///< of the whole system's periodic cell, as of this step
+  bool followsTheCell_ = false;  ///< a pressure-controlled cell: the boxes follow its size
   double halo_ = 0.0;
   std::vector<long> ids_;
   std::vector<char> owned_;

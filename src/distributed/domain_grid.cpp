@@ -45,8 +45,9 @@ int DomainGrid::owner(const Vec3& x) const {
   for (int a = 0; a < 3; ++a) {
     double u = (x[a] - lower_[a]) / extent_[a];  // in [0, 1) inside the domain
     if (periodic_[a]) u -= std::floor(u);
-    const int k = static_cast<int>(std::floor(u * counts_[a]));
-    box[a] = std::clamp(k, 0, counts_[a] - 1);
+    const double k = std::floor(u * counts_[a]);
+    // Clamped as a double (a point far outside, or not finite, would overflow an int).
+    box[a] = std::isfinite(k) ? static_cast<int>(std::clamp(k, 0.0, counts_[a] - 1.0)) : 0;
   }
   return rankOf(box);
 }

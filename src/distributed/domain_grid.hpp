@@ -21,7 +21,8 @@ class DomainGrid {
  public:
   DomainGrid() = default;
   /// The domain [lower, lower + extent) cut into counts boxes; along the axes `periodic` it is
-  /// the periodic cell (lower its origin, extent its size).
+  /// the periodic cell (lower its origin, extent its size). An extent that is not > 0 (every
+  /// centre in one plane) is taken as 1.
   DomainGrid(const Vec3& lower, const Vec3& extent, const std::array<int, 3>& counts,
              const std::array<bool, 3>& periodic);
 

@@ -492,30 +492,78 @@ void Simulation::computeForces() {
   checkState();
 }
 
+namespace {
+
+using LoadSums = Eigen::Matrix<double, 5, 1>;
+
+/// Boundary contact c's part of its boundary's load: [f_n, the dashpot coefficient of an
+/// unclamped contact, force on the boundary]. The contact's effective mass is the grain's.
+template <class Laws>
+LoadSums loadTerm(const Laws& laws, const Contact& c, double grainMass, double curvature) {
+  const auto& law = laws.againstBoundary(c.i, c.j);
+  const Vec3 onBoundary = -(c.normalForce * c.geometry.normal + c.tangentialForce);
+  const double damping = c.normalForce > 0.0 ? law.normalDamping(grainMass, c.geometry.overlap, curvature) : 0.0;
+  LoadSums term;
+  term << c.normalForce, damping, onBoundary;
+  return term;
+}
+
+}  // namespace
+
 BoundaryLoad Simulation::boundaryLoad(int b) const {
   // One pass over the boundary contacts in their order, in fixed blocks (deterministicSum):
-  // [sum f_n, sum of the unclamped dashpots, force on the boundary]. The contact's effective
-  // mass is the grain's.
-  using Sums = Eigen::Matrix<double, 5, 1>;
+  // [sum f_n, sum of the unclamped dashpots, force on the boundary].
   const std::vector<Contact>& contacts = boundaryContacts_.contacts();
-  const Sums sums = std::visit(
+  const LoadSums sums = std::visit(
       [&](const auto& single) {
         const auto laws = materials_.lawsFor(single, grains_);
-        return deterministicSum(static_cast<long>(contacts.size()), [&](long k) -> Sums {
+        return deterministicSum(static_cast<long>(contacts.size()), [&](long k) -> LoadSums {
           const Contact& c = contacts[k];
-          if (c.j != b) return Sums::Zero();
-          const auto& law = laws.againstBoundary(c.i, c.j);
-          const Vec3 onBoundary = -(c.normalForce * c.geometry.normal + c.tangentialForce);
-          Sums term;
-          const double damping = c.normalForce > 0.0 ? law.normalDamping(grains_.mass[c.i], c.geometry.overlap,
-                                                                         boundaryContactCurvature(c))
-                                                     : 0.0;
-          term << c.normalForce, damping, onBoundary;
-          return term;
+          if (c.j != b) return LoadSums::Zero();
+          return loadTerm(laws, c, grains_.mass[c.i], boundaryContactCurvature(c));
         });
       },
       law_);
   return BoundaryLoad{sums.tail<3>(), sums[0], sums[1]};
+}
+
+std::vector<BoundaryLoad> Simulation::sharedBoundaryLoads() const {
+  // This rank's owned grains' boundary contacts as [id, boundary, term (5)], gathered from
+  // every rank and put in one process's order: by grain id, each grain's contacts in the
+  // order its owner found them (a stable sort).
+  constexpr int kWidth = 7;
+  const std::vector<Contact>& contacts = boundaryContacts_.contacts();
+  const std::vector<char>& owned = *loadSharing_.owned;
+  std::vector<double> mine;
+  std::visit(
+      [&](const auto& single) {
+        const auto laws = materials_.lawsFor(single, grains_);
+        for (const Contact& c : contacts) {
+          if (!owned[c.i]) continue;
+          const LoadSums term = loadTerm(laws, c, grains_.mass[c.i], boundaryContactCurvature(c));
+          mine.push_back(static_cast<double>((*loadSharing_.ids)[c.i]));  // exact below 2^53
+          mine.push_back(c.j);
+          for (int a = 0; a < 5; ++a) mine.push_back(term[a]);
+        }
+      },
+      law_);
+  const std::vector<double> all = loadSharing_.gather(mine);
+  const long count = static_cast<long>(all.size()) / kWidth;
+  std::vector<long> order(count);
+  for (long k = 0; k < count; ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](long a, long b) { return all[a * kWidth] < all[b * kWidth]; });
+  std::vector<BoundaryLoad> loads(boundaries_.size());
+  for (size_t b = 0; b < boundaries_.size(); ++b) {
+    const LoadSums sums = deterministicSum(count, [&](long k) -> LoadSums {
+      const double* row = &all[order[k] * kWidth];
+      if (static_cast<size_t>(row[1]) != b) return LoadSums::Zero();
+      LoadSums term;
+      term << row[2], row[3], row[4], row[5], row[6];
+      return term;
+    });
+    loads[b] = BoundaryLoad{sums.tail<3>(), sums[0], sums[1]};
+  }
+  return loads;
 }
 
 Vec3 Simulation::grainVirial() const {
@@ -529,17 +577,42 @@ Vec3 Simulation::grainVirial() const {
          });
 }
 
+Vec3 Simulation::ownedGrainVirial() const {
+  const std::vector<Contact>& contacts = grainContacts_.contacts();
+  const std::vector<char>& owned = *loadSharing_.owned;
+  const Vec3 contactPart = deterministicSum(static_cast<long>(contacts.size()), [&](long k) {
+    const Contact& c = contacts[k];
+    return owned[c.i] ? Vec3(grainWrenches_[k].force.cwiseProduct(grains_.position[c.i] - partnerCentre(c)))
+                      : Vec3(Vec3::Zero());
+  });
+  return contactPart + deterministicSum(grains_.size(), [&](long g) {
+           return owned[g] ? Vec3(grains_.mass[g] * grains_.velocity[g].cwiseAbs2()) : Vec3(Vec3::Zero());
+         });
+}
+
 void Simulation::takeBoundaryLoads() {
   const Vec3 boxExtent = wallBoxOf(boundaries_).extent();  // of this step, before any boundary's update
   const PeriodicCell* cell = periodicCell();
-  const Vec3 virial = cell && cell->controlled() ? grainVirial() : Vec3::Zero();
+  const bool shared = static_cast<bool>(loadSharing_.gather);
+  Vec3 virial = Vec3::Zero();
+  if (cell && cell->controlled() && !shared) virial = grainVirial();
+  if (cell && cell->controlled() && shared) {  // every rank's part, summed in rank order
+    const Vec3 mine = ownedGrainVirial();
+    const std::vector<double> all = loadSharing_.gather({mine.x(), mine.y(), mine.z()});
+    for (size_t k = 0; k + 2 < all.size(); k += 3) virial += Vec3(all[k], all[k + 1], all[k + 2]);
+  }
+  const bool anyLoaded = std::any_of(boundaries_.begin(), boundaries_.end(), [](const Boundary& b) {
+    return std::visit([](const auto& boundary) { return std::decay_t<decltype(boundary)>::takesLoad; }, b);
+  });
+  const std::vector<BoundaryLoad> sharedLoads =
+      shared && anyLoaded ? sharedBoundaryLoads() : std::vector<BoundaryLoad>{};
   for (int b = 0; b < static_cast<int>(boundaries_.size()); ++b)
     std::visit(
         [&](auto& boundary) {
           using B = std::decay_t<decltype(boundary)>;
           if constexpr (B::takesLoad) {
             // A boundary that grains do not touch (the periodic cell) has no contacts to sum.
-            BoundaryLoad load = touchesGrains<B>() ? boundaryLoad(b) : BoundaryLoad{};
+            BoundaryLoad load = !touchesGrains<B>() ? BoundaryLoad{} : shared ? sharedLoads[b] : boundaryLoad(b);
             load.boxExtent = boxExtent;
             load.grainVirial = virial;
             boundary.takeLoad(load);

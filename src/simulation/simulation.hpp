@@ -131,6 +131,20 @@ class Simulation {
   /// (distributed/distributed_simulation.hpp), which overwrites its ghost grains' state there
   /// and may replace the grains (replaceGrains). Empty: no stage 2c.
   void setHaloExchange(std::function<void()> exchange) { haloExchange_ = std::move(exchange); }
+  /// How a distributed run shares the boundaries' loads at the end of stage 6. Each rank
+  /// counts the boundary contacts of the grains it owns (`owned`, per grain) and the grain
+  /// contacts whose grain i it owns; `gather` concatenates every rank's doubles in rank order
+  /// (an all-gather). The loads on the boundaries are then summed over every rank's contacts
+  /// in the order one process has them (by grain id, `ids`, increasing over the grains), so
+  /// that they are one process's bit for bit; a controlled periodic cell's virial is summed
+  /// rank by rank instead (its images make that run differ from one process at rounding
+  /// level anyway). The vectors must outlive the run.
+  struct LoadSharing {
+    const std::vector<char>* owned = nullptr;
+    const std::vector<long>* ids = nullptr;
+    std::function<std::vector<double>(const std::vector<double>&)> gather;
+  };
+  void setLoadSharing(LoadSharing sharing) { loadSharing_ = std::move(sharing); }
   /// The grains replaced by `next` (before initialize(), or within stage 2c): old grain g is
   /// next's newIndex[g], -1 if it is gone; newIndex increases over the grains kept, which
   /// keep their contacts and histories; the grains of `next` no old grain maps to are new.
@@ -248,6 +262,8 @@ class Simulation {
   /// Per axis a: the sum over grain contacts of f_a l_a (l from j's image to i) plus the sum
   /// of m v_a^2 (BoundaryLoad::grainVirial).
   Vec3 grainVirial() const;
+  /// The same over the grain contacts and grains a distributed run's rank counts.
+  Vec3 ownedGrainVirial() const;
   void poseGrains();
   void detectContacts();
   void computeForces();
@@ -297,6 +313,9 @@ class Simulation {
   std::vector<int> newIndex_;           // stage 2b's renumbering of the grains (grain_exchange.cpp)
   bool listsStale_ = false;             // grains came or went since the last build: rebuild at the next step
   std::function<void()> haloExchange_;  // stage 2c, or empty
+  LoadSharing loadSharing_;             // a distributed run's (gather set), or none
+  /// Every boundary's load summed over the contacts of all ranks (LoadSharing).
+  std::vector<BoundaryLoad> sharedBoundaryLoads() const;
   bool initialized_ = false;
 };
 

@@ -7,19 +7,23 @@
 //  - The ranks evaluate each contact with the same i and j, the same history and the same
 //    inputs as one process, and each grain's sum over its contacts in the same order: without
 //    periodic axes the trajectory is the one process's bit for bit (frictional plates poured
-//    on a floor, their tangential springs handed over with the grains that change rank).
+//    on a floor under a servo-controlled lid, which takes the load summed over the ranks).
 //  - A sphere rolling without slipping down a slope (a floor under gravity tilted by g_x,
 //    tan theta = 0.2 < 7/2 mu) accelerates at a = 5/7 g_x (solid sphere, I = 2/5 m R^2); its
 //    floor contact sticks, so its tangential spring holds f_t = 2/7 m g_x: a row of them
 //    rolling across the boxes keeps that speed and the one process's trajectory bit for bit
 //    only if the springs of the floor contacts travel with the spheres.
+//  - The paper's radial compaction (eq. 6): the membrane takes the grains' load summed over
+//    every rank's contacts in one process's order, so 200 hexapods compacted on any number
+//    of ranks are one process's, grains and membrane, bit for bit.
 //  - In a periodic cell a grain is wrapped through a face when its rank rebuilds its lists,
 //    and x - L + v dt rounds otherwise than x + v dt - L: one process wrapping at other steps
 //    (another skin) gives another trajectory at rounding level. A compressed simple cubic
 //    lattice of frictional spheres (fixed contacts, overlap 0.02 R) drifting through the cell
 //    under a small perturbation then agrees with one process within 10 x the difference the
 //    skin alone makes (and within 1e-9, far below the 1e-3 that a lost tangential spring or
-//    a missed contact gives).
+//    a missed contact gives); likewise in a pressure-controlled cell, whose size follows the
+//    virial summed over the ranks.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -30,6 +34,8 @@
 #include "distributed/distributed_simulation.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/shape_generators.hpp"
+#include "io/shape_input.hpp"
+#include "simulation/compaction_case.hpp"
 #include "simulation/setup.hpp"
 #include "support/frictional_pour.hpp"
 
@@ -65,7 +71,7 @@ CaseDescription periodicGas(int count, double side, double friction, double rest
 /// A simple cubic lattice of n^3 frictional spheres of radius R at spacing 2R - overlap,
 /// filling a periodic cell, drifting as a whole at (0.7, 0.4, 0.9) with a perturbation of
 /// 1 % of that in velocity and spins of 0.1 / s.
-CaseDescription driftingLattice(int n, double radius, double overlap) {
+CaseDescription driftingLattice(int n, double radius, double overlap, double pressure = 0.0) {
   CaseDescription c;
   c.shapes.push_back(makeSphere(radius));
   moveToPrincipalFrame(c.shapes.back());
@@ -79,6 +85,10 @@ CaseDescription driftingLattice(int n, double radius, double overlap) {
   PeriodicCell cell;
   cell.lattice.periodic = {true, true, true};
   cell.lattice.size = Vec3::Constant(n * spacing);
+  cell.pressure = pressure;
+  cell.mass = 5.0;
+  cell.terminalSpeed = pressure > 0.0 ? 1.0 : 0.0;
+  cell.sizeAtListBuild = cell.lattice.size;
   c.boundaries.push_back(cell);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -192,8 +202,10 @@ TEST(DistributedSimulation, AFrictionlessGasInAPeriodicCellKeepsItsMomentumAndEv
   }
 }
 
-TEST(DistributedSimulation, ADriftingFrictionalLatticeInAPeriodicCellFollowsOneProcessToRounding) {
-  const CaseDescription c = driftingLattice(6, 0.5, 0.02);
+/// The drifting lattice on the ranks and in one process, and in one process with another
+/// skin: the ranks' largest difference from one process must stay within 10 x the skin's.
+void expectTheLatticeFollowsOneProcess(double pressure) {
+  const CaseDescription c = driftingLattice(6, 0.5, 0.02, pressure);
   const double radius = 0.5;
   Simulation serial = setUp(c), otherSkin = setUp(c);
   otherSkin.setNeighborSkin(0.13 * radius);  // the default is 0.5 R: lists rebuilt at other steps
@@ -201,26 +213,40 @@ TEST(DistributedSimulation, ADriftingFrictionalLatticeInAPeriodicCellFollowsOneP
   otherSkin.initialize();
   DistributedSimulation run(MPI_COMM_WORLD, setUp(c));
   run.initialize();
-  const PeriodicLattice& lattice = std::get<PeriodicCell>(c.boundaries[0]).lattice;
-  double ranksApart = 0.0, skinsApart = 0.0;
+  double ranksApart = 0.0, skinsApart = 0.0, cellApart = 0.0;
   for (int s = 0; s < 4000; ++s) {
     serial.step();
     otherSkin.step();
     run.step();
     if (s % 100 == 99) {
+      const PeriodicLattice& lattice = serial.lattice();
       ranksApart = std::max(ranksApart, largestDifference(run.gatherOwned(), serial.grains(), lattice));
       skinsApart = std::max(skinsApart, largestDifference(gathered(otherSkin.grains()), serial.grains(), lattice));
+      cellApart = std::max(cellApart, (run.local().lattice().size - lattice.size).norm());
     }
   }
   EXPECT_GT(serial.grainContacts().size(), 3u * 6 * 6 * 6 - 1) << "a contact of the lattice opened";
   EXPECT_GT(skinsApart, 0.0) << "the skin made no difference: the case does not cross the faces";
   EXPECT_LE(ranksApart, 10.0 * skinsApart);
   EXPECT_LT(ranksApart, 1e-9);
-  if (ranks() > 1) {
-    EXPECT_GT(migrationsOf(run), 50) << run.handOvers() << " hand-overs, halo " << run.haloWidth() << " counts "
-                                     << run.grid().counts()[0] << run.grid().counts()[1] << run.grid().counts()[2]
-                                     << " owned " << run.ownedCount() << " ghosts " << run.ghostCount();
+  EXPECT_LT(cellApart, 1e-9);
+  if (pressure > 0.0) {
+    EXPECT_LT(serial.lattice().size.x(), 0.995 * std::get<PeriodicCell>(c.boundaries[0]).lattice.size.x())
+        << "the cell has not moved";
   }
+  if (ranks() > 1) {
+    EXPECT_GT(migrationsOf(run), 50);
+  }
+}
+
+TEST(DistributedSimulation, ADriftingFrictionalLatticeInAPeriodicCellFollowsOneProcessToRounding) {
+  expectTheLatticeFollowsOneProcess(0.0);
+}
+
+// The lattice's pressure is k_n d / l^2 = 1e4 x 0.02 / 0.98^2 = 208 (tests/boundary/
+// test_periodic_cell.cpp): under p = 300 the cell shrinks until the overlaps carry it.
+TEST(DistributedSimulation, ADriftingLatticeInAPressureControlledCellFollowsOneProcessToRounding) {
+  expectTheLatticeFollowsOneProcess(300.0);
 }
 
 TEST(DistributedSimulation, FrictionalPlatesPouredOnAFloorFollowOneProcessBitForBit) {
@@ -229,6 +255,12 @@ TEST(DistributedSimulation, FrictionalPlatesPouredOnAFloorFollowOneProcessBitFor
   c.insertions[0].region.boxMin = Vec3(-2.5, -2.5, 0.0);
   c.insertions[0].region.boxMax = Vec3(2.5, 2.5, 2.0);
   c.gravity = Vec3(6.0, 0.0, -9.81);  // a floor steeper than the friction angle: the plates slide along x
+  ServoWall lid;                      // pressing down with the weight of about ten plates (mass drive)
+  lid.point = Vec3(0.0, 0.0, 2.3);
+  lid.normal = -Vec3::UnitZ();
+  lid.mass = 0.002;
+  lid.targetForce = 10.0 * 9.81 * c.shapes[0].volume * c.density;
+  c.boundaries.push_back(lid);
   Simulation serial = setUp(c);
   serial.initialize();
   DistributedSimulation run(MPI_COMM_WORLD, setUp(c), {ranks(), 1, 1});  // cut across the slope
@@ -240,6 +272,10 @@ TEST(DistributedSimulation, FrictionalPlatesPouredOnAFloorFollowOneProcessBitFor
     if (s % 100 == 99) largest = std::max(largest, largestDifference(run.gatherOwned(), serial.grains()));
   }
   EXPECT_EQ(largest, 0.0);
+  EXPECT_EQ(std::get<ServoWall>(run.local().boundaries()[1]).point, std::get<ServoWall>(serial.boundaries()[1]).point);
+  EXPECT_GT(serial.boundaryLoad(1).normalForce, 0.0)
+      << "the lid does not touch the plates " << std::get<ServoWall>(serial.boundaries()[1]).point.transpose() << " "
+      << std::get<ServoWall>(serial.boundaries()[1]).speed;
   EXPECT_GT(serial.boundaryContacts().size(), 0u);
   if (ranks() > 1) {
     EXPECT_GT(migrationsOf(run), 10);
@@ -281,6 +317,40 @@ TEST(DistributedSimulation, SpheresRollingDownASlopeAcrossTheBoxesKeepTheirSpeed
   for (const GrainRecord& r : run.gatherOwned()) EXPECT_NEAR(r.velocity[0], rolling, 0.01 * rolling) << r.id;
   if (ranks() > 1) {
     EXPECT_GE(migrationsOf(run), 6) << "the spheres of the first box cross into the next";
+  }
+}
+
+TEST(DistributedSimulation, ARadialCompactionOfHexapodsIsOneProcessesBitForBit) {
+  CompactionSettings settings;
+  ShapeSpec spec;
+  spec.kind = "hexapod";
+  spec.alpha = 1.5;
+  spec.diameter = 1.0;
+  settings.shape = makePreparedShape(spec);
+  settings.count = 200;
+  settings.seed = 2;
+  const CaseDescription c = compactionCase(settings);
+  Simulation serial = setUp(c);
+  serial.initialize();
+  DistributedSimulation run(MPI_COMM_WORLD, setUp(c));
+  run.initialize();
+  const double startRadius = serial.pressureSphere().radius;
+  double largest = 0.0, membraneApart = 0.0;
+  for (int s = 0; s < 6000; ++s) {
+    serial.step();
+    run.step();
+    if (s % 200 == 199) {
+      largest = std::max(largest, largestDifference(run.gatherOwned(), serial.grains()));
+      membraneApart =
+          std::max(membraneApart, std::abs(run.local().pressureSphere().radius - serial.pressureSphere().radius));
+    }
+  }
+  EXPECT_LT(serial.pressureSphere().radius, 0.9 * startRadius) << "the membrane has not moved in";
+  EXPECT_GT(serial.grainContacts().size(), 200u);
+  EXPECT_EQ(largest, 0.0);
+  EXPECT_EQ(membraneApart, 0.0);
+  if (ranks() > 1) {
+    EXPECT_GT(migrationsOf(run), 10);
   }
 }
 

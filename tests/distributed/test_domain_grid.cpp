@@ -7,6 +7,7 @@
 //    shorter way round.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "distributed/domain_grid.hpp"
@@ -32,6 +33,10 @@ TEST(DomainGrid, EveryPointHasTheOwnerOfTheBoxHoldingIt) {
   EXPECT_EQ(grid.owner(Vec3(-0.5, 0.5, 1)), 2);
   EXPECT_EQ(grid.owner(Vec3(0.5, -7.0, 1)), 0) << "an open axis: the outer box reaches beyond";
   EXPECT_EQ(grid.owner(Vec3(0.5, 9.0, 40)), grid.rankOf({0, 1, 0}));
+  EXPECT_EQ(grid.owner(Vec3(0.5, 1e300, 1)), grid.rankOf({0, 1, 0})) << "far out: the outer box, no overflow";
+  EXPECT_GE(grid.owner(Vec3(std::nan(""), 0.5, 1)), 0) << "not finite: some box, no overflow";
+  const DomainGrid flat(Vec3(0, 0, 3), Vec3(4, 4, 0), {2, 1, 1}, {false, false, false});
+  EXPECT_EQ(flat.owner(Vec3(3, 1, 3)), 1) << "every centre in one plane";
   for (int r = 0; r < grid.rankCount(); ++r) EXPECT_EQ(grid.rankOf(grid.boxOf(r)), r);
   // Every point is at distance 0 from its owner's box.
   std::mt19937_64 rng(5);
