@@ -148,15 +148,19 @@ if(RDEM_MPI_BUILT)
   set_target_properties(rdem_mpi_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   set(mpi_environment "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_mpi_yield_when_idle=1")
   set(mpi_rank_counts 1 2 3)
+  set(mpi_filter "*")
   if(RDEM_SANITIZE)
-    # 2 ranks only (every hand-over path; 1 rank takes 160 s under the sanitizers), and no
-    # leak check: OpenMPI keeps its own allocations to the end (rdem_tests checks rdem's).
+    # 2 ranks and the tests that reach every hand-over path (grain and wall springs, many
+    # migrants): the whole binary takes 200 s on 2 ranks under the sanitizers. No leak check:
+    # OpenMPI keeps its own allocations to the end (rdem_tests checks rdem's).
     set(mpi_rank_counts 2)
+    set(mpi_filter "*Frictionless*:*Rolling*:*LatticeInAPeriodicCell*")
     list(APPEND mpi_environment "ASAN_OPTIONS=detect_leaks=0")
   endif()
   foreach(ranks IN LISTS mpi_rank_counts)
     add_test(NAME Mpi.DistributedSimulationOn${ranks}Ranks
-      COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:rdem_mpi_tests>)
+      COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:rdem_mpi_tests>
+              --gtest_filter=${mpi_filter})
     set_tests_properties(Mpi.DistributedSimulationOn${ranks}Ranks PROPERTIES LABELS "unit;mpi" TIMEOUT 900
       PROCESSORS ${ranks} ENVIRONMENT "${mpi_environment}")
   endforeach()

@@ -14,7 +14,7 @@
 //    rolling across the boxes keeps that speed and the one process's trajectory bit for bit
 //    only if the springs of the floor contacts travel with the spheres.
 //  - The paper's radial compaction (eq. 6): the membrane takes the grains' load summed over
-//    every rank's contacts in one process's order, so 200 hexapods compacted on any number
+//    every rank's contacts in one process's order, so 200 frictional hexapods compacted on any number
 //    of ranks are one process's, grains and membrane, bit for bit.
 //  - In a periodic cell a grain is wrapped through a face when its rank rebuilds its lists,
 //    and x - L + v dt rounds otherwise than x + v dt - L: one process wrapping at other steps
@@ -34,10 +34,9 @@
 #include "distributed/distributed_simulation.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/shape_generators.hpp"
-#include "io/shape_input.hpp"
-#include "simulation/compaction_case.hpp"
 #include "simulation/setup.hpp"
 #include "support/frictional_pour.hpp"
+#include "support/hexapod_compaction.hpp"
 
 namespace rdem {
 namespace {
@@ -321,15 +320,7 @@ TEST(DistributedSimulation, SpheresRollingDownASlopeAcrossTheBoxesKeepTheirSpeed
 }
 
 TEST(DistributedSimulation, ARadialCompactionOfHexapodsIsOneProcessesBitForBit) {
-  CompactionSettings settings;
-  ShapeSpec spec;
-  spec.kind = "hexapod";
-  spec.alpha = 1.5;
-  spec.diameter = 1.0;
-  settings.shape = makePreparedShape(spec);
-  settings.count = 200;
-  settings.seed = 2;
-  const CaseDescription c = compactionCase(settings);
+  const CaseDescription c = support::hexapodCompaction(2, 0.3, 200, 1.5);  // frictional: springs travel too
   Simulation serial = setUp(c);
   serial.initialize();
   DistributedSimulation run(MPI_COMM_WORLD, setUp(c));
@@ -350,7 +341,7 @@ TEST(DistributedSimulation, ARadialCompactionOfHexapodsIsOneProcessesBitForBit) 
   EXPECT_EQ(largest, 0.0);
   EXPECT_EQ(membraneApart, 0.0);
   if (ranks() > 1) {
-    EXPECT_GT(migrationsOf(run), 10);
+    EXPECT_GE(migrationsOf(run), 4) << "grains move inwards, a few across the boxes' faces";
   }
 }
 

@@ -1,6 +1,6 @@
-// A shared test case: 60 hexapods (alpha = 2, d = 1) squeezed by the pressure sphere of
-// eq. 6, frictional or not: contacts between grains and with the membrane within a few
-// hundred steps.
+// A shared test case: 60 hexapods (alpha = 2, d = 1; or `count` of another alpha) squeezed
+// by the pressure sphere of eq. 6, frictional or not: contacts between grains and with the
+// membrane within a few hundred steps.
 #pragma once
 
 #include <cstdint>
@@ -10,14 +10,15 @@
 
 namespace rdem::support {
 
-inline CaseDescription hexapodCompaction(std::uint64_t seed, double friction = 0.0) {
+inline CaseDescription hexapodCompaction(std::uint64_t seed, double friction = 0.0, int count = 60,
+                                         double alpha = 2.0) {
   CompactionSettings s;
   ShapeSpec spec;
   spec.kind = "hexapod";
-  spec.alpha = 2.0;
+  spec.alpha = alpha;
   spec.diameter = 1.0;
   s.shape = makePreparedShape(spec);
-  s.count = 60;
+  s.count = count;
   s.friction = friction;
   s.seed = seed;
   return compactionCase(s);
