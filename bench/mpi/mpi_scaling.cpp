@@ -56,8 +56,9 @@ int main(int argc, char** argv) {
   // A refresh sends 5 vectors of doubles per ghost (position, velocity, L, omega; q has 4).
   const double refreshBytes = perRank[1] / ranks * (4 * 3 + 4) * sizeof(double);
   if (rank == 0) {
-    std::printf("ranks,threads,grains,steps,seconds,grain_steps_per_s,halo_share,hand_overs,owned_per_rank,"
-                "ghosts_per_rank,refresh_bytes_per_rank\n");
+    std::printf(
+        "ranks,threads,grains,steps,seconds,grain_steps_per_s,halo_share,hand_overs,owned_per_rank,"
+        "ghosts_per_rank,refresh_bytes_per_rank\n");
     std::printf("%d,%d,%d,%ld,%.3f,%.4g,%.4f,%ld,%.0f,%.0f,%.0f\n", ranks, omp_get_max_threads(), grains, steps,
                 seconds, grains * static_cast<double>(steps) / seconds, haloShare, run.handOvers() - handOversBefore,
                 perRank[0] / ranks, perRank[1] / ranks, refreshBytes);
