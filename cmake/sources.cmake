@@ -105,4 +105,6 @@ set(RDEM_CLI_SOURCES
 # pure geometry, is in the core.
 set(RDEM_DISTRIBUTED_SOURCES
   ${CMAKE_SOURCE_DIR}/src/distributed/distributed_simulation.cpp
+  ${CMAKE_SOURCE_DIR}/src/distributed/distributed_restart.cpp
+  ${CMAKE_SOURCE_DIR}/src/distributed/records.cpp
 )

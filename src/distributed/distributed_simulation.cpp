@@ -9,58 +9,11 @@
 namespace rdem {
 namespace {
 
-std::array<double, 3> asArray(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-Vec3 asVec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
-GrainRecord recordOf(const GrainSet& grains, int g, long id) {
-  GrainRecord r;
-  r.id = id;
-  r.shape = grains.shape[g];
-  r.mass = grains.mass[g];
-  r.principalInertia = asArray(grains.principalInertia[g]);
-  r.position = asArray(grains.position[g]);
-  r.velocity = asArray(grains.velocity[g]);
-  r.angularMomentum = asArray(grains.angularMomentum[g]);
-  r.angularVelocity = asArray(grains.angularVelocity[g]);
-  const Quat& q = grains.orientation[g];
-  r.orientation = {q.x(), q.y(), q.z(), q.w()};
-  return r;
-}
-
-void appendRecord(GrainSet& grains, const GrainRecord& r) {
-  grains.shape.push_back(r.shape);
-  grains.mass.push_back(r.mass);
-  grains.principalInertia.push_back(asVec3(r.principalInertia));
-  grains.position.push_back(asVec3(r.position));
-  grains.velocity.push_back(asVec3(r.velocity));
-  grains.angularMomentum.push_back(asVec3(r.angularMomentum));
-  grains.angularVelocity.push_back(asVec3(r.angularVelocity));
-  grains.orientation.push_back(Quat(r.orientation[3], r.orientation[0], r.orientation[1], r.orientation[2]));
-  grains.force.push_back(Vec3::Zero());  // the next force stage sets them
-  grains.torque.push_back(Vec3::Zero());
-}
-
 /// The part of a grain's state that changes every step: what a ghost's refresh sends.
 struct GhostState {
   std::array<double, 3> position{}, velocity{}, angularMomentum{}, angularVelocity{};
   std::array<double, 4> orientation{};
 };
-
-ContactRecord contactRecordOf(const Contact& c, const std::vector<long>& ids, bool withBoundary,
-                              const AngularSprings* angular) {
-  ContactRecord r;
-  r.i = ids[c.i];
-  r.j = withBoundary ? c.j : ids[c.j];
-  r.withBoundary = withBoundary ? 1 : 0;
-  r.type = static_cast<int>(c.geometry.type);
-  r.featureI = c.geometry.featureI;
-  r.featureJ = c.geometry.featureJ;
-  r.tangentialSpring = asArray(c.tangentialSpring);
-  if (angular)
-    r.angularSprings = {angular->rolling.x(), angular->rolling.y(), angular->rolling.z(), angular->twisting,
-                        angular->torque.x(),  angular->torque.y(),  angular->torque.z()};
-  return r;
-}
 
 bool supportedBoundary(const Boundary& b, std::string& why) {
   if (std::holds_alternative<Inlet>(b)) why = "an inlet";
@@ -112,16 +65,18 @@ DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, st
   const double skin = sim_.effectiveNeighborSkin();
   sim_.setNeighborSkin(skin);
   halo_ = 2.0 * largest + skin + sim_.cohesion().range;
-  // This rank keeps its own grains; the ghosts come with the first hand-over.
+  // This rank keeps its own grains and those that will be its ghosts (the first hand-over
+  // sends them again, exact): a restored state keeps their contacts with its own grains.
   GrainSet mine;
   std::vector<int> newIndex(all.size(), -1);
   for (int g = 0; g < all.size(); ++g) {
-    if (grid_.owner(all.position[g]) != rank_) continue;
+    const bool own = grid_.owner(all.position[g]) == rank_;
+    if (!own && grid_.distance(all.position[g], rank_) > halo_) continue;
     newIndex[g] = mine.size();
     mine.append(all, g);
     ids_.push_back(g);
+    owned_.push_back(own ? 1 : 0);
   }
-  owned_.assign(ids_.size(), 1);
   sim_.replaceGrains(std::move(mine), newIndex);
   sim_.setHaloExchange([this] { haloStage(); });
   sim_.setLoadSharing({&owned_, &ids_, [this](const std::vector<double>& mine) { return gatherAll(comm_, mine); }});
@@ -129,7 +84,7 @@ DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, st
 
 void DistributedSimulation::initialize() {
   handOver();
-  sim_.initialize();
+  if (!sim_.initialized()) sim_.initialize();  // a restored state has its forces
 }
 
 void DistributedSimulation::step() { sim_.step(); }
@@ -291,18 +246,10 @@ void DistributedSimulation::handOver() {
   std::vector<AngularSprings> pairAngular, wallAngular;
   for (const auto& from : arrivedHistories)
     for (const ContactRecord& r : from) {
-      Contact c;
-      c.i = localOf(r.i);
-      c.j = r.withBoundary ? static_cast<int>(r.j) : localOf(r.j);
-      if (c.i < 0 || c.j < 0) continue;
-      c.geometry.type = static_cast<ContactType>(r.type);
-      c.geometry.featureI = r.featureI;
-      c.geometry.featureJ = r.featureJ;
-      c.tangentialSpring = asVec3(r.tangentialSpring);
-      const auto& a = r.angularSprings;
-      const AngularSprings springs{Vec3(a[0], a[1], a[2]), a[3], Vec3(a[4], a[5], a[6])};
-      (r.withBoundary ? wallHistories : pairHistories).push_back(c);
-      (r.withBoundary ? wallAngular : pairAngular).push_back(springs);
+      const int i = localOf(r.i), j = r.withBoundary ? static_cast<int>(r.j) : localOf(r.j);
+      if (i < 0 || j < 0) continue;
+      (r.withBoundary ? wallHistories : pairHistories).push_back(contactOf(r, i, j));
+      (r.withBoundary ? wallAngular : pairAngular).push_back(angularSpringsOf(r));
     }
   sim_.replaceGrains(std::move(next), newIndex);
   ids_ = std::move(nextIds);

@@ -21,35 +21,16 @@
 #include <vector>
 
 #include "distributed/domain_grid.hpp"
+#include "distributed/records.hpp"
 #include "simulation/simulation.hpp"
 
 namespace rdem {
 
-/// One grain as ranks send it: its id in the whole system and its whole state (a ghost or a
-/// migrant is an exact copy). Plain arrays: the record is copied as bytes.
-struct GrainRecord {
-  long id = -1;
-  int shape = 0;
-  double mass = 0.0;
-  std::array<double, 3> principalInertia{}, position{}, velocity{}, angularMomentum{}, angularVelocity{};
-  std::array<double, 4> orientation{};  ///< x, y, z, w
-};
-
-/// A contact's history as it travels with a migrant: the grains' ids (or the grain and a
-/// boundary id), the contact's identity and its springs.
-struct ContactRecord {
-  long i = -1, j = -1;   ///< ids of the grains i < j; for a boundary contact, j is the boundary's id
-  int withBoundary = 0;  ///< 1: a grain-boundary contact
-  int type = 0;          ///< ContactType
-  int featureI = -1, featureJ = -1;
-  std::array<double, 3> tangentialSpring{};
-  std::array<double, 7> angularSprings{};  ///< rolling (3), twisting, torque (3)
-};
-
 class DistributedSimulation {
  public:
   /// `whole`: the whole system, set up alike on every rank of `comm` (shapes, laws,
-  /// boundaries, grains; not initialised); its grain g has id g. The grid is cut from the
+  /// boundaries, grains; not initialised, or restored from a restartState()); its grain g
+  /// has id g. The grid is cut from the
   /// periodic cell along its periodic axes and from the box of the grains' centres along the
   /// others, into the counts of gridCountsFor. Throws std::invalid_argument for a boundary a
   /// distributed run does not support yet: a sheared cell, inlets and outlets. Boundaries
@@ -82,6 +63,12 @@ class DistributedSimulation {
   long migrantsReceived() const { return migrantsReceived_; }
   /// Collective: every owned grain of every rank, sorted by id, on every rank.
   std::vector<GrainRecord> gatherOwned() const;
+  /// Collective: the whole system's state on every rank, as one process's restartState()
+  /// holds it (grains by id, each contact once, from its grain i's owner, with its springs;
+  /// the Verlet lists as if built at this step), for a checkpoint. Restored into a whole
+  /// Simulation, it continues on any number of ranks, or in one process
+  /// (distributed/distributed_restart.cpp).
+  RestartState restartState() const;
 
  private:
   void haloStage();

@@ -103,6 +103,8 @@ class Simulation {
   /// Build the caches and compute the forces of the initial state. Time step 0 means
   /// "use the default", shortestCollisionTime() / 25.
   void initialize();
+  /// After initialize() or restore().
+  bool initialized() const { return initialized_; }
   void step();
 
   /// What a checkpoint saves (simulation/restart_state.hpp); valid after initialize().

@@ -29,11 +29,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <random>
+
+#include <unistd.h>
 
 #include "distributed/distributed_simulation.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/shape_generators.hpp"
+#include "io/checkpoint.hpp"
 #include "simulation/setup.hpp"
 #include "support/frictional_pour.hpp"
 #include "support/hexapod_compaction.hpp"
@@ -342,6 +346,62 @@ TEST(DistributedSimulation, ARadialCompactionOfHexapodsIsOneProcessesBitForBit) 
   EXPECT_EQ(membraneApart, 0.0);
   if (ranks() > 1) {
     EXPECT_GE(migrationsOf(run), 4) << "grains move inwards, a few across the boxes' faces";
+  }
+}
+
+// A checkpoint of a run on N ranks restarts on M: the frictional compaction stopped at step
+// 3 000 on all the ranks, its gathered state restored in one process, and written by rank 0
+// as a checkpoint file that N - 1 ranks read (a sub-communicator; one rank when N = 1), both
+// continued to step 6 000: each ends as the run straight through in one process, bit for
+// bit (grains, springs through the restart, membrane).
+TEST(DistributedSimulation, ACheckpointOfNRanksRestartsOnMRanksBitForBit) {
+  const CaseDescription c = support::hexapodCompaction(2, 0.3, 200, 1.5);
+  Simulation straight = setUp(c);
+  straight.initialize();
+  for (int s = 0; s < 6000; ++s) straight.step();
+  DistributedSimulation first(MPI_COMM_WORLD, setUp(c));
+  first.initialize();
+  for (int s = 0; s < 3000; ++s) first.step();
+  const RestartState state = first.restartState();
+  EXPECT_EQ(state.grains.size(), 200);
+  EXPECT_GT(state.grainContacts.size(), 100u);
+
+  Simulation oneProcess = setUp(c);
+  oneProcess.restore(state);
+  for (int s = 0; s < 3000; ++s) oneProcess.step();
+  EXPECT_EQ(largestDifference(gathered(oneProcess.grains()), straight.grains()), 0.0);
+  EXPECT_EQ(oneProcess.pressureSphere().radius, straight.pressureSphere().radius);
+
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  long id = static_cast<long>(getpid());  // rank 0's: one file for all the ranks
+  MPI_Bcast(&id, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("rdem_mpi_checkpoint_" + std::to_string(id) + ".bin");
+  if (rank == 0) {
+    Checkpoint checkpoint;
+    checkpoint.command = "run";
+    checkpoint.options = "{}";
+    checkpoint.simulation = state;
+    writeCheckpoint(file.string(), checkpoint);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  const RestartState fromFile = readCheckpoint(file.string()).simulation;
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (rank == 0) std::filesystem::remove(file);
+  const int fewer = std::max(1, ranks() - 1);
+  MPI_Comm sub = MPI_COMM_NULL;
+  MPI_Comm_split(MPI_COMM_WORLD, rank < fewer ? 0 : MPI_UNDEFINED, rank, &sub);
+  if (sub != MPI_COMM_NULL) {
+    Simulation restored = setUp(c);
+    restored.restore(fromFile);
+    DistributedSimulation second(sub, std::move(restored));
+    second.initialize();
+    for (int s = 0; s < 3000; ++s) second.step();
+    EXPECT_EQ(second.rankCount(), fewer);
+    EXPECT_EQ(largestDifference(second.gatherOwned(), straight.grains()), 0.0);
+    EXPECT_EQ(second.local().pressureSphere().radius, straight.pressureSphere().radius);
+    MPI_Comm_free(&sub);
   }
 }
 
