@@ -140,7 +140,8 @@ class Simulation {
   /// in the order one process has them (by grain id, `ids`, increasing over the grains), so
   /// that they are one process's bit for bit; a controlled periodic cell's virial is summed
   /// rank by rank instead (its images make that run differ from one process at rounding
-  /// level anyway). The vectors must outlive the run.
+  /// level anyway). The vectors must outlive the run. (boundaryLoad(b) stays this rank's own
+  /// sum over every contact it holds, its ghosts' included.)
   struct LoadSharing {
     const std::vector<char>* owned = nullptr;
     const std::vector<long>* ids = nullptr;
