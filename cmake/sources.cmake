@@ -72,6 +72,7 @@ set(RDEM_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/io/vtk/vtk_frame_content.cpp
   ${CMAKE_SOURCE_DIR}/src/io/vtk/vtk_frame_writer.cpp
   ${CMAKE_SOURCE_DIR}/src/io/vtk/vtk_polydata.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/vtk/vtk_parallel_index.cpp
   ${CMAKE_SOURCE_DIR}/src/io/vtk/vtk_xml_appended.cpp
   ${CMAKE_SOURCE_DIR}/src/run/compaction_options.cpp
   ${CMAKE_SOURCE_DIR}/src/run/compaction_run.cpp
@@ -107,4 +108,5 @@ set(RDEM_DISTRIBUTED_SOURCES
   ${CMAKE_SOURCE_DIR}/src/distributed/distributed_simulation.cpp
   ${CMAKE_SOURCE_DIR}/src/distributed/distributed_restart.cpp
   ${CMAKE_SOURCE_DIR}/src/distributed/records.cpp
+  ${CMAKE_SOURCE_DIR}/src/distributed/distributed_vtk.cpp
 )

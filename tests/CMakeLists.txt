@@ -157,12 +157,22 @@ if(RDEM_MPI_BUILT)
     set(mpi_filter "*Frictionless*:*Rolling*:*LatticeInAPeriodicCell*")
     list(APPEND mpi_environment "ASAN_OPTIONS=detect_leaks=0")
   endif()
+  find_program(RDEM_PVPYTHON pvpython)
   foreach(ranks IN LISTS mpi_rank_counts)
+    set(vtk_dir ${CMAKE_BINARY_DIR}/mpi_vtk_${ranks})
     add_test(NAME Mpi.DistributedSimulationOn${ranks}Ranks
       COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:rdem_mpi_tests>
               --gtest_filter=${mpi_filter})
     set_tests_properties(Mpi.DistributedSimulationOn${ranks}Ranks PROPERTIES LABELS "unit;mpi" TIMEOUT 900
-      PROCESSORS ${ranks} ENVIRONMENT "${mpi_environment}")
+      PROCESSORS ${ranks} ENVIRONMENT "${mpi_environment};RDEM_MPI_VTK_DIR=${vtk_dir}" FIXTURES_SETUP mpi_vtk_${ranks})
+    # The parallel series it wrote, opened in ParaView as one dataset (release builds).
+    if(RDEM_PVPYTHON AND NOT RDEM_SANITIZE)
+      add_test(NAME Mpi.ParaViewOpensTheSeriesOf${ranks}RanksAsOneProcesssFrame
+        COMMAND sh ${CMAKE_SOURCE_DIR}/tools/offscreen.sh ${RDEM_PVPYTHON} ${CMAKE_SOURCE_DIR}/tools/check_pvtp.py
+                ${vtk_dir}/grains.pvd ${vtk_dir}/serial/grains_00000500.vtp)
+      set_tests_properties(Mpi.ParaViewOpensTheSeriesOf${ranks}RanksAsOneProcesssFrame PROPERTIES LABELS "validation;mpi"
+        TIMEOUT 300 FIXTURES_REQUIRED mpi_vtk_${ranks} PASS_REGULAR_EXPRESSION "check_pvtp: 0 failure")
+    endif()
   endforeach()
 endif()
 

@@ -56,6 +56,7 @@ class DistributedSimulation {
   const DomainGrid& grid() const { return grid_; }
   double haloWidth() const { return halo_; }
   int rank() const { return rank_; }
+  MPI_Comm communicator() const { return comm_; }
   int rankCount() const { return ranks_; }
   /// Hand-overs since the start (the initial one included).
   long handOvers() const { return handOvers_; }

@@ -29,15 +29,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 
 #include <unistd.h>
 
 #include "distributed/distributed_simulation.hpp"
+#include "distributed/distributed_vtk.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/shape_generators.hpp"
 #include "io/checkpoint.hpp"
+#include "io/vtk/vtk_frame_content.hpp"
+#include "io/vtk/vtk_frame_writer.hpp"
 #include "simulation/setup.hpp"
 #include "support/frictional_pour.hpp"
 #include "support/hexapod_compaction.hpp"
@@ -403,6 +407,56 @@ TEST(DistributedSimulation, ACheckpointOfNRanksRestartsOnMRanksBitForBit) {
     EXPECT_EQ(second.local().pressureSphere().radius, straight.pressureSphere().radius);
     MPI_Comm_free(&sub);
   }
+}
+
+// The VTK frames of a run over ranks are one parallel series: every rank's piece holds its
+// own grains, and together they are one process's frame of the same state (points summed;
+// tools/check_pvtp.py then opens the series in ParaView, ctest Mpi.ParaViewOpens...). The
+// files go to RDEM_MPI_VTK_DIR when it is set (ctest sets it), else to a folder removed after.
+TEST(DistributedSimulation, ItsVtkFramesAreOneParallelSeriesOfOneProcesssGrains) {
+  const CaseDescription c = support::hexapodCompaction(2, 0.3, 200, 1.5);
+  Simulation serial = setUp(c);
+  serial.initialize();
+  DistributedSimulation run(MPI_COMM_WORLD, setUp(c));
+  run.initialize();
+  for (int s = 0; s < 500; ++s) {
+    serial.step();
+    run.step();
+  }
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const char* given = std::getenv("RDEM_MPI_VTK_DIR");
+  long id = static_cast<long>(getpid());
+  MPI_Bcast(&id, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  const std::filesystem::path dir =
+      given ? std::filesystem::path(given)
+            : std::filesystem::temp_directory_path() / ("rdem_mpi_vtk_" + std::to_string(id));
+  if (rank == 0) std::filesystem::remove_all(dir);
+  MPI_Barrier(MPI_COMM_WORLD);
+  DistributedVtkSeries series(dir.string(), run, kDefaultMeshResolution);
+  series.write(run);
+  if (rank == 0) {
+    VtkFrameWriter oneProcess((dir / "serial").string(), serial, 1, kDefaultMeshResolution);
+    oneProcess.write(serial);
+    EXPECT_TRUE(std::filesystem::exists(dir / "grains_00000500.pvtp"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "grains.pvd"));
+    for (int r = 0; r < ranks(); ++r)
+      EXPECT_TRUE(std::filesystem::exists(dir / ("grains_00000500_" + std::to_string(r) + ".vtp"))) << r;
+  }
+  // The pieces' points add up to one process's frame.
+  const std::vector<RShapeMesh> meshes = [&] {
+    std::vector<RShapeMesh> m;
+    for (const Shape& s : serial.shapes()) m.push_back(meshRShape(s, kDefaultMeshResolution));
+    return m;
+  }();
+  std::vector<int> own;
+  for (int g = 0; g < run.local().grains().size(); ++g)
+    if (run.owns(g)) own.push_back(g);
+  long points = grainSurfaces(run.local(), meshes, own).pointCount(), total = 0;
+  MPI_Allreduce(&points, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(total, grainSurfaces(serial, meshes, allGrains(serial)).pointCount());
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (rank == 0 && !given) std::filesystem::remove_all(dir);
 }
 
 }  // namespace rdem
