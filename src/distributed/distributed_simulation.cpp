@@ -213,12 +213,11 @@ void DistributedSimulation::handOver() {
   struct Entry {
     const GrainRecord* record;
     bool owned;
-    int from;  // sender rank of a ghost
   };
   std::vector<Entry> entries;
-  for (const GrainRecord& r : owned) entries.push_back({&r, true, rank_});
-  for (int from = 0; from < ranks_; ++from)
-    for (const GrainRecord& r : ghostsIn[from]) entries.push_back({&r, false, from});
+  for (const GrainRecord& r : owned) entries.push_back({&r, true});
+  for (const auto& from : ghostsIn)
+    for (const GrainRecord& r : from) entries.push_back({&r, false});
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.record->id < b.record->id; });
   GrainSet next;
   std::vector<long> nextIds;
