@@ -30,18 +30,19 @@ class DistributedSimulation {
  public:
   /// `whole`: the whole system, set up alike on every rank of `comm` (shapes, laws,
   /// boundaries, grains; not initialised, or restored from a restartState()); its grain g
-  /// has id g. The grid is cut from the
-  /// periodic cell along its periodic axes and from the box of the grains' centres along the
-  /// others, into the counts of gridCountsFor. Throws std::invalid_argument for a boundary a
-  /// distributed run does not support yet: a sheared cell, inlets and outlets. Boundaries
-  /// driven by the grains' load (the membrane, servo walls, a pressure-controlled cell) take
-  /// it summed over the ranks (Simulation::LoadSharing). `counts`, when
-  /// given (their product the number of ranks), chooses the grid instead.
+  /// has id g. The grid is cut from the periodic cell along its periodic axes and from the
+  /// box of the grains' centres along the others, into the counts of gridCountsFor, or into
+  /// `counts` when given (their product the number of ranks). Boundaries driven by the
+  /// grains' load (the membrane, servo walls, a pressure-controlled cell) take it summed over
+  /// the ranks (Simulation::LoadSharing). Throws std::invalid_argument for what a run over
+  /// ranks does not support yet (a sheared cell, inlets, outlets) and for counts that do not
+  /// fit the ranks.
   DistributedSimulation(MPI_Comm comm, Simulation whole, std::array<int, 3> counts = {0, 0, 0});
   DistributedSimulation(const DistributedSimulation&) = delete;  // the local stage 2c points at it
   DistributedSimulation& operator=(const DistributedSimulation&) = delete;
 
-  /// Collective: ghosts handed out, then the local Simulation initialised.
+  /// Collective: ghosts handed out, then the local Simulation initialised (a restored one
+  /// keeps its contacts and forces).
   void initialize();
   /// Collective: one step of the whole system.
   void step();
@@ -68,7 +69,8 @@ class DistributedSimulation {
   /// holds it (grains by id, each contact once, from its grain i's owner, with its springs;
   /// the Verlet lists as if built at this step), for a checkpoint. Restored into a whole
   /// Simulation, it continues on any number of ranks, or in one process
-  /// (distributed/distributed_restart.cpp).
+  /// (distributed/distributed_restart.cpp). Every rank holds all of it: fine up to a few
+  /// million grains, not at 10^8 (and one gather carries less than 2 GiB).
   RestartState restartState() const;
 
  private:

@@ -1,7 +1,6 @@
 #include "distributed/distributed_vtk.hpp"
 
 #include <filesystem>
-#include <fstream>
 
 #include "io/atomic_file.hpp"
 #include "io/vtk/vtk_frame_content.hpp"

@@ -1,7 +1,8 @@
 // Variable-length exchanges between all ranks of a communicator, for trivially copyable
 // records sent as bytes (distributed/). One MPI_Alltoall of the counts, then one
 // MPI_Alltoallv of the records: every rank receives, per sender rank, what it was sent, in
-// the order sent.
+// the order sent. Bytes are not converted: the ranks run on machines of one kind. MPI counts
+// are ints: one exchange carries less than 2 GiB per rank.
 #pragma once
 
 #include <mpi.h>

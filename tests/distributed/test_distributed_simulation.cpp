@@ -19,11 +19,11 @@
 //  - In a periodic cell a grain is wrapped through a face when its rank rebuilds its lists,
 //    and x - L + v dt rounds otherwise than x + v dt - L: one process wrapping at other steps
 //    (another skin) gives another trajectory at rounding level. A compressed simple cubic
-//    lattice of frictional spheres (fixed contacts, overlap 0.02 R) drifting through the cell
+//    lattice of frictional spheres (fixed contacts, overlap 0.04 R) drifting through the cell
 //    under a small perturbation then agrees with one process within 10 x the difference the
-//    skin alone makes (and within 1e-9, far below the 1e-3 that a lost tangential spring or
-//    a missed contact gives); likewise in a pressure-controlled cell, whose size follows the
-//    virial summed over the ranks.
+//    skin alone makes (and within 1e-9, far below the 0.03 that the migrants' tangential
+//    springs left behind gave); likewise in a pressure-controlled cell, whose size follows
+//    the virial summed over the ranks.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
