@@ -102,6 +102,10 @@ set(RDEM_CLI_SOURCES
   ${CMAKE_SOURCE_DIR}/src/app/tool_path.cpp
 )
 
+# The command line's ranks (app/ranks.hpp): over MPI when built with it, one process otherwise.
+set(RDEM_CLI_RANKS_MPI ${CMAKE_SOURCE_DIR}/src/app/ranks_mpi.cpp)
+set(RDEM_CLI_RANKS_SINGLE ${CMAKE_SOURCE_DIR}/src/app/ranks_single.cpp)
+
 # The run over MPI ranks (distributed/), built when MPI is found (CMakeLists.txt); its grid,
 # pure geometry, is in the core.
 set(RDEM_DISTRIBUTED_SOURCES
@@ -109,4 +113,5 @@ set(RDEM_DISTRIBUTED_SOURCES
   ${CMAKE_SOURCE_DIR}/src/distributed/distributed_restart.cpp
   ${CMAKE_SOURCE_DIR}/src/distributed/records.cpp
   ${CMAKE_SOURCE_DIR}/src/distributed/distributed_vtk.cpp
+  ${CMAKE_SOURCE_DIR}/src/distributed/distributed_run.cpp
 )

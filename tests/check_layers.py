@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
 """The include direction of ARCHITECTURE.md: a file of src/<folder>/ includes only headers of
 its own folder or of folders before it in the pipeline
-    support -> geometry -> contact -> physics -> boundary -> simulation -> analysis -> io -> distributed -> run -> app
+    support -> geometry -> contact -> physics -> boundary -> simulation -> analysis -> io -> run -> distributed -> app
 (io/rockable and io/vtk are part of io). Prints every include that points the other way and
 exits 1 when there is one."""
 import pathlib
 import re
 import sys
 
-ORDER = ["support", "geometry", "contact", "physics", "boundary", "simulation", "analysis", "io", "distributed", "run", "app"]
+ORDER = ["support", "geometry", "contact", "physics", "boundary", "simulation", "analysis", "io", "run", "distributed", "app"]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/')
 
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/ranks.hpp"
 
 namespace rdem {
 
@@ -24,8 +25,16 @@ int runCommandLine(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kExitSuccess : kExitBadInput;
   }
-  for (const Command& c : commands)
-    if (c.command->parsed()) return c.run();
+  for (const Command& c : commands) {
+    if (!c.command->parsed()) continue;
+    if (rankCount() > 1 && !c.overRanks) {
+      std::cerr << "rdem: error: <command line>: 'rdem " << c.command->get_name()
+                << "' does not run on several MPI ranks (" << rankCount()
+                << " launched); run it as one process, or use 'rdem run'" << std::endl;
+      return kExitBadInput;
+    }
+    return c.run();
+  }
   return kExitBadInput;
 }
 

@@ -18,6 +18,7 @@ inline constexpr int kExitBadInput = 2;
 struct Command {
   CLI::App* command;
   std::function<int()> run;
+  bool overRanks = false;  ///< runs on the ranks of an MPI launch (app/ranks.hpp)
 };
 
 Command addRunCommand(CLI::App& app);

@@ -18,6 +18,7 @@
 #include "analysis/contact_counts.hpp"
 #include "analysis/packing_fraction.hpp"
 #include "app/commands.hpp"
+#include "app/ranks.hpp"
 #include "app/resume_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_format.hpp"
@@ -95,28 +96,21 @@ Prepared prepare(const CLI::App& command, RunOptions& o, Simulation& sim) {
   return p;
 }
 
-int runCase(const CLI::App& command, RunOptions options) {
-  auto bad = [](const std::string& option, const std::string& why) {
-    std::cerr << "rdem: error: <command line>: option '" << option << "': " << why << std::endl;
-    return kExitBadInput;
-  };
-  if (options.threads < 0 || options.threads > kMaxThreads)
-    return bad("--threads", "must be in [1, " + std::to_string(kMaxThreads) + "]");
-  if (options.maxSteps < 0) return bad("--max-steps", "must be >= 0 (0: the case's duration decides)");
-  if (options.checkpointEvery < 0) return bad("--checkpoint-every", "must be >= 0 (0: no checkpoints)");
-  if (!(options.progressInterval > 0.0)) return bad("--progress-interval", "must be > 0");
-  if (options.vtkEvery < -1) return bad("--vtk-every", "must be >= 0");
-  if (options.vtkResolution != -1 &&
-      (options.vtkResolution < kMinimumMeshResolution || options.vtkResolution > kMaximumMeshResolution))
-    return bad("--vtk-resolution", "must be in [" + std::to_string(kMinimumMeshResolution) + ", " +
-                                       std::to_string(kMaximumMeshResolution) + "]");
-  Simulation sim;
-  Prepared p;
-  std::optional<VtkFrameWriter> vtk;  // frames at the start, every vtk_every steps, at the end
+/// Prepares the run (prepare()), and where `writes`, its output directory and VTK writer;
+/// prints an error and returns its exit code, or kExitSuccess.
+int prepareRun(const CLI::App& command, RunOptions& options, Simulation& sim, Prepared& p,
+               std::optional<VtkFrameWriter>& vtk, bool writes) {
   try {
     p = prepare(command, options, sim);
     if (options.vtkEvery >= 0) p.c.output.vtkEvery = options.vtkEvery;
     if (options.vtkResolution != -1) p.c.output.vtkResolution = options.vtkResolution;
+    if (const std::optional<std::string> why = whatRanksCannotRun(sim)) {
+      std::cerr << "rdem: error: "
+                << (options.resumeDirectory.empty() ? options.caseFile : checkpointPath(options.resumeDirectory))
+                << ": " << *why << std::endl;
+      return kExitBadInput;
+    }
+    if (!writes) return kExitSuccess;
     prepareOutputDirectory(p.directory);
     if (options.resumeDirectory.empty() && clearEarlierRun(p.directory, "run") && !options.quiet)
       std::cerr << "rdem: " << p.directory << " held an earlier run's results: removed\n";
@@ -141,6 +135,32 @@ int runCase(const CLI::App& command, RunOptions options) {
               << std::endl;
     return kExitBadInput;
   }
+  return kExitSuccess;
+}
+
+int runCase(const CLI::App& command, RunOptions options) {
+  auto bad = [](const std::string& option, const std::string& why) {
+    std::cerr << "rdem: error: <command line>: option '" << option << "': " << why << std::endl;
+    return kExitBadInput;
+  };
+  if (options.threads < 0 || options.threads > kMaxThreads)
+    return bad("--threads", "must be in [1, " + std::to_string(kMaxThreads) + "]");
+  if (options.maxSteps < 0) return bad("--max-steps", "must be >= 0 (0: the case's duration decides)");
+  if (options.checkpointEvery < 0) return bad("--checkpoint-every", "must be >= 0 (0: no checkpoints)");
+  if (!(options.progressInterval > 0.0)) return bad("--progress-interval", "must be > 0");
+  if (options.vtkEvery < -1) return bad("--vtk-every", "must be >= 0");
+  if (options.vtkResolution != -1 &&
+      (options.vtkResolution < kMinimumMeshResolution || options.vtkResolution > kMaximumMeshResolution))
+    return bad("--vtk-resolution", "must be in [" + std::to_string(kMinimumMeshResolution) + ", " +
+                                       std::to_string(kMaximumMeshResolution) + "]");
+  Simulation sim;
+  Prepared p;
+  std::optional<VtkFrameWriter> vtk;  // frames at the start, every vtk_every steps, at the end
+  // Over MPI ranks every rank reads the case (or the checkpoint) and meets the same errors;
+  // rank 0 alone prepares the output directory, and any rank's error stops them all.
+  const bool writes = thisRank() == 0;
+  const int setUp = largestOverRanks(prepareRun(command, options, sim, p, vtk, writes));
+  if (setUp != kExitSuccess) return setUp;
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const CaseDescription& c = p.c;
   const bool resumed = !options.resumeDirectory.empty();
@@ -153,47 +173,58 @@ int runCase(const CLI::App& command, RunOptions options) {
     std::cerr << "rdem: " << sim.grains().size() << " grains, " << sim.shapes().size() << " shape(s), time step "
               << sim.timeStep() << " (shortest collision time " << sim.shortestCollisionTime() << "), steps "
               << sim.stepCount() << " to " << lastStep
-              << (resumed ? ", resumed from " + checkpointPath(p.directory) : "") << "\n";
+              << (resumed ? ", resumed from " + checkpointPath(p.directory) : "")
+              << (rankCount() > 1 ? ", on " + std::to_string(rankCount()) + " MPI ranks" : "") << "\n";
   const double grainVolume = totalGrainVolume(sim);
   RunCheckpointOptions saved{options.caseFile,         p.caseText,      options.maxSteps, options.checkpointEvery,
                              options.progressInterval, options.threads, options.rockable};
   const std::string optionsJson = saved.toJson();
-  RunLoop loop(sim, lastStep);
-  loop.add<TimeSeriesObserver>(path("timeseries.csv"), sim, resumed,
-                               Trigger::everySteps(c.output.every, c.startStep).orElse(Trigger::atStep(endStep)));
-  if (vtk) loop.add<VtkObserver>(std::move(*vtk), c.output.vtkEvery);
-  loop.add<CheckpointObserver>(checkpointPath(p.directory), options.checkpointEvery, [&](const Simulation& sim) {
-    return Checkpoint{"run", optionsJson, sim.restartState(), {}};
-  });
-  loop.add<ProgressObserver>(options.quiet, options.progressInterval, Trigger::everySteps(1),
-                             [&](const Simulation& sim, const RunControl& loop) {
-                               const long step = sim.stepCount();
-                               const double rate = (step - loop.firstStep()) / loop.elapsedSeconds();
-                               const double kinetic = sim.kineticEnergy(), elastic = sim.elasticEnergy();
-                               std::ostringstream line;
-                               line.precision(4);
-                               line << "step " << step << "  t " << sim.time();
-                               if (sim.hasPressureSphere())
-                                 line << "  phi " << grainVolume / sim.pressureSphere().volume();
-                               line << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts "
-                                    << sim.grainContacts().size() << "  " << rate << " steps/s  "
-                                    << formatDuration((loop.lastStep() - step) / rate) << " left";
-                               return line.str();
-                             });
+  std::unique_ptr<SteppedSystem> system;
+  try {
+    system = steppedSystemOf(sim);  // collective over MPI ranks
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "rdem: error: " << options.caseFile << ": " << e.what() << std::endl;
+    return kExitBadInput;
+  }
+  RunLoop loop(*system, lastStep);
+  if (system->observes()) {
+    loop.add<TimeSeriesObserver>(path("timeseries.csv"), sim, resumed,
+                                 Trigger::everySteps(c.output.every, c.startStep).orElse(Trigger::atStep(endStep)));
+    if (vtk) loop.add<VtkObserver>(std::move(*vtk), c.output.vtkEvery);
+    loop.add<CheckpointObserver>(checkpointPath(p.directory), options.checkpointEvery, [&](const Simulation& sim) {
+      return Checkpoint{"run", optionsJson, sim.restartState(), {}};
+    });
+    loop.add<ProgressObserver>(options.quiet, options.progressInterval, Trigger::everySteps(1),
+                               [&](const Simulation& sim, const RunControl& loop) {
+                                 const long step = sim.stepCount();
+                                 const double rate = (step - loop.firstStep()) / loop.elapsedSeconds();
+                                 const double kinetic = sim.kineticEnergy(), elastic = sim.elasticEnergy();
+                                 std::ostringstream line;
+                                 line.precision(4);
+                                 line << "step " << step << "  t " << sim.time();
+                                 if (sim.hasPressureSphere())
+                                   line << "  phi " << grainVolume / sim.pressureSphere().volume();
+                                 line << "  Ekin/Eel " << (elastic > 0 ? kinetic / elastic : INFINITY) << "  contacts "
+                                      << sim.grainContacts().size() << "  " << rate << " steps/s  "
+                                      << formatDuration((loop.lastStep() - step) / rate) << " left";
+                                 return line.str();
+                               });
+  }
   installInterruptHandlers();
   RunOutcome outcome;
   try {
     outcome = loop.run();
   } catch (const SimulationError& e) {
-    std::cerr << "rdem: simulation stopped: " << e.what() << std::endl;
-    return kExitSimulationFailed;
+    return endEveryRank(kExitSimulationFailed, std::string("rdem: simulation stopped: ") + e.what());
   }
   if (outcome.end == RunEnd::Interrupted) {
     // As `rdem compact`: the run is saved, no final state is written (run/interrupt.hpp).
-    const Interrupted stopped(outcome.signal, interruptedMessage(outcome.signal, sim.stepCount(), p.directory, "run"));
+    const Interrupted stopped(outcome.signal, interruptedMessage(outcome.signal, sim.stepCount(), p.directory, "run") +
+                                                  (rankCount() > 1 ? " (on any number of MPI ranks)" : ""));
     std::cerr << "\nrdem: " << stopped.what() << std::endl;
     return stopped.exitCode();
   }
+  if (!writes) return kExitSuccess;
   CaseDescription forState = c;
   forState.output.directory = p.directory;
   writeState(path("final_state.toml"), sim, forState);
@@ -247,7 +278,7 @@ Command addRunCommand(CLI::App& app) {
                 "segments around a grain's spheres and cylinders in VTK frames (default: [output] vtk_resolution)");
   c->add_option("--resume", options->resumeDirectory,
                 "continue the run saved in DIR/checkpoint.bin and write its results in DIR");
-  return {c, [c, options]() { return runCase(*c, *options); }};
+  return {c, [c, options]() { return runCase(*c, *options); }, /*overRanks=*/true};
 }
 
 }  // namespace rdem

@@ -15,25 +15,25 @@ struct GhostState {
   std::array<double, 4> orientation{};
 };
 
-bool supportedBoundary(const Boundary& b, std::string& why) {
-  if (std::holds_alternative<Inlet>(b)) why = "an inlet";
-  if (std::holds_alternative<Outlet>(b)) why = "an outlet";
-  if (const PeriodicCell* cell = std::get_if<PeriodicCell>(&b))
-    if (cell->lattice.sheared()) why = "a sheared periodic cell";
-  return why.empty();
-}
-
 }  // namespace
+
+std::optional<std::string> DistributedSimulation::unsupported(const Simulation& whole) {
+  for (const Boundary& b : whole.boundaries()) {
+    std::string what;
+    if (std::holds_alternative<Inlet>(b)) what = "an inlet";
+    if (std::holds_alternative<Outlet>(b)) what = "an outlet";
+    if (const PeriodicCell* cell = std::get_if<PeriodicCell>(&b))
+      if (cell->lattice.sheared()) what = "a sheared periodic cell";
+    if (!what.empty()) return "a run on several MPI ranks does not support " + what + " yet";
+  }
+  return std::nullopt;
+}
 
 DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, std::array<int, 3> counts)
     : comm_(comm), sim_(std::move(whole)) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &ranks_);
-  for (const Boundary& b : sim_.boundaries()) {
-    std::string why;
-    if (!supportedBoundary(b, why))
-      throw std::invalid_argument("a run on several MPI ranks does not support " + why + " yet");
-  }
+  if (const std::optional<std::string> why = unsupported(sim_)) throw std::invalid_argument(*why);
   const int cell = sim_.firstBoundaryOf<PeriodicCell>();
   if (cell >= 0) lattice_ = std::get<PeriodicCell>(sim_.boundaries()[cell]).lattice;
   // The domain: the periodic cell along its axes, the box of the centres along the others.

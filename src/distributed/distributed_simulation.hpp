@@ -18,6 +18,8 @@
 #include <mpi.h>
 
 #include <array>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "distributed/domain_grid.hpp"
@@ -38,6 +40,8 @@ class DistributedSimulation {
   /// ranks does not support yet (a sheared cell, inlets, outlets) and for counts that do not
   /// fit the ranks.
   DistributedSimulation(MPI_Comm comm, Simulation whole, std::array<int, 3> counts = {0, 0, 0});
+  /// What of `whole` a run over ranks does not support yet (the constructor's refusal), or none.
+  static std::optional<std::string> unsupported(const Simulation& whole);
   DistributedSimulation(const DistributedSimulation&) = delete;  // the local stage 2c points at it
   DistributedSimulation& operator=(const DistributedSimulation&) = delete;
 

@@ -2,7 +2,7 @@
 // checkpoints, the progress line, a stop criterion, an end-of-run analysis (HOOMD-blue's
 // Analyzer, Jolt's PhysicsStepListener). The run loop (run/run_loop.hpp) calls, in the order
 // the observers were added: begin() before the first step, observe() after every step at
-// which the observer's trigger fires, end() once when the loop stops. An observer reads the
+// which the observer's trigger fires (and it is due), end() once when the loop stops. An observer reads the
 // simulation and never changes its state, so the trajectory does not depend on which
 // observers run; it may ask the loop to stop (a stop criterion) through RunControl.
 #pragma once
@@ -43,6 +43,10 @@ class Observer {
   Trigger& trigger() { return trigger_; }
 
   virtual void begin(const Simulation&, RunControl&) {}
+  /// Asked when the trigger fired: whether observe() has anything to do now (the progress
+  /// line: once its interval has passed). A run over ranks gathers the whole system only
+  /// for the steps at which some observer is due.
+  virtual bool due(const RunControl&) const { return true; }
   virtual void observe(const Simulation& sim, RunControl& run) = 0;
   virtual void flush() {}
   virtual void end(const Simulation&, RunEnd, RunControl&) {}

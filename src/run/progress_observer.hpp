@@ -17,6 +17,9 @@ class ProgressObserver final : public Observer {
   ProgressObserver(bool quiet, double logInterval, Trigger trigger, Describe describe, bool atStop = false)
       : Observer(std::move(trigger)), line_(quiet, logInterval), describe_(std::move(describe)), atStop_(atStop) {}
 
+  bool due(const RunControl&) const override {
+    return line_.due(ProgressLine::Clock::now()) || (atStop_ && !line_.quiet());
+  }
   void observe(const Simulation& sim, RunControl& run) override {
     const auto now = ProgressLine::Clock::now();
     if (line_.due(now) || (atStop_ && run.stopping() && !line_.quiet())) line_.show(now, describe_(sim, run));

@@ -1,8 +1,9 @@
-// The one run loop: steps a Simulation to a last step and calls its observers (run/observer.hpp)
-// after each step, in the order they were added. It stops when the last step is taken, when an
-// observer asks (a stop criterion), or at a SIGINT/SIGTERM (run/interrupt.hpp: polled after each
-// step that is not the last). Every command that runs a simulation chooses its observers and
-// calls run(); see ARCHITECTURE.md, "The run loop".
+// The one run loop: steps a Simulation (or a SteppedSystem: one system over MPI ranks) to a last
+// step and calls its observers (run/observer.hpp) after each step, in the order they were added.
+// It stops when the last step is taken, when an observer asks (a stop criterion), or at a
+// SIGINT/SIGTERM (run/interrupt.hpp: polled after each step that is not the last; over ranks,
+// a signal any rank received stops every rank after the same step). Every command that runs a
+// simulation chooses its observers and calls run(); see ARCHITECTURE.md, "The run loop".
 #pragma once
 
 #include <chrono>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "run/observer.hpp"
+#include "run/stepped_system.hpp"
 
 namespace rdem {
 
@@ -27,6 +29,9 @@ class RunLoop final : public RunControl {
   /// lastStep: the step count at which the run is over (the loop takes no step when the
   /// simulation is already there).
   RunLoop(Simulation& sim, long lastStep);
+  /// A system over ranks: every process runs the loop; only the observing one (system.observes())
+  /// is given observers, which read system.view().
+  RunLoop(SteppedSystem& system, long lastStep);
 
   /// Adds an observer (owned by the loop) and returns it.
   template <class O, class... Args>
@@ -49,8 +54,12 @@ class RunLoop final : public RunControl {
   double elapsedSeconds() const override;
 
  private:
-  void endAll(RunEnd how);
-  Simulation& sim_;
+  void endAll(RunEnd how, const Simulation& view);
+  /// Whether some observer acts after `step`; asks each trigger once and remembers which fire.
+  bool anyObserverDue(long step);
+  std::unique_ptr<LocalSystem> local_;  ///< the system of a one-process loop
+  SteppedSystem& system_;
+  std::vector<char> acting_;  ///< per observer: its trigger fired at this step and it is due
   long firstStep_, lastStep_;
   std::chrono::steady_clock::time_point start_;
   std::vector<std::unique_ptr<Observer>> observers_;

@@ -677,9 +677,10 @@ void Simulation::checkState() const {
     const double r = boundary ? ri : std::min(ri, shapes_[grains_.shape[c.j]].radius);
     if (-c.geometry.overlap > maxOverlapFraction_ * r) {
       std::ostringstream what;
-      what << "grain " << c.i << " and "
-           << (boundary ? boundaryLabel(boundaries_[c.j], c.j) : "grain " + std::to_string(c.j)) << " overlap by "
-           << -c.geometry.overlap << ", more than " << maxOverlapFraction_ << " of the sweeping radius " << r;
+      what << "grain " << grainId(c.i) << " and "
+           << (boundary ? boundaryLabel(boundaries_[c.j], c.j) : "grain " + std::to_string(grainId(c.j)))
+           << " overlap by " << -c.geometry.overlap << ", more than " << maxOverlapFraction_
+           << " of the sweeping radius " << r;
       if (boundary && initialized_)
         what << std::visit([](const auto& b) { return b.deepOverlapHint(); }, boundaries_[c.j]);
       fail(what.str());
@@ -691,7 +692,7 @@ void Simulation::checkState() const {
   for (int g = 0; g < grains_.size(); ++g)
     if (!grains_.position[g].allFinite() || !grains_.velocity[g].allFinite() || !grains_.force[g].allFinite() ||
         !grains_.angularMomentum[g].allFinite() || !grains_.orientation[g].coeffs().allFinite())
-      fail("grain " + std::to_string(g) + " has a non-finite position, velocity, orientation or force");
+      fail("grain " + std::to_string(grainId(g)) + " has a non-finite position, velocity, orientation or force");
 }
 
 void Simulation::step() {

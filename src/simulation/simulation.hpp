@@ -317,6 +317,9 @@ class Simulation {
   bool listsStale_ = false;             // grains came or went since the last build: rebuild at the next step
   std::function<void()> haloExchange_;  // stage 2c, or empty
   LoadSharing loadSharing_;             // a distributed run's (gather set), or none
+  /// The number a diagnostic gives grain g: its id in the whole system over MPI ranks
+  /// (loadSharing_.ids), its index in one process.
+  long grainId(int g) const { return loadSharing_.ids ? (*loadSharing_.ids)[g] : g; }
   /// Every boundary's load summed over the contacts of all ranks (LoadSharing).
   std::vector<BoundaryLoad> sharedBoundaryLoads() const;
   bool initialized_ = false;
