@@ -17,6 +17,7 @@ set(RDEM_TEST_SOURCES
   app/test_progress.cpp
   app/test_render_out.cpp
   app/test_resume.cpp
+  app/test_run_over_ranks.cpp
   app/test_sweep_plan.cpp
   app/test_thread_waiting.cpp
   app/test_rockable_run.cpp
@@ -82,6 +83,7 @@ set(RDEM_TEST_SOURCES
 set(RDEM_NON_UNIT_TEST_SOURCES
   app/test_interrupt.cpp
   app/test_resume.cpp
+  app/test_run_over_ranks.cpp
   app/test_thread_waiting.cpp
   app/test_vtk_commands.cpp
   io/vtk/test_vtk_paraview.cpp
@@ -108,11 +110,14 @@ target_include_directories(rdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rdem_tests PRIVATE rdem_cli CLI11::CLI11 nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(rdem_tests PRIVATE
   RDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RDEM_BINARY="$<TARGET_FILE:rdem>")
+if(RDEM_MPI_BUILT)  # app/test_run_over_ranks.cpp launches rdem with mpirun
+  target_compile_definitions(rdem_tests PRIVATE RDEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 add_dependencies(rdem_tests rdem)
 set_target_properties(rdem_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 set(RDEM_VALIDATION_TESTS
-  Compaction.* VtkParaView.* VtkCommands.* Interrupt.* Resume.* SweepOnAScheduler.* NarrowPhase.DistanceMatchesBruteForceOnRandomPoses)
+  Compaction.* VtkParaView.* VtkCommands.* Interrupt.* Resume.* RunOverRanks.* SweepOnAScheduler.* NarrowPhase.DistanceMatchesBruteForceOnRandomPoses)
 set(RDEM_PHYSICS_TESTS
   *BinaryCollision.* *EnergyConservation.* *ForceLawContract* FreeRotation.* Incline.* RestingStack.* ViscousDamping.*
   LinearSpringDashpot.* Determinism.* FrictionRules.* HertzMindlin.* Cohesion.* RollingResistance.*)
