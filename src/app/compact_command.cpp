@@ -10,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "app/compaction_cli.hpp"
+#include "app/ranks.hpp"
 #include "app/resume_options.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_error.hpp"
@@ -60,7 +61,8 @@ Command addCompactCommand(CLI::App& app) {
               "if --out holds this run's summary, print it and stop; if it holds its checkpoint, resume from it; "
               "else start (a line of rdem sweep --plan)")
       ->excludes(resumeOption);
-  return {c, [c, options, resume, continueRun]() {
+  return {c,
+          [c, options, resume, continueRun]() {
             CompactionRun run;
             Checkpoint checkpoint;
             try {
@@ -77,10 +79,14 @@ Command addCompactCommand(CLI::App& app) {
               return kExitBadInput;
             }
             omp_set_num_threads(run.threads);
+            if (rankCount() > 1) {  // mpirun -n N rdem compact: each phase over the ranks, rank 0 writes
+              run.systemOf = steppedSystemOf;
+              run.writes = thisRank() == 0;
+            }
             installInterruptHandlers();
             try {
               const CompactionSummary s = *continueRun ? runSweepPoint(run, logPoint) : runCompaction(run);
-              if (!run.quiet) std::cout << toJson(s);
+              if (!run.quiet && run.writes) std::cout << toJson(s);
             } catch (const Interrupted& e) {
               std::cerr << "\nrdem: " << e.what() << std::endl;
               return e.exitCode();
@@ -88,8 +94,7 @@ Command addCompactCommand(CLI::App& app) {
               std::cerr << "rdem: error: <command line>: option '--np': " << e.what() << std::endl;
               return kExitBadInput;
             } catch (const SimulationError& e) {
-              std::cerr << "\nrdem: compaction stopped: " << e.what() << std::endl;
-              return kExitSimulationFailed;
+              return endEveryRank(kExitSimulationFailed, std::string("\nrdem: compaction stopped: ") + e.what());
             } catch (const std::invalid_argument& e) {
               std::cerr << "rdem: error: " << checkpointPath(*resume) << ": " << e.what() << std::endl;
               return kExitBadInput;
@@ -98,7 +103,8 @@ Command addCompactCommand(CLI::App& app) {
               return kExitBadInput;
             }
             return kExitSuccess;
-          }};
+          },
+          /*overRanks=*/true};
 }
 
 }  // namespace rdem

@@ -8,16 +8,15 @@ DistributedRun::DistributedRun(MPI_Comm comm, Simulation& mirror, Simulation who
   viewStep_ = mirror_.stepCount();  // the mirror is the whole system as given
 }
 
-bool DistributedRun::agreeToObserve(bool wish) {
-  int observe = wish ? 1 : 0;
-  MPI_Bcast(&observe, 1, MPI_INT, 0, distributed_.communicator());
-  return observe != 0;
+bool DistributedRun::fromObservingProcess(bool yes) {
+  int answer = yes ? 1 : 0;
+  MPI_Bcast(&answer, 1, MPI_INT, 0, distributed_.communicator());
+  return answer != 0;
 }
 
 const Simulation& DistributedRun::view() {
   if (viewStep_ == stepCount()) return mirror_;  // alike on every rank: no collective skipped by one
-  RestartState whole = distributed_.restartState();
-  if (observes()) mirror_.restore(whole);
+  mirror_.restore(distributed_.restartState());
   viewStep_ = stepCount();
   return mirror_;
 }

@@ -108,12 +108,19 @@ struct Leg {
 // the stiffened phase.
 Leg runLeg(Simulation& sim, const CompactionRun& run, const CaseDescription& c, StopCriterion& stop, bool resumed,
            const CompactionSummary* softPhase, const std::function<double()>& wallSoFar) {
+  const std::unique_ptr<SteppedSystem> system = run.systemOf ? run.systemOf(sim) : std::make_unique<LocalSystem>(sim);
   const auto path = [&](const char* name) { return (std::filesystem::path(run.outDirectory) / name).string(); };
   // The stiffened phase follows a soft phase that meets the criterion (not one stopped by
   // --max-steps).
   const bool anotherPhaseFollows = !softPhase && run.stiffen > 1.0;
   // No last step: the stop criterion ends the run (its max_steps included).
-  RunLoop loop(sim, std::numeric_limits<long>::max());
+  RunLoop loop(*system, std::numeric_limits<long>::max());
+  Leg leg;
+  if (!system->observes()) {  // a rank other than 0: it steps; rank 0 says how the leg ended
+    leg.outcome = loop.run();
+    leg.written = system->fromObservingProcess(false);
+    return leg;
+  }
   if (run.vtkEvery > 0) loop.add<VtkObserver>(path("vtk"), sim, run.vtkEvery, run.vtkResolution, resumed);
   loop.add<TimeSeriesObserver>(path("timeseries.csv"), sim, resumed, Trigger::everySteps(run.sampleEvery));
   const StopObserver& sampled = loop.add<StopObserver>(stop, run.stop, run.sampleEvery);
@@ -140,10 +147,9 @@ Leg runLeg(Simulation& sim, const CompactionRun& run, const CaseDescription& c, 
       [&](const Simulation& sim) { return makeCheckpoint(run, sim, stop, softPhase, wallSoFar()); },
       /*lastPhase=*/[&] { return !(anotherPhaseFollows && stop.energyCriterionMet()); });
   const auto& summary = loop.add<CompactionSummaryObserver>(run, c, stop, wallSoFar, softPhase);
-  Leg leg;
   leg.outcome = loop.run();
   leg.summary = summary.summary();
-  leg.written = summary.written();
+  leg.written = system->fromObservingProcess(summary.written());
   return leg;
 }
 
@@ -156,10 +162,13 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   CaseDescription c = compactionCase(s);
   CaseDescription stiffCase = c;
   stiffenCompaction(stiffCase, run.stiffen);
-  prepareOutputDirectory(run.outDirectory);
-  const DirectoryLock lock(run.outDirectory, run.quiet ? nullptr : logWaiting);
-  if (!run.resume && clearEarlierRun(run.outDirectory, "compact") && !run.quiet)
-    std::cerr << "rdem compact: " << run.outDirectory << " held an earlier run's results: removed\n";
+  std::optional<DirectoryLock> lock;
+  if (run.writes) {
+    prepareOutputDirectory(run.outDirectory);
+    lock.emplace(run.outDirectory, run.quiet ? nullptr : logWaiting);
+    if (!run.resume && clearEarlierRun(run.outDirectory, "compact") && !run.quiet)
+      std::cerr << "rdem compact: " << run.outDirectory << " held an earlier run's results: removed\n";
+  }
 
   const auto start = Clock::now();
   // The wall time of the legs before this one (a resumed run reports its whole cost).
@@ -201,8 +210,8 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   if (!softPhase) {
     const Leg soft = runLeg(*sim, run, c, stop, run.resume != nullptr, nullptr, wallSoFar);
     if (soft.outcome.end == RunEnd::Interrupted) throw interrupted(soft.outcome);
-    if (soft.written) return *soft.summary;
-    softPhase = soft.summary;
+    if (soft.written) return soft.summary.value_or(CompactionSummary{});  // (rank 0's; none elsewhere)
+    softPhase = soft.summary.value_or(CompactionSummary{});               // over ranks, rank 0's alone is the analysis
     stiffen(sim, run, stiffCase);
     stop = StopCriterion(run.stop);
     if (!run.quiet)
@@ -212,7 +221,7 @@ CompactionSummary runCompaction(const CompactionRun& run) {
   }
   const Leg stiffened = runLeg(*sim, run, stiffCase, stop, true, &*softPhase, wallSoFar);
   if (stiffened.outcome.end == RunEnd::Interrupted) throw interrupted(stiffened.outcome);
-  return *stiffened.summary;
+  return stiffened.summary.value_or(CompactionSummary{});
 }
 
 }  // namespace rdem

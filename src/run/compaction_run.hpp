@@ -7,11 +7,14 @@
 // soft phase found, brought towards the rigid-grain limit (experiments/rigid_limit).
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "geometry/rshape_mesh.hpp"
 #include "io/checkpoint.hpp"
 #include "io/compaction_summary.hpp"
+#include "run/stepped_system.hpp"
 #include "simulation/compaction_case.hpp"
 #include "simulation/stop_criterion.hpp"
 
@@ -36,6 +39,11 @@ struct CompactionRun {
   /// The stiffening phase's factor (>= 1; 1: none). rdem compact's default is
   /// CompactionOptions::stiffen.
   double stiffen = 1.0;
+  /// What each phase's run loop steps: the phase's Simulation itself (empty), or the system it
+  /// holds split over MPI ranks (app/ranks.hpp), every rank then calling runCompaction alike.
+  std::function<std::unique_ptr<SteppedSystem>(Simulation&)> systemOf;
+  /// Whether this process writes the output directory (over ranks: rank 0 only).
+  bool writes = true;
 };
 
 /// Runs it (or, with `resume`, continues it: the results are then bitwise those of the run

@@ -56,7 +56,7 @@ RunOutcome RunLoop::run() {
       throw;
     }
     const long step = system_.stepCount();
-    if (system_.agreeToObserve(system_.observes() && anyObserverDue(step))) {
+    if (system_.fromObservingProcess(system_.observes() && anyObserverDue(step))) {
       view = &system_.view();
       for (size_t k = 0; k < observers_.size(); ++k)
         if (acting_[k]) observers_[k]->observe(*view, *this);

@@ -1,6 +1,6 @@
 // What a run loop steps (run/run_loop.hpp), and the Simulation its observers read: one
 // process's Simulation (LocalSystem), or one system over MPI ranks whose rank 0 sees it whole
-// at the steps its observers act (distributed/distributed_run.hpp). Over ranks every process
+// whenever its observers act (distributed/distributed_run.hpp). Over ranks every process
 // runs the same loop; the calls marked collective come at the same steps on every process,
 // and what they agree on (observe now; stop, on an observer's request or a signal) holds for all.
 #pragma once
@@ -22,11 +22,10 @@ class SteppedSystem {
   virtual long stepCount() const = 0;
   /// Whether this process runs the observers (one of the processes does).
   virtual bool observes() const = 0;
-  /// Collective, after each step: whether the observers act at it (the observing process's
-  /// wish, on every process).
-  virtual bool agreeToObserve(bool wish) = 0;
-  /// Collective: the whole system as of this step, for the observers; read it only where
-  /// observes().
+  /// Collective: a yes or no of the observing process, on every process (whether the
+  /// observers act after this step; whether a compaction's phase ended the run).
+  virtual bool fromObservingProcess(bool yes) = 0;
+  /// Collective: the whole system as of this step, for the observers (on every process).
   virtual const Simulation& view() = 0;
   /// Collective, after each step and its observers: stop if any process would.
   virtual Decision agree(Decision mine) = 0;
@@ -39,7 +38,7 @@ class LocalSystem final : public SteppedSystem {
   void step() override { sim_.step(); }
   long stepCount() const override { return sim_.stepCount(); }
   bool observes() const override { return true; }
-  bool agreeToObserve(bool wish) override { return wish; }
+  bool fromObservingProcess(bool yes) override { return yes; }
   const Simulation& view() override { return sim_; }
   Decision agree(Decision mine) override { return mine; }
 

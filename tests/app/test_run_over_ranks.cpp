@@ -6,7 +6,8 @@
 // Verlet list's pairs, which each build of the lists (at other steps over ranks) sets.
 // A checkpoint written on N ranks resumes on M; a signal to one rank stops every rank after
 // the same step, saved; a blow-up on a rank names the grains as one process does and ends
-// every rank; what cannot run over ranks is refused before anything is written.
+// every rank; what cannot run over ranks is refused before anything is written. `mpirun -n N
+// rdem compact` writes one process's summary, time series (but neighbor_pairs) and state.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -87,6 +88,16 @@ std::string withoutDirectory(const fs::path& p) {
   std::string line, out;
   while (std::getline(in, line))
     if (line.rfind("directory =", 0) != 0) out += line + "\n";
+  return out;
+}
+
+/// A compaction's summary without its wall-time fields.
+std::string withoutTimings(const fs::path& summary) {
+  std::ifstream in(summary);
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.find("wall_seconds") == std::string::npos && line.find("grain_steps_per_second") == std::string::npos)
+      out += line + "\n";
   return out;
 }
 
@@ -217,6 +228,27 @@ TEST_F(RunOverRanks, ABlowUpOnARankNamesTheGrainsAsOneProcessAndEndsEveryRank) {
   EXPECT_NE(ranks.stderrText.find(diagnostic.str()), std::string::npos) << ranks.stderrText;
 }
 
+TEST_F(RunOverRanks, CompactWritesTheSummaryOfOneProcessThroughBothPhasesOnTwoAndThreeRanks) {
+  // The paper's radial compaction (eq. 6) of 200 frictional hexapods, its soft phase to the
+  // criterion then the stiffened one (x 10): the membrane is driven by the load summed over
+  // every rank's contacts in one process's order, so the packing is one process's.
+  const std::string args = "compact --np 200 --shape hexapod --alpha 1.5 --seed 3 --quiet --out ";
+  const fs::path one = dir_ / "one";
+  const Outcome alone = runRdem(args + one.string());
+  ASSERT_EQ(alone.exitCode, 0) << alone.stderrText;
+  const std::string summary = read(one / "summary.json");
+  ASSERT_NE(summary.find("\"steps_soft\""), std::string::npos) << "no stiffened phase to cross";
+  for (int ranks : {2, 3}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    const fs::path out = dir_ / ("ranks" + std::to_string(ranks));
+    const Outcome o = runOnRanks(ranks, args + out.string());
+    ASSERT_EQ(o.exitCode, 0) << o.stderrText;
+    EXPECT_EQ(withoutTimings(out / "summary.json"), withoutTimings(one / "summary.json"));
+    EXPECT_EQ(withoutNeighborPairs(out / "timeseries.csv"), withoutNeighborPairs(one / "timeseries.csv"));
+    EXPECT_EQ(withoutDirectory(out / "state.toml"), withoutDirectory(one / "state.toml"));
+  }
+}
+
 TEST_F(RunOverRanks, WhatRanksCannotRunIsRefusedBeforeAnythingIsWritten) {
   const fs::path out = dir_ / "out";
   const Outcome hopper =
@@ -224,9 +256,9 @@ TEST_F(RunOverRanks, WhatRanksCannotRunIsRefusedBeforeAnythingIsWritten) {
   EXPECT_EQ(hopper.exitCode, 2);
   EXPECT_NE(hopper.stderrText.find("does not support an inlet"), std::string::npos) << hopper.stderrText;
   EXPECT_FALSE(fs::exists(out));
-  const Outcome compact = runOnRanks(2, "compact --np 50 --out " + out.string());
-  EXPECT_EQ(compact.exitCode, 2);
-  EXPECT_NE(compact.stderrText.find("'rdem compact' does not run on several MPI ranks"), std::string::npos);
+  const Outcome render = runOnRanks(2, "render " + (dir_ / "nothing").string() + " --out " + out.string());
+  EXPECT_EQ(render.exitCode, 2);
+  EXPECT_NE(render.stderrText.find("'rdem render' does not run on several MPI ranks"), std::string::npos);
   EXPECT_FALSE(fs::exists(out));
   // Bad input: one message (rank 0's), not one per rank.
   const Outcome missing = runOnRanks(3, "run " + (dir_ / "nope.toml").string());
