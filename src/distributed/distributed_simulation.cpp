@@ -7,15 +7,7 @@
 #include "distributed/mpi_exchange.hpp"
 
 namespace rdem {
-namespace {
-
-/// The part of a grain's state that changes every step: what a ghost's refresh sends.
-struct GhostState {
-  std::array<double, 3> position{}, velocity{}, angularMomentum{}, angularVelocity{};
-  std::array<double, 4> orientation{};
-};
-
-}  // namespace
+namespace {}  // namespace
 
 std::optional<std::string> DistributedSimulation::unsupported(const Simulation& whole) {
   for (const Boundary& b : whole.boundaries()) {
@@ -122,8 +114,10 @@ void DistributedSimulation::haloStage() {
 
 void DistributedSimulation::refreshGhosts() {
   GrainSet& grains = sim_.grains();
-  std::vector<std::vector<GhostState>> outgoing(ranks_);
-  for (int r = 0; r < ranks_; ++r)
+  std::vector<std::vector<GhostState>>& outgoing = refreshOut_;
+  outgoing.resize(ranks_);
+  for (int r = 0; r < ranks_; ++r) {
+    outgoing[r].clear();
     for (int g : sendTo_[r]) {
       const Quat& q = grains.orientation[g];
       outgoing[r].push_back({asArray(grains.position[g]),
@@ -132,7 +126,9 @@ void DistributedSimulation::refreshGhosts() {
                              asArray(grains.angularVelocity[g]),
                              {q.x(), q.y(), q.z(), q.w()}});
     }
-  const std::vector<std::vector<GhostState>> incoming = exchangeAllToAll(comm_, outgoing);
+  }
+  std::vector<std::vector<GhostState>>& incoming = refreshIn_;
+  refresh_.exchange(comm_, outgoing, incoming);
   for (int r = 0; r < ranks_; ++r) {
     if (incoming[r].size() != receiveFrom_[r].size())
       throw std::logic_error("rank " + std::to_string(rank_) + ": ghost refresh from rank " + std::to_string(r) +

@@ -23,10 +23,17 @@
 #include <vector>
 
 #include "distributed/domain_grid.hpp"
+#include "distributed/mpi_exchange.hpp"
 #include "distributed/records.hpp"
 #include "simulation/simulation.hpp"
 
 namespace rdem {
+
+/// The part of a grain's state that changes every step: what a ghost's refresh sends.
+struct GhostState {
+  std::array<double, 3> position{}, velocity{}, angularMomentum{}, angularVelocity{};
+  std::array<double, 4> orientation{};
+};
 
 class DistributedSimulation {
  public:
@@ -98,6 +105,9 @@ class DistributedSimulation {
   std::vector<std::vector<int>> sendTo_, receiveFrom_;  ///< per rank: local grains sent / ghosts received
   long handOvers_ = 0;
   long migrantsReceived_ = 0;
+  // The refresh's buffers, kept between steps: no allocation per step once grown.
+  std::vector<std::vector<GhostState>> refreshOut_, refreshIn_;
+  AllToAll<GhostState> refresh_;
 };
 
 }  // namespace rdem
