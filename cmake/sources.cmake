@@ -40,7 +40,7 @@ set(RDEM_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/simulation/stop_criterion.cpp
   ${CMAKE_SOURCE_DIR}/src/simulation/stop_estimate.cpp
   ${CMAKE_SOURCE_DIR}/src/simulation/validation.cpp
-  ${CMAKE_SOURCE_DIR}/src/distributed/domain_grid.cpp
+  ${CMAKE_SOURCE_DIR}/src/distributed/domain_boxes.cpp
   ${CMAKE_SOURCE_DIR}/src/analysis/contact_classification.cpp
   ${CMAKE_SOURCE_DIR}/src/analysis/contact_counts.cpp
   ${CMAKE_SOURCE_DIR}/src/analysis/coordination.cpp

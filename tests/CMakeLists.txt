@@ -34,7 +34,7 @@ set(RDEM_TEST_SOURCES
   contact/test_feature_pair_list.cpp
   contact/test_narrow_phase.cpp
   contact/test_neighbor_list.cpp
-  distributed/test_domain_grid.cpp
+  distributed/test_domain_boxes.cpp
   geometry/test_mass_properties.cpp
   geometry/test_morton_order.cpp
   geometry/test_rshape_mesh.cpp

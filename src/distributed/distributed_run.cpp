@@ -3,7 +3,7 @@
 namespace rdem {
 
 DistributedRun::DistributedRun(MPI_Comm comm, Simulation& mirror, Simulation whole)
-    : distributed_(comm, std::move(whole)), mirror_(mirror) {
+    : distributed_(comm, std::move(whole), Decomposition::balanced()), mirror_(mirror) {
   distributed_.initialize();
   viewStep_ = mirror_.stepCount();  // the mirror is the whole system as given
 }

@@ -21,8 +21,8 @@ std::optional<std::string> DistributedSimulation::unsupported(const Simulation& 
   return std::nullopt;
 }
 
-DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, std::array<int, 3> counts)
-    : comm_(comm), sim_(std::move(whole)) {
+DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, Decomposition how)
+    : comm_(comm), sim_(std::move(whole)), how_(how) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &ranks_);
   if (const std::optional<std::string> why = unsupported(sim_)) throw std::invalid_argument(*why);
@@ -45,11 +45,19 @@ DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, st
     }
   }
   const Vec3 extent = upper - lower;  // 0 along an axis where every centre is alike: any cut
-  if (counts == std::array<int, 3>{0, 0, 0}) counts = gridCountsFor(ranks_, extent);
-  if (counts[0] * counts[1] * counts[2] != ranks_)
-    throw std::invalid_argument("a grid of " + std::to_string(counts[0]) + " x " + std::to_string(counts[1]) + " x " +
-                                std::to_string(counts[2]) + " boxes for " + std::to_string(ranks_) + " ranks");
-  grid_ = DomainGrid(lower, extent, counts, periodic);
+  domainLower_ = lower;
+  domainExtent_ = extent;
+  periodic_ = periodic;
+  if (how_.bisection) {
+    boxes_ = DomainBoxes::bisection(lower, extent, periodic, ranks_, all.position);
+  } else {
+    std::array<int, 3> counts = how_.counts;
+    if (counts == std::array<int, 3>{0, 0, 0}) counts = gridCountsFor(ranks_, extent);
+    if (counts[0] * counts[1] * counts[2] != ranks_)
+      throw std::invalid_argument("a grid of " + std::to_string(counts[0]) + " x " + std::to_string(counts[1]) + " x " +
+                                  std::to_string(counts[2]) + " boxes for " + std::to_string(ranks_) + " ranks");
+    boxes_ = DomainBoxes::grid(lower, extent, counts, periodic);
+  }
   followsTheCell_ = cell >= 0 && std::get<PeriodicCell>(sim_.boundaries()[cell]).controlled();
   // The halo of the invariant in the header.
   double largest = 0.0;
@@ -62,8 +70,8 @@ DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, st
   GrainSet mine;
   std::vector<int> newIndex(all.size(), -1);
   for (int g = 0; g < all.size(); ++g) {
-    const bool own = grid_.owner(all.position[g]) == rank_;
-    if (!own && grid_.distance(all.position[g], rank_) > halo_) continue;
+    const bool own = boxes_.owner(all.position[g]) == rank_;
+    if (!own && boxes_.distance(all.position[g], rank_) > halo_) continue;
     newIndex[g] = mine.size();
     mine.append(all, g);
     ids_.push_back(g);
@@ -101,7 +109,7 @@ double DistributedSimulation::largestOwnedMove2() const {
 void DistributedSimulation::haloStage() {
   if (followsTheCell_) {  // the boxes are cut from the cell as it is now
     lattice_ = sim_.lattice();
-    grid_ = DomainGrid(lattice_.origin, lattice_.size, grid_.counts(), lattice_.periodic);
+    boxes_.follow(lattice_.origin, lattice_.size);
   }
   double move2 = largestOwnedMove2();
   MPI_Allreduce(MPI_IN_PLACE, &move2, 1, MPI_DOUBLE, MPI_MAX, comm_);
@@ -151,7 +159,37 @@ void DistributedSimulation::refreshGhosts() {
   }
 }
 
+void DistributedSimulation::rebalanceIfNeeded() {
+  if (!how_.bisection || ranks_ == 1) return;
+  long load[2] = {ownedCount(), ownedCount()};  // the most, and the sum
+  MPI_Allreduce(MPI_IN_PLACE, &load[0], 1, MPI_LONG, MPI_MAX, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, &load[1], 1, MPI_LONG, MPI_SUM, comm_);
+  if (!(load[0] > how_.rebalanceAbove * double(load[1]) / ranks_)) return;
+  // Every rank's own centres, in id order on every rank: the same cuts everywhere.
+  struct Centre {
+    long id;
+    std::array<double, 3> x;
+  };
+  std::vector<Centre> mine;
+  const GrainSet& grains = sim_.grains();
+  for (int g = 0; g < grains.size(); ++g)
+    if (owned_[g]) mine.push_back({ids_[g], asArray(grains.position[g])});
+  std::vector<Centre> all = gatherAll(comm_, mine);
+  std::sort(all.begin(), all.end(), [](const Centre& a, const Centre& b) { return a.id < b.id; });
+  std::vector<Vec3> centres(all.size());
+  for (size_t k = 0; k < all.size(); ++k) centres[k] = asVec3(all[k].x);
+  Vec3 lower = domainLower_, extent = domainExtent_;
+  for (int a = 0; a < 3; ++a)
+    if (periodic_[a]) {  // the cell as it is now (a pressure-controlled one changes)
+      lower[a] = lattice_.origin[a];
+      extent[a] = lattice_.size[a];
+    }
+  boxes_ = DomainBoxes::bisection(lower, extent, periodic_, ranks_, centres);
+  ++rebalances_;
+}
+
 void DistributedSimulation::handOver() {
+  if (handOvers_ > 0) rebalanceIfNeeded();  // the first: the constructor's cut of the whole system
   const GrainSet& grains = sim_.grains();
   const int n = grains.size();
   // Round 1: the owned grains that left this rank's box go to their new owner, with the
@@ -160,7 +198,7 @@ void DistributedSimulation::handOver() {
   std::vector<std::vector<GrainRecord>> migrants(ranks_);
   for (int g = 0; g < n; ++g) {
     if (!owned_[g]) continue;
-    const int owner = grid_.owner(grains.position[g]);
+    const int owner = boxes_.owner(grains.position[g]);
     if (owner == rank_) continue;
     destination[g] = owner;
     migrants[owner].push_back(recordOf(grains, g, ids_[g]));
@@ -201,7 +239,7 @@ void DistributedSimulation::handOver() {
   std::vector<std::vector<GrainRecord>> ghostsOut(ranks_);
   for (const GrainRecord& r : owned)
     for (int to = 0; to < ranks_; ++to)
-      if (to != rank_ && grid_.distance(asVec3(r.position), to) <= halo_) ghostsOut[to].push_back(r);
+      if (to != rank_ && boxes_.distance(asVec3(r.position), to) <= halo_) ghostsOut[to].push_back(r);
   const std::vector<std::vector<GrainRecord>> ghostsIn = exchangeAllToAll(comm_, ghostsOut);
 
   // The new local grains, by id: owned then ghosts merged; a grain already here keeps its

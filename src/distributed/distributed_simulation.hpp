@@ -1,4 +1,5 @@
-// One DEM system split over MPI ranks by a regular grid of boxes (domain_grid.hpp). Each rank
+// One DEM system split over MPI ranks into boxes (domain_boxes.hpp: a regular grid, or a
+// recursive coordinate bisection of the centres, cut again as the grains move). Each rank
 // steps a Simulation of the grains it owns (centre in its box) and of ghosts: exact copies of
 // the other ranks' grains within the halo width of its box. Stage 2c of the step (the
 // Simulation's halo hook, after the drift) either refreshes the ghosts' state from their
@@ -22,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "distributed/domain_grid.hpp"
+#include "distributed/domain_boxes.hpp"
 #include "distributed/mpi_exchange.hpp"
 #include "distributed/records.hpp"
 #include "simulation/simulation.hpp"
@@ -35,18 +36,28 @@ struct GhostState {
   std::array<double, 4> orientation{};
 };
 
+/// How a run over ranks cuts its domain into the ranks' boxes.
+struct Decomposition {
+  bool bisection = false;              ///< a recursive coordinate bisection of the centres; else a grid
+  std::array<int, 3> counts{0, 0, 0};  ///< a grid's counts (0, 0, 0: gridCountsFor)
+  /// A bisection is cut again at a hand-over once the most grains a rank owns exceed the mean
+  /// over the ranks by this factor.
+  double rebalanceAbove = 1.05;
+  static Decomposition grid(std::array<int, 3> counts = {0, 0, 0}) { return {false, counts, 0.0}; }
+  static Decomposition balanced(double above = 1.05) { return {true, {0, 0, 0}, above}; }
+};
+
 class DistributedSimulation {
  public:
   /// `whole`: the whole system, set up alike on every rank of `comm` (shapes, laws,
   /// boundaries, grains; not initialised, or restored from a restartState()); its grain g
-  /// has id g. The grid is cut from the periodic cell along its periodic axes and from the
-  /// box of the grains' centres along the others, into the counts of gridCountsFor, or into
-  /// `counts` when given (their product the number of ranks). Boundaries driven by the
-  /// grains' load (the membrane, servo walls, a pressure-controlled cell) take it summed over
-  /// the ranks (Simulation::LoadSharing). Throws std::invalid_argument for what a run over
-  /// ranks does not support yet (a sheared cell, inlets, outlets) and for counts that do not
-  /// fit the ranks.
-  DistributedSimulation(MPI_Comm comm, Simulation whole, std::array<int, 3> counts = {0, 0, 0});
+  /// has id g. The domain is the periodic cell along its periodic axes and the box of the
+  /// grains' centres along the others, cut as `how` says (a grid's counts, their product the
+  /// number of ranks). Boundaries driven by the grains' load (the membrane, servo walls, a
+  /// pressure-controlled cell) take it summed over the ranks (Simulation::LoadSharing).
+  /// Throws std::invalid_argument for what a run over ranks does not support yet (a sheared
+  /// cell, inlets, outlets) and for counts that do not fit the ranks.
+  DistributedSimulation(MPI_Comm comm, Simulation whole, Decomposition how = Decomposition::grid());
   /// What of `whole` a run over ranks does not support yet (the constructor's refusal), or none.
   static std::optional<std::string> unsupported(const Simulation& whole);
   DistributedSimulation(const DistributedSimulation&) = delete;  // the local stage 2c points at it
@@ -65,7 +76,9 @@ class DistributedSimulation {
   bool owns(int localGrain) const { return owned_[localGrain] != 0; }
   int ownedCount() const;
   int ghostCount() const { return static_cast<int>(ids_.size()) - ownedCount(); }
-  const DomainGrid& grid() const { return grid_; }
+  const DomainBoxes& boxes() const { return boxes_; }
+  /// Times the bisection was cut again after the start.
+  long rebalances() const { return rebalances_; }
   double haloWidth() const { return halo_; }
   int rank() const { return rank_; }
   MPI_Comm communicator() const { return comm_; }
@@ -88,6 +101,9 @@ class DistributedSimulation {
   void haloStage();
   void refreshGhosts();
   void handOver();
+  /// Collective: a bisection cut again from every rank's own centres when the load is
+  /// unbalanced beyond how_.rebalanceAbove.
+  void rebalanceIfNeeded();
   /// Largest squared displacement of an owned grain since the last hand-over (a periodic
   /// axis's wrap not counted).
   double largestOwnedMove2() const;
@@ -95,7 +111,10 @@ class DistributedSimulation {
   MPI_Comm comm_;
   int rank_ = 0, ranks_ = 1;
   Simulation sim_;
-  DomainGrid grid_;
+  Decomposition how_;
+  DomainBoxes boxes_;
+  Vec3 domainLower_ = Vec3::Zero(), domainExtent_ = Vec3::Ones();  ///< as the boxes were cut
+  std::array<bool, 3> periodic_{false, false, false};
   PeriodicLattice lattice_;      ///< of the whole system's periodic cell, as of this step
   bool followsTheCell_ = false;  ///< a pressure-controlled cell: the boxes follow its size
   double halo_ = 0.0;
@@ -105,6 +124,7 @@ class DistributedSimulation {
   std::vector<std::vector<int>> sendTo_, receiveFrom_;  ///< per rank: local grains sent / ghosts received
   long handOvers_ = 0;
   long migrantsReceived_ = 0;
+  long rebalances_ = 0;
   // The refresh's buffers, kept between steps: no allocation per step once grown.
   std::vector<std::vector<GhostState>> refreshOut_, refreshIn_;
   AllToAll<GhostState> refresh_;

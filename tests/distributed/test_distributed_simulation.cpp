@@ -270,7 +270,7 @@ TEST(DistributedSimulation, FrictionalPlatesPouredOnAFloorFollowOneProcessBitFor
   c.boundaries.push_back(lid);
   Simulation serial = setUp(c);
   serial.initialize();
-  DistributedSimulation run(MPI_COMM_WORLD, setUp(c), {ranks(), 1, 1});  // cut across the slope
+  DistributedSimulation run(MPI_COMM_WORLD, setUp(c), Decomposition::grid({ranks(), 1, 1}));  // cut across the slope
   run.initialize();
   double largest = 0.0;
   for (int s = 0; s < 8000; ++s) {
@@ -310,7 +310,7 @@ TEST(DistributedSimulation, SpheresRollingDownASlopeAcrossTheBoxesKeepTheirSpeed
   }
   Simulation serial = setUp(c);
   serial.initialize();
-  DistributedSimulation run(MPI_COMM_WORLD, setUp(c), {ranks(), 1, 1});  // cut across the slope
+  DistributedSimulation run(MPI_COMM_WORLD, setUp(c), Decomposition::grid({ranks(), 1, 1}));  // cut across the slope
   run.initialize();
   double largest = 0.0;
   const int steps = static_cast<int>(2.0 / serial.timeStep());
@@ -327,21 +327,33 @@ TEST(DistributedSimulation, SpheresRollingDownASlopeAcrossTheBoxesKeepTheirSpeed
   }
 }
 
-TEST(DistributedSimulation, ARadialCompactionOfHexapodsIsOneProcessesBitForBit) {
+// The compaction on a grid and on a bisection cut again as the membrane moves the grains
+// in: both are one process's bit for bit (which rank owns a grain changes no arithmetic),
+// and the bisection keeps every rank's count within its threshold (5 %) of the mean, plus
+// the grains that moved since the last hand-over's cut.
+TEST(DistributedSimulation, ARadialCompactionOfHexapodsIsOneProcessesBitForBitOnAGridAndABisection) {
   const CaseDescription c = support::hexapodCompaction(2, 0.3, 200, 1.5);  // frictional: springs travel too
   Simulation serial = setUp(c);
   serial.initialize();
-  DistributedSimulation run(MPI_COMM_WORLD, setUp(c));
-  run.initialize();
+  DistributedSimulation onGrid(MPI_COMM_WORLD, setUp(c));
+  DistributedSimulation balanced(MPI_COMM_WORLD, setUp(c), Decomposition::balanced(1.05));
+  onGrid.initialize();
+  balanced.initialize();
   const double startRadius = serial.pressureSphere().radius;
-  double largest = 0.0, membraneApart = 0.0;
+  double largest = 0.0, membraneApart = 0.0, worstBalance = 0.0;
   for (int s = 0; s < 6000; ++s) {
     serial.step();
-    run.step();
-    if (s % 200 == 199) {
-      largest = std::max(largest, largestDifference(run.gatherOwned(), serial.grains()));
+    for (DistributedSimulation* run : {&onGrid, &balanced}) {
+      run->step();
+      if (s % 200 != 199) continue;
+      largest = std::max(largest, largestDifference(run->gatherOwned(), serial.grains()));
       membraneApart =
-          std::max(membraneApart, std::abs(run.local().pressureSphere().radius - serial.pressureSphere().radius));
+          std::max(membraneApart, std::abs(run->local().pressureSphere().radius - serial.pressureSphere().radius));
+    }
+    if (s % 200 == 199) {
+      int most = balanced.ownedCount();
+      MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+      worstBalance = std::max(worstBalance, most / (200.0 / ranks()));
     }
   }
   EXPECT_LT(serial.pressureSphere().radius, 0.9 * startRadius) << "the membrane has not moved in";
@@ -349,7 +361,14 @@ TEST(DistributedSimulation, ARadialCompactionOfHexapodsIsOneProcessesBitForBit) 
   EXPECT_EQ(largest, 0.0);
   EXPECT_EQ(membraneApart, 0.0);
   if (ranks() > 1) {
-    EXPECT_GE(migrationsOf(run), 4) << "grains move inwards, a few across the boxes' faces";
+    EXPECT_GE(migrationsOf(onGrid), 4) << "grains move inwards, a few across the boxes' faces";
+    // On 2 ranks the one cut, through the centre, stays balanced as the grains move in; on 3
+    // the cuts at a third of the grains fall behind them.
+    if (ranks() > 2) {
+      EXPECT_GE(balanced.rebalances(), 1) << "the grains moved in: the cuts no longer share them equally";
+    }
+    // Between two cuts a rank's count drifts by the grains crossing its faces: a few.
+    EXPECT_LE(worstBalance, 1.05 + 4.0 / (200.0 / ranks())) << "most grains owned / mean";
   }
 }
 
