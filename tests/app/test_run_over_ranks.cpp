@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -108,6 +109,21 @@ long lastStepOf(const fs::path& timeseries) {
   return std::stol(last.substr(0, last.find(',')));
 }
 
+/// The newest process whose command line is the rdem binary with `arguments` (a rank; mpirun's
+/// own command line starts with mpirun), from /proc; 0 if none.
+pid_t newestRankOf(const std::string& arguments) {
+  pid_t newest = 0;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string line = read(entry.path() / "cmdline");
+    std::replace(line.begin(), line.end(), '\0', ' ');
+    if (line.rfind(std::string(RDEM_BINARY) + " " + arguments, 0) == 0)
+      newest = std::max<pid_t>(newest, std::stoi(name));
+  }
+  return newest;
+}
+
 class RunOverRanks : public rdem::support::ScratchDirectoryTest {
  protected:
   void SetUp() override {
@@ -188,9 +204,9 @@ TEST_F(RunOverRanks, ASignalToOneRankStopsEveryRankSavedAndTheRunResumesAsStraig
   while (read(log).find("steps/s") == std::string::npos && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_NE(read(log).find("steps/s"), std::string::npos) << read(log);
-  // ([r]dem: the pattern does not match the shell that runs pgrep)
-  const std::string rankPid = "pgrep -n -f '[r]dem run " + longCase + "'";
-  ASSERT_EQ(std::system(("kill -TERM $(" + rankPid + ")").c_str()), 0);
+  const pid_t rank = newestRankOf("run " + longCase);
+  ASSERT_GT(rank, 0) << "no rank found";
+  ASSERT_EQ(::kill(rank, SIGTERM), 0);
   int status = 0;
   waitpid(launcher, &status, 0);
   const std::string said = read(log);
