@@ -7,7 +7,11 @@
 #include "distributed/mpi_exchange.hpp"
 
 namespace rdem {
-namespace {}  // namespace
+namespace {
+
+constexpr int kRefreshTag = 71;  ///< the ghosts' refresh messages (one per neighbour per step)
+
+}  // namespace
 
 std::optional<std::string> DistributedSimulation::unsupported(const Simulation& whole) {
   for (const Boundary& b : whole.boundaries()) {
@@ -135,12 +139,26 @@ void DistributedSimulation::refreshGhosts() {
                              {q.x(), q.y(), q.z(), q.w()}});
     }
   }
+  // Point to point with the neighbours only: what each sends and receives is known since the
+  // last hand-over (this rank's sendTo_[r] is rank r's receiveFrom_[this rank]).
   std::vector<std::vector<GhostState>>& incoming = refreshIn_;
-  refresh_.exchange(comm_, outgoing, incoming);
+  incoming.resize(ranks_);
+  refreshRequests_.clear();
   for (int r = 0; r < ranks_; ++r) {
-    if (incoming[r].size() != receiveFrom_[r].size())
-      throw std::logic_error("rank " + std::to_string(rank_) + ": ghost refresh from rank " + std::to_string(r) +
-                             " does not match the last hand-over");
+    incoming[r].resize(receiveFrom_[r].size());
+    if (incoming[r].empty()) continue;
+    refreshRequests_.emplace_back();
+    MPI_Irecv(static_cast<void*>(incoming[r].data()), static_cast<int>(incoming[r].size() * sizeof(GhostState)),
+              MPI_BYTE, r, kRefreshTag, comm_, &refreshRequests_.back());
+  }
+  for (int r = 0; r < ranks_; ++r) {
+    if (outgoing[r].empty()) continue;
+    refreshRequests_.emplace_back();
+    MPI_Isend(outgoing[r].data(), static_cast<int>(outgoing[r].size() * sizeof(GhostState)), MPI_BYTE, r, kRefreshTag,
+              comm_, &refreshRequests_.back());
+  }
+  MPI_Waitall(static_cast<int>(refreshRequests_.size()), refreshRequests_.data(), MPI_STATUSES_IGNORE);
+  for (int r = 0; r < ranks_; ++r) {
     for (size_t k = 0; k < incoming[r].size(); ++k) {
       const int g = receiveFrom_[r][k];
       const GhostState& s = incoming[r][k];

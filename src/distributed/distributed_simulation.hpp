@@ -3,11 +3,10 @@
 // steps a Simulation of the grains it owns (centre in its box) and of ghosts: exact copies of
 // the other ranks' grains within the halo width of its box. Stage 2c of the step (the
 // Simulation's halo hook, after the drift) either refreshes the ghosts' state from their
-// owners, or, once some grain has moved half the neighbour skin since the last hand-over,
-// hands grains to their new owners with their contacts' histories and rebuilds the ghost
-// sets. Every rank then finds the contacts and forces of its own grains as one process would:
-// the grains' local order is that of their ids, so each contact is evaluated with the same i
-// and j as in one process.
+// owners (point to point with the neighbouring ranks), or, once some grain has moved half the neighbour skin since the
+// last hand-over, hands grains to their new owners with their contacts' histories and rebuilds the ghost sets. Every
+// rank then finds the contacts and forces of its own grains as one process would: the grains' local order is that of
+// their ids, so each contact is evaluated with the same i and j as in one process.
 //
 // Invariant (why the halo suffices): halo = 2 r_max + skin + cohesion range, with r_max the
 // largest bounding radius. A grain g that is not a ghost of rank B at a hand-over is farther
@@ -127,7 +126,7 @@ class DistributedSimulation {
   long rebalances_ = 0;
   // The refresh's buffers, kept between steps: no allocation per step once grown.
   std::vector<std::vector<GhostState>> refreshOut_, refreshIn_;
-  AllToAll<GhostState> refresh_;
+  std::vector<MPI_Request> refreshRequests_;
 };
 
 }  // namespace rdem
