@@ -23,7 +23,6 @@
 #include <vector>
 
 #include "distributed/domain_boxes.hpp"
-#include "distributed/mpi_exchange.hpp"
 #include "distributed/records.hpp"
 #include "simulation/simulation.hpp"
 
