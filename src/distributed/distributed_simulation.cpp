@@ -157,7 +157,16 @@ void DistributedSimulation::refreshGhosts() {
     MPI_Isend(outgoing[r].data(), static_cast<int>(outgoing[r].size() * sizeof(GhostState)), MPI_BYTE, r, kRefreshTag,
               comm_, &refreshRequests_.back());
   }
-  MPI_Waitall(static_cast<int>(refreshRequests_.size()), refreshRequests_.data(), MPI_STATUSES_IGNORE);
+  refreshStatuses_.resize(refreshRequests_.size());
+  MPI_Waitall(static_cast<int>(refreshRequests_.size()), refreshRequests_.data(), refreshStatuses_.data());
+  for (size_t m = 0, r = 0; r < incoming.size(); ++r) {  // the receives came first, by rank
+    if (incoming[r].empty()) continue;
+    int bytes = 0;
+    MPI_Get_count(&refreshStatuses_[m++], MPI_BYTE, &bytes);
+    if (bytes != static_cast<int>(incoming[r].size() * sizeof(GhostState)))
+      throw std::logic_error("rank " + std::to_string(rank_) + ": ghost refresh from rank " + std::to_string(r) +
+                             " does not match the last hand-over");
+  }
   for (int r = 0; r < ranks_; ++r) {
     for (size_t k = 0; k < incoming[r].size(); ++k) {
       const int g = receiveFrom_[r][k];

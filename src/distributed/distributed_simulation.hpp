@@ -126,6 +126,7 @@ class DistributedSimulation {
   // The refresh's buffers, kept between steps: no allocation per step once grown.
   std::vector<std::vector<GhostState>> refreshOut_, refreshIn_;
   std::vector<MPI_Request> refreshRequests_;
+  std::vector<MPI_Status> refreshStatuses_;
 };
 
 }  // namespace rdem
