@@ -24,6 +24,8 @@
 //    skin alone makes (and within 1e-9, far below the 0.03 that the migrants' tangential
 //    springs left behind gave); likewise in a pressure-controlled cell, whose size follows
 //    the virial summed over the ranks.
+//  - The examples' other laws (cohesion, Hertz-Mindlin, rolling and twisting resistance),
+//    continued from a settled state, are one process's bit for bit.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -39,6 +41,7 @@
 #include "distributed/distributed_vtk.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/shape_generators.hpp"
+#include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
 #include "io/vtk/vtk_frame_content.hpp"
 #include "io/vtk/vtk_frame_writer.hpp"
@@ -369,6 +372,41 @@ TEST(DistributedSimulation, ARadialCompactionOfHexapodsIsOneProcessesBitForBitOn
     }
     // Between two cuts a rank's count drifts by the grains crossing its faces: a few.
     EXPECT_LE(worstBalance, 1.05 + 4.0 / (200.0 / ranks())) << "most grains owned / mean";
+  }
+}
+
+// The laws of the examples over ranks: cohesion (cohesive_cubes), Hertz-Mindlin with its
+// damping solved for the restitution (hertz_beads), rolling and twisting resistance
+// (rolling_hexapods), each case run in one process until its grains touch, then continued
+// from that state both in one process and on a bisection of the ranks: without periodic
+// axes, one process's run bit for bit, contacts and their springs included.
+struct ExampleCase {
+  const char* name;
+  long settle;  ///< steps in one process before the comparison: the grains touch by then
+};
+
+TEST(DistributedSimulation, TheExamplesLawsAreOneProcesssOverRanks) {
+  for (const ExampleCase& example : {ExampleCase{"cohesive_cubes", 16000}, ExampleCase{"hertz_beads", 24000},
+                                     ExampleCase{"rolling_hexapods", 24000}}) {
+    SCOPED_TRACE(example.name);
+    CaseDescription c = readCaseFile(std::string(RDEM_SOURCE_DIR) + "/examples/" + example.name + "/case.toml");
+    Simulation serial = setUp(c);
+    serial.initialize();
+    for (long s = 0; s < example.settle; ++s) serial.step();
+    c.grains.clear();  // the grains come from the settled state
+    c.insertions.clear();
+    Simulation whole = setUp(c);
+    whole.restore(serial.restartState());
+    DistributedSimulation run(MPI_COMM_WORLD, std::move(whole), Decomposition::balanced());
+    run.initialize();
+    EXPECT_GT(serial.grainContacts().size(), 20u) << "too few contacts to compare";
+    double largest = 0.0;
+    for (long s = 0; s < 3000; ++s) {
+      serial.step();
+      run.step();
+      if (s % 500 == 499) largest = std::max(largest, largestDifference(run.gatherOwned(), serial.grains()));
+    }
+    EXPECT_EQ(largest, 0.0);
   }
 }
 
