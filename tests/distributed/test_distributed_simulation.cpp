@@ -24,8 +24,8 @@
 //    skin alone makes (and within 1e-9, far below the 0.03 that the migrants' tangential
 //    springs left behind gave); likewise in a pressure-controlled cell, whose size follows
 //    the virial summed over the ranks.
-//  - The examples' other laws (cohesion, Hertz-Mindlin, rolling and twisting resistance),
-//    continued from a settled state, are one process's bit for bit.
+//  - The examples' other laws (cohesion, Hertz-Mindlin, rolling and twisting resistance) and
+//    a mesh wall, continued from a settled state, are one process's bit for bit.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -33,6 +33,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include <unistd.h>
@@ -375,21 +377,35 @@ TEST(DistributedSimulation, ARadialCompactionOfHexapodsIsOneProcessesBitForBitOn
   }
 }
 
-// The laws of the examples over ranks: cohesion (cohesive_cubes), Hertz-Mindlin with its
-// damping solved for the restitution (hertz_beads), rolling and twisting resistance
-// (rolling_hexapods), each case run in one process until its grains touch, then continued
-// from that state both in one process and on a bisection of the ranks: without periodic
-// axes, one process's run bit for bit, contacts and their springs included.
+// The laws and boundaries of the examples over ranks: cohesion (cohesive_cubes), Hertz-Mindlin
+// with its damping solved for the restitution (hertz_beads), rolling and twisting resistance
+// (rolling_hexapods), a mesh wall (the hopper's floor with its orifice, 400 hexapods poured
+// close above it, its inlet and outlet left out), each case run in one process until its
+// grains touch, then continued from that state both in one process and on a bisection of
+// the ranks: without periodic axes, one process's run bit for bit, springs included.
 struct ExampleCase {
   const char* name;
   long settle;  ///< steps in one process before the comparison: the grains touch by then
+  bool hopperWithoutInletAndOutlet = false;
 };
 
-TEST(DistributedSimulation, TheExamplesLawsAreOneProcesssOverRanks) {
+CaseDescription exampleCase(const ExampleCase& example) {
+  const std::string directory = std::string(RDEM_SOURCE_DIR) + "/examples/" + example.name;
+  if (!example.hopperWithoutInletAndOutlet) return readCaseFile(directory + "/case.toml");
+  std::ifstream in(directory + "/case.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.erase(text.find("[[inlet]]"), text.find("[output]") - text.find("[[inlet]]"));
+  text.replace(text.find("count = 5600"), 12, "count = 400");
+  text.replace(text.find("box_max = [8.0, 8.0, 25.0]"), 27, "box_max = [8.0, 8.0, 4.0]");
+  text.replace(text.find("\"floor.obj\""), 11, "\"" + directory + "/floor.obj\"");
+  return readCaseText(text, "the hopper without its inlet and outlet");
+}
+
+TEST(DistributedSimulation, TheExamplesLawsAndMeshWallAreOneProcesssOverRanks) {
   for (const ExampleCase& example : {ExampleCase{"cohesive_cubes", 16000}, ExampleCase{"hertz_beads", 24000},
-                                     ExampleCase{"rolling_hexapods", 24000}}) {
+                                     ExampleCase{"rolling_hexapods", 24000}, ExampleCase{"hopper", 9000, true}}) {
     SCOPED_TRACE(example.name);
-    CaseDescription c = readCaseFile(std::string(RDEM_SOURCE_DIR) + "/examples/" + example.name + "/case.toml");
+    CaseDescription c = exampleCase(example);
     Simulation serial = setUp(c);
     serial.initialize();
     for (long s = 0; s < example.settle; ++s) serial.step();
@@ -400,6 +416,9 @@ TEST(DistributedSimulation, TheExamplesLawsAreOneProcesssOverRanks) {
     DistributedSimulation run(MPI_COMM_WORLD, std::move(whole), Decomposition::balanced());
     run.initialize();
     EXPECT_GT(serial.grainContacts().size(), 20u) << "too few contacts to compare";
+    if (example.hopperWithoutInletAndOutlet) {
+      EXPECT_GT(serial.boundaryContacts().size(), 20u) << "too few grains on the mesh floor";
+    }
     double largest = 0.0;
     for (long s = 0; s < 3000; ++s) {
       serial.step();
