@@ -1,8 +1,9 @@
 // Cost of one time step against the number of grains: jammed hexapods (alpha = 3) from
-// the cached 1 000-grain packing tiled 1, 8, 64 and 250 times, plus the directly prepared
+// the cached 1 000-grain packing tiled 1, 8, 64, 250 and 1 000 times (10^6 grains: about
+// 5 GB), plus the directly prepared
 // 8 385-grain packing (the paper's Np; prepared on first use, which takes minutes). Reports grain-steps per second and
 // the resident memory per grain (peak RSS of the process / N: run one size per process for it).
-//   for n in 1000 8000 8385 64000 250000; do
+//   for n in 1000 8000 8385 64000 250000 1000000; do
 //     ./build/bench_scaling --benchmark_filter="/$n/" --benchmark_counters_tabular=true; done
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -56,4 +57,5 @@ void BM_ScalingStep(benchmark::State& state) {
 // many contacts per grain as the prepared ones (reported).
 BENCHMARK(BM_ScalingStep)->Arg(1000)->Iterations(400)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScalingStep)->Arg(8000)->Arg(8385)->Arg(64000)->Arg(250000)->Iterations(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScalingStep)->Arg(1000000)->Iterations(10)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -35,6 +35,7 @@ set(RDEM_TEST_SOURCES
   contact/test_narrow_phase.cpp
   contact/test_neighbor_list.cpp
   distributed/test_domain_boxes.cpp
+  distributed/test_ghost_image.cpp
   geometry/test_mass_properties.cpp
   geometry/test_morton_order.cpp
   geometry/test_rshape_mesh.cpp
@@ -157,10 +158,11 @@ if(RDEM_MPI_BUILT)
   set(mpi_filter "*")
   if(RDEM_SANITIZE)
     # 2 ranks and the tests that reach every hand-over path (grain and wall springs, many
-    # migrants): the whole binary takes 200 s on 2 ranks under the sanitizers. No leak check:
+    # migrants) and stage 2b over ranks (inlets, outlets): the whole binary takes 200 s on 2
+    # ranks under the sanitizers. No leak check:
     # OpenMPI keeps its own allocations to the end (rdem_tests checks rdem's).
     set(mpi_rank_counts 2)
-    set(mpi_filter "*Frictionless*:*Rolling*:*LatticeInAPeriodicCell*")
+    set(mpi_filter "*Frictionless*:*Rolling*:*LatticeInAPeriodicCell*:*Inlets*:*ShearedCell*")
     list(APPEND mpi_environment "ASAN_OPTIONS=detect_leaks=0")
   endif()
   find_program(RDEM_PVPYTHON pvpython)

@@ -204,7 +204,7 @@ class PySimulation {
         const Quat o(q.at(k, 3), q.at(k, 0), q.at(k, 1), q.at(k, 2));
         if (!(o.norm() > 0.5))
           throw py::value_error("add_grains: the quaternion of new grain " + std::to_string(k) + " is not a rotation");
-        added[k].orientation = o;
+        added[k].orientation = o.normalized();
       }
     }
     retireViews();

@@ -6,7 +6,6 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 #include <string>
 
 #include "run/stepped_system.hpp"
@@ -29,10 +28,6 @@ int thisRank();
 
 /// Collective: the largest of the ranks' values (an exit code every rank then returns).
 int largestOverRanks(int value);
-
-/// Over ranks, what of `sim` they cannot run yet (an inlet, an outlet, a sheared cell); none
-/// on one rank.
-std::optional<std::string> whatRanksCannotRun(const Simulation& sim);
 
 /// Collective: what the run loop steps. On one rank, `sim` itself; over ranks, the whole
 /// system `sim` holds (alike on every rank, initialised or restored) split over them, and

@@ -58,10 +58,6 @@ int largestOverRanks(int value) {
   return value;
 }
 
-std::optional<std::string> whatRanksCannotRun(const Simulation& sim) {
-  return ranks > 1 ? DistributedSimulation::unsupported(sim) : std::nullopt;
-}
-
 std::unique_ptr<SteppedSystem> steppedSystemOf(Simulation& sim) {
   if (ranks == 1) return std::make_unique<LocalSystem>(sim);
   return std::make_unique<DistributedRun>(MPI_COMM_WORLD, sim, Simulation(sim));

@@ -10,7 +10,6 @@ RankSession::~RankSession() = default;
 int rankCount() { return 1; }
 int thisRank() { return 0; }
 int largestOverRanks(int value) { return value; }
-std::optional<std::string> whatRanksCannotRun(const Simulation&) { return std::nullopt; }
 std::unique_ptr<SteppedSystem> steppedSystemOf(Simulation& sim) { return std::make_unique<LocalSystem>(sim); }
 
 int endEveryRank(int exitCode, const std::string& message) {

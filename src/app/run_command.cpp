@@ -104,12 +104,6 @@ int prepareRun(const CLI::App& command, RunOptions& options, Simulation& sim, Pr
     p = prepare(command, options, sim);
     if (options.vtkEvery >= 0) p.c.output.vtkEvery = options.vtkEvery;
     if (options.vtkResolution != -1) p.c.output.vtkResolution = options.vtkResolution;
-    if (const std::optional<std::string> why = whatRanksCannotRun(sim)) {
-      std::cerr << "rdem: error: "
-                << (options.resumeDirectory.empty() ? options.caseFile : checkpointPath(options.resumeDirectory))
-                << ": " << *why << std::endl;
-      return kExitBadInput;
-    }
     if (!writes) return kExitSuccess;
     prepareOutputDirectory(p.directory);
     if (options.resumeDirectory.empty() && clearEarlierRun(p.directory, "run") && !options.quiet)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "distributed/ghost_image.hpp"
 #include "distributed/mpi_exchange.hpp"
 
 namespace rdem {
@@ -13,23 +14,11 @@ constexpr int kRefreshTag = 71;  ///< the ghosts' refresh messages (one per neig
 
 }  // namespace
 
-std::optional<std::string> DistributedSimulation::unsupported(const Simulation& whole) {
-  for (const Boundary& b : whole.boundaries()) {
-    std::string what;
-    if (std::holds_alternative<Inlet>(b)) what = "an inlet";
-    if (std::holds_alternative<Outlet>(b)) what = "an outlet";
-    if (const PeriodicCell* cell = std::get_if<PeriodicCell>(&b))
-      if (cell->lattice.sheared()) what = "a sheared periodic cell";
-    if (!what.empty()) return "a run on several MPI ranks does not support " + what + " yet";
-  }
-  return std::nullopt;
-}
-
 DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, Decomposition how)
     : comm_(comm), sim_(std::move(whole)), how_(how) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &ranks_);
-  if (const std::optional<std::string> why = unsupported(sim_)) throw std::invalid_argument(*why);
+  for (const Boundary& b : sim_.boundaries()) hasOutlets_ = hasOutlets_ || std::holds_alternative<Outlet>(b);
   const int cell = sim_.firstBoundaryOf<PeriodicCell>();
   if (cell >= 0) lattice_ = std::get<PeriodicCell>(sim_.boundaries()[cell]).lattice;
   // The domain: the periodic cell along its axes, the box of the centres along the others.
@@ -52,14 +41,20 @@ DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, De
   domainLower_ = lower;
   domainExtent_ = extent;
   periodic_ = periodic;
+  // A sheared cell's images above and below slide along x: boxes that span the whole of x
+  // are at the same distance from a grain and from all its images.
+  cuttable_ = {!lattice_.sheared(), true, true};
   if (how_.bisection) {
-    boxes_ = DomainBoxes::bisection(lower, extent, periodic, ranks_, all.position);
+    boxes_ = DomainBoxes::bisection(lower, extent, periodic, ranks_, all.position, cuttable_);
   } else {
     std::array<int, 3> counts = how_.counts;
-    if (counts == std::array<int, 3>{0, 0, 0}) counts = gridCountsFor(ranks_, extent);
+    if (counts == std::array<int, 3>{0, 0, 0}) counts = gridCountsFor(ranks_, extent, cuttable_);
     if (counts[0] * counts[1] * counts[2] != ranks_)
       throw std::invalid_argument("a grid of " + std::to_string(counts[0]) + " x " + std::to_string(counts[1]) + " x " +
                                   std::to_string(counts[2]) + " boxes for " + std::to_string(ranks_) + " ranks");
+    if (!cuttable_[0] && counts[0] != 1)
+      throw std::invalid_argument("a sheared periodic cell is cut along y and z only, not into " +
+                                  std::to_string(counts[0]) + " boxes along x");
     boxes_ = DomainBoxes::grid(lower, extent, counts, periodic);
   }
   followsTheCell_ = cell >= 0 && std::get<PeriodicCell>(sim_.boundaries()[cell]).controlled();
@@ -81,7 +76,9 @@ DistributedSimulation::DistributedSimulation(MPI_Comm comm, Simulation whole, De
     ids_.push_back(g);
     owned_.push_back(own ? 1 : 0);
   }
+  wholeCount_ = all.size();
   sim_.replaceGrains(std::move(mine), newIndex);
+  sim_.setGrainExchange([this] { exchangeStage(); });
   sim_.setHaloExchange([this] { haloStage(); });
   sim_.setLoadSharing({&owned_, &ids_, [this](const std::vector<double>& mine) { return gatherAll(comm_, mine); }});
 }
@@ -103,17 +100,104 @@ double DistributedSimulation::largestOwnedMove2() const {
   for (int g = 0; g < grains.size(); ++g) {
     if (!owned_[g]) continue;
     Vec3 d = grains.position[g] - positionAtHandOver_[g];
-    for (int a = 0; a < 3; ++a)
+    for (int a = 0; a < 3; ++a) {
       if (lattice_.periodic[a]) d[a] -= lattice_.size[a] * std::round(d[a] / lattice_.size[a]);
+      if (!cuttable_[a]) d[a] = 0.0;  // every box spans this axis: a move along it changes no distance
+    }
     largest = std::max(largest, d.squaredNorm());
   }
   return largest;
 }
 
+void DistributedSimulation::exchangeStage() {
+  const GrainSet& grains = sim_.grains();
+  const std::vector<Boundary>& boundaries = sim_.boundaries();
+  // Outlets: each rank tests the grains it owns; every rank counts every grain taken, in id
+  // order (one process's grain order), and drops its copy.
+  struct Taken {
+    long id;
+    int outlet;
+    double mass;
+  };
+  std::vector<Taken> taken;
+  if (hasOutlets_) {
+    std::vector<Taken> mine;
+    for (int g = 0; g < grains.size(); ++g) {
+      if (!owned_[g]) continue;
+      const int outlet = sim_.outletTaking(grains.position[g]);
+      if (outlet >= 0) mine.push_back({ids_[g], outlet, grains.mass[g]});
+    }
+    taken = gatherAll(comm_, mine);
+    std::sort(taken.begin(), taken.end(), [](const Taken& a, const Taken& b) { return a.id < b.id; });
+    for (const Taken& t : taken) sim_.countTaken(t.outlet, t.mass);
+  }
+  std::vector<long> takenIds(taken.size());
+  for (size_t k = 0; k < taken.size(); ++k) takenIds[k] = taken[k].id;
+  std::vector<int> removed;
+  std::vector<char> kept(grains.size(), 1);
+  for (int g = 0; g < grains.size(); ++g)
+    if (std::binary_search(takenIds.begin(), takenIds.end(), ids_[g])) {
+      removed.push_back(g);
+      kept[g] = 0;
+    }
+  // Inlets, in the boundaries' order: every rank places the same batch among the same grains
+  // (every rank's own near the region, by id, then those poured before at this step) and
+  // keeps those that fall in its box. New grains take the next ids, as one process appends them.
+  const long keptCount = wholeCount_ - static_cast<long>(taken.size());
+  long nextId = keptCount;
+  std::vector<Simulation::NewGrain> arriving;
+  std::vector<long> arrivingIds;
+  std::vector<PlacedGrain> pouredHere;
+  for (int b = 0; b < static_cast<int>(boundaries.size()); ++b) {
+    const Inlet* inlet = std::get_if<Inlet>(&boundaries[b]);
+    if (!inlet || inlet->dueAt(sim_.time()) == 0) continue;
+    std::vector<GrainRecord> mine;
+    for (int g = 0; g < grains.size(); ++g)
+      if (owned_[g] && kept[g] && sim_.nearInlet(b, grains.position[g])) mine.push_back(recordOf(grains, g, ids_[g]));
+    std::vector<GrainRecord> all = gatherAll(comm_, mine);
+    std::sort(all.begin(), all.end(), [](const GrainRecord& a, const GrainRecord& c) { return a.id < c.id; });
+    std::vector<PlacedGrain> near;
+    for (const GrainRecord& r : all)
+      near.push_back(
+          {r.shape, asVec3(r.position), Quat(r.orientation[3], r.orientation[0], r.orientation[1], r.orientation[2])});
+    for (const PlacedGrain& p : pouredHere)
+      if (sim_.nearInlet(b, p.position)) near.push_back(p);
+    for (const Simulation::NewGrain& n : sim_.pourBatch(b, std::move(near))) {
+      pouredHere.push_back({n.shape, n.position, n.orientation});
+      if (boxes_.owner(n.position) == rank_) {
+        arriving.push_back(n);
+        arrivingIds.push_back(nextId);
+      }
+      ++nextId;
+    }
+  }
+  if (taken.empty() && nextId == keptCount) return;
+  // This rank's grains: those kept, renumbered as one process renumbers them (an id less the
+  // grains taken before it), then the new ones it owns; the ghosts follow at stage 2c.
+  std::vector<long> ids;
+  std::vector<char> owned;
+  for (int g = 0; g < grains.size(); ++g) {
+    if (!kept[g]) continue;
+    const long before = std::lower_bound(takenIds.begin(), takenIds.end(), ids_[g]) - takenIds.begin();
+    ids.push_back(ids_[g] - before);
+    owned.push_back(owned_[g]);
+  }
+  ids.insert(ids.end(), arrivingIds.begin(), arrivingIds.end());
+  owned.insert(owned.end(), arriving.size(), char{1});
+  sim_.changeGrains(removed, arriving);
+  ids_ = std::move(ids);
+  owned_ = std::move(owned);
+  wholeCount_ = nextId;
+  grainsChanged_ = true;
+}
+
 void DistributedSimulation::haloStage() {
-  if (followsTheCell_) {  // the boxes are cut from the cell as it is now
-    lattice_ = sim_.lattice();
-    boxes_.follow(lattice_.origin, lattice_.size);
+  lattice_ = sim_.lattice();                                           // a sheared cell's offset moves every step
+  if (followsTheCell_) boxes_.follow(lattice_.origin, lattice_.size);  // the boxes are cut from the cell as it is now
+  if (grainsChanged_) {  // grains came or went at stage 2b (the same step on every rank)
+    grainsChanged_ = false;
+    handOver();
+    return;
   }
   double move2 = largestOwnedMove2();
   MPI_Allreduce(MPI_IN_PLACE, &move2, 1, MPI_DOUBLE, MPI_MAX, comm_);
@@ -172,13 +256,12 @@ void DistributedSimulation::refreshGhosts() {
       const int g = receiveFrom_[r][k];
       const GhostState& s = incoming[r][k];
       // The owner may have wrapped the grain into the cell at its own list build: keep the
-      // copy continuous with the one this rank's lists were built with.
-      Vec3 x = asVec3(s.position);
-      for (int a = 0; a < 3; ++a)
-        if (lattice_.periodic[a])
-          x[a] += lattice_.size[a] * std::round((grains.position[g][a] - x[a]) / lattice_.size[a]);
+      // copy continuous with the one this rank's lists were built with (its image n, with
+      // the velocity of that image across a sheared face).
+      Vec3 x = asVec3(s.position), v = asVec3(s.velocity);
+      asImageNearestTo(lattice_, grains.position[g], x, v);
       grains.position[g] = x;
-      grains.velocity[g] = asVec3(s.velocity);
+      grains.velocity[g] = v;
       grains.angularMomentum[g] = asVec3(s.angularMomentum);
       grains.angularVelocity[g] = asVec3(s.angularVelocity);
       grains.orientation[g] = Quat(s.orientation[3], s.orientation[0], s.orientation[1], s.orientation[2]);
@@ -211,7 +294,7 @@ void DistributedSimulation::rebalanceIfNeeded() {
       lower[a] = lattice_.origin[a];
       extent[a] = lattice_.size[a];
     }
-  boxes_ = DomainBoxes::bisection(lower, extent, periodic_, ranks_, centres);
+  boxes_ = DomainBoxes::bisection(lower, extent, periodic_, ranks_, centres, cuttable_);
   ++rebalances_;
 }
 

@@ -53,11 +53,10 @@ class DistributedSimulation {
   /// grains' centres along the others, cut as `how` says (a grid's counts, their product the
   /// number of ranks). Boundaries driven by the grains' load (the membrane, servo walls, a
   /// pressure-controlled cell) take it summed over the ranks (Simulation::LoadSharing).
-  /// Throws std::invalid_argument for what a run over ranks does not support yet (a sheared
-  /// cell, inlets, outlets) and for counts that do not fit the ranks.
+  /// A sheared cell is cut along y and z only. Inlets and outlets change the grains as in one
+  /// process (the same grains, the same ids). Throws std::invalid_argument for counts that
+  /// do not fit the ranks (or cut a sheared cell along x).
   DistributedSimulation(MPI_Comm comm, Simulation whole, Decomposition how = Decomposition::grid());
-  /// What of `whole` a run over ranks does not support yet (the constructor's refusal), or none.
-  static std::optional<std::string> unsupported(const Simulation& whole);
   DistributedSimulation(const DistributedSimulation&) = delete;  // the local stage 2c points at it
   DistributedSimulation& operator=(const DistributedSimulation&) = delete;
 
@@ -96,6 +95,9 @@ class DistributedSimulation {
   RestartState restartState() const;
 
  private:
+  /// Stage 2b over ranks: outlets and inlets as one process runs them (every rank agrees on
+  /// the grains taken and poured, and on their ids); the next stage 2c hands over.
+  void exchangeStage();
   void haloStage();
   void refreshGhosts();
   void handOver();
@@ -113,8 +115,12 @@ class DistributedSimulation {
   DomainBoxes boxes_;
   Vec3 domainLower_ = Vec3::Zero(), domainExtent_ = Vec3::Ones();  ///< as the boxes were cut
   std::array<bool, 3> periodic_{false, false, false};
-  PeriodicLattice lattice_;      ///< of the whole system's periodic cell, as of this step
-  bool followsTheCell_ = false;  ///< a pressure-controlled cell: the boxes follow its size
+  std::array<bool, 3> cuttable_{true, true, true};  ///< the axes the boxes may be cut across
+  PeriodicLattice lattice_;                         ///< of the whole system's periodic cell, as of this step
+  bool followsTheCell_ = false;                     ///< a pressure-controlled cell: the boxes follow its size
+  bool hasOutlets_ = false;
+  bool grainsChanged_ = false;  ///< by stage 2b of this step: stage 2c hands over
+  long wholeCount_ = 0;         ///< grains of the whole system (ids 0 .. wholeCount_ - 1)
   double halo_ = 0.0;
   std::vector<long> ids_;
   std::vector<char> owned_;

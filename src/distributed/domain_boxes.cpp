@@ -7,15 +7,18 @@
 
 namespace rdem {
 
-std::array<int, 3> gridCountsFor(int ranks, const Vec3& extent) {
+std::array<int, 3> gridCountsFor(int ranks, const Vec3& extent, const std::array<bool, 3>& cuttable) {
   if (ranks < 1) throw std::invalid_argument("a domain grid needs at least one rank");
-  std::array<int, 3> best{ranks, 1, 1};
+  if (!cuttable[0] && !cuttable[1] && !cuttable[2] && ranks > 1)
+    throw std::invalid_argument("a domain grid of several boxes needs an axis to cut");
+  std::array<int, 3> best{0, 0, 0};
   double bestArea = 1e300;
   for (int nx = 1; nx <= ranks; ++nx) {
-    if (ranks % nx) continue;
+    if (ranks % nx || (nx > 1 && !cuttable[0])) continue;
     for (int ny = 1; ny <= ranks / nx; ++ny) {
-      if ((ranks / nx) % ny) continue;
+      if ((ranks / nx) % ny || (ny > 1 && !cuttable[1])) continue;
       const int nz = ranks / nx / ny;
+      if (nz > 1 && !cuttable[2]) continue;
       // Interior faces: (nx - 1) planes of area Ey Ez along x, and so on.
       const double area =
           (nx - 1) * extent.y() * extent.z() + (ny - 1) * extent.x() * extent.z() + (nz - 1) * extent.x() * extent.y();
@@ -90,8 +93,10 @@ int DomainBoxes::splitGrid(const std::array<int, 3>& from, const std::array<int,
 }
 
 DomainBoxes DomainBoxes::bisection(const Vec3& lower, const Vec3& extent, const std::array<bool, 3>& periodic,
-                                   int ranks, const std::vector<Vec3>& centres) {
+                                   int ranks, const std::vector<Vec3>& centres, const std::array<bool, 3>& cuttable) {
   if (ranks < 1) throw std::invalid_argument("a domain bisection needs at least one rank");
+  if (!cuttable[0] && !cuttable[1] && !cuttable[2] && ranks > 1)
+    throw std::invalid_argument("a domain bisection of several boxes needs an axis to cut");
   DomainBoxes boxes(lower, extent, periodic);
   std::vector<Vec3> u(centres.size());
   for (size_t k = 0; k < centres.size(); ++k) u[k] = boxes.unit(centres[k]);
@@ -100,17 +105,19 @@ DomainBoxes DomainBoxes::bisection(const Vec3& lower, const Vec3& extent, const 
     all.lo[a] = periodic[a] ? 0.0 : -kInfinity;
     all.hi[a] = periodic[a] ? 1.0 : kInfinity;
   }
-  boxes.splitCentres(u, 0, u.size(), 0, ranks, all);
+  boxes.splitCentres(u, 0, u.size(), 0, ranks, all, cuttable);
   return boxes;
 }
 
 // Ranks [rank0, rank0 + ranks) share the centres u[first, last) inside `region`.
-int DomainBoxes::splitCentres(std::vector<Vec3>& u, size_t first, size_t last, int rank0, int ranks, Box region) {
+int DomainBoxes::splitCentres(std::vector<Vec3>& u, size_t first, size_t last, int rank0, int ranks, Box region,
+                              const std::array<bool, 3>& cuttable) {
   if (ranks == 1) return leaf(rank0, region);
-  // The axis along which the centres spread the most (in lengths, not unit coordinates).
+  // The cuttable axis along which the centres spread the most (in lengths, not unit coordinates).
   int axis = 0;
   double widest = -1.0;
   for (int a = 0; a < 3; ++a) {
+    if (!cuttable[a]) continue;
     double lo = kInfinity, hi = -kInfinity;
     for (size_t k = first; k < last; ++k) {
       lo = std::min(lo, u[k][a]);
@@ -145,8 +152,8 @@ int DomainBoxes::splitCentres(std::vector<Vec3>& u, size_t first, size_t last, i
   Box belowBox = region, aboveBox = region;
   belowBox.hi[axis] = cut;
   aboveBox.lo[axis] = cut;
-  const int below = splitCentres(u, first, middle, rank0, ranksBelow, belowBox);
-  const int above = splitCentres(u, middle, last, rank0 + ranksBelow, ranks - ranksBelow, aboveBox);
+  const int below = splitCentres(u, first, middle, rank0, ranksBelow, belowBox, cuttable);
+  const int above = splitCentres(u, middle, last, rank0 + ranksBelow, ranks - ranksBelow, aboveBox, cuttable);
   nodes_[node].below = below;
   nodes_[node].above = above;
   return node;

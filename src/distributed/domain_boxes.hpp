@@ -18,7 +18,9 @@ namespace rdem {
 /// The factorisation counts[0] x counts[1] x counts[2] = ranks whose boxes, cut from a domain
 /// of edge lengths `extent`, have the least total interface area (the ghosts' volume per
 /// halo width); ties go to the fewest boxes along x, then along y. extent: > 0 on every axis.
-std::array<int, 3> gridCountsFor(int ranks, const Vec3& extent);
+/// An axis that is not `cuttable` keeps one box (a sheared cell's x: its images slide along it).
+std::array<int, 3> gridCountsFor(int ranks, const Vec3& extent,
+                                 const std::array<bool, 3>& cuttable = {true, true, true});
 
 class DomainBoxes {
  public:
@@ -34,9 +36,10 @@ class DomainBoxes {
   /// boxes: each region is cut across the axis along which its centres spread the most, so
   /// that its two sides hold centres in proportion to their ranks (floor(P/2) and the rest).
   /// Every box then holds the same number of centres to one (ties at a cut aside). The
-  /// result depends only on the centres and their order.
+  /// result depends only on the centres and their order. Only `cuttable` axes are cut.
   static DomainBoxes bisection(const Vec3& lower, const Vec3& extent, const std::array<bool, 3>& periodic, int ranks,
-                               const std::vector<Vec3>& centres);
+                               const std::vector<Vec3>& centres,
+                               const std::array<bool, 3>& cuttable = {true, true, true});
 
   int rankCount() const { return static_cast<int>(boxes_.size()); }
   /// The rank that owns a grain centred at x (x need not be wrapped into the cell).
@@ -63,7 +66,8 @@ class DomainBoxes {
   /// x in unit coordinates, wrapped into [0, 1) along the periodic axes.
   Vec3 unit(const Vec3& x) const;
   int splitGrid(const std::array<int, 3>& from, const std::array<int, 3>& to, const std::array<int, 3>& counts);
-  int splitCentres(std::vector<Vec3>& u, size_t first, size_t last, int rank0, int ranks, Box region);
+  int splitCentres(std::vector<Vec3>& u, size_t first, size_t last, int rank0, int ranks, Box region,
+                   const std::array<bool, 3>& cuttable);
   int leaf(int rank, const Box& box);
 
   Vec3 lower_ = Vec3::Zero(), extent_ = Vec3::Ones();

@@ -17,21 +17,24 @@ void Simulation::exchangeGrains() {
   newIndex_.resize(before);
   int kept = outlets_.empty() ? before : 0;
   for (int g = 0; g < before && !outlets_.empty(); ++g) {
-    newIndex_[g] = kept;
-    for (int b : outlets_) {
-      Outlet& outlet = std::get<Outlet>(boundaries_[b]);
-      if (!outlet.takes(grains_.position[g])) continue;
-      outlet.removed += 1.0;
-      outlet.removedMass += grains_.mass[g];
-      newIndex_[g] = -1;
-      break;
-    }
-    if (newIndex_[g] >= 0) ++kept;
+    const int outlet = outletTaking(grains_.position[g]);
+    if (outlet >= 0) countTaken(outlet, grains_.mass[g]);
+    newIndex_[g] = outlet >= 0 ? -1 : kept++;
   }
   if (kept < before) grains_.keep(newIndex_);
   int poured = 0;
-  for (Boundary& b : boundaries_)
-    if (Inlet* inlet = std::get_if<Inlet>(&b)) poured += pour(*inlet);
+  for (int b = 0; b < static_cast<int>(boundaries_.size()); ++b) {
+    const Inlet* inlet = std::get_if<Inlet>(&boundaries_[b]);
+    if (!inlet || inlet->dueAt(time_) == 0) continue;
+    std::vector<PlacedGrain> near;
+    for (int g = 0; g < grains_.size(); ++g)
+      if (nearInlet(b, grains_.position[g]))
+        near.push_back({grains_.shape[g], grains_.position[g], grains_.orientation[g]});
+    for (const NewGrain& n : pourBatch(b, std::move(near))) {
+      addGrain(n.shape, n.position, n.orientation, n.velocity, n.angularVelocity);
+      ++poured;
+    }
+  }
   if (kept == before && poured == 0) return;
   if (outlets_.empty())  // no grain left: the renumbering is the identity
     for (int g = 0; g < before; ++g) newIndex_[g] = g;
@@ -39,6 +42,18 @@ void Simulation::exchangeGrains() {
   boundaryContacts_.renumberGrains(newIndex_, false, true, grains_.size());
   prepareCaches();
   listsStale_ = true;
+}
+
+int Simulation::outletTaking(const Vec3& x) const {
+  for (int b : outlets_)
+    if (std::get<Outlet>(boundaries_[b]).takes(x)) return b;
+  return -1;
+}
+
+void Simulation::countTaken(int outlet, double mass) {
+  Outlet& o = std::get<Outlet>(boundaries_.at(outlet));
+  o.removed += 1.0;
+  o.removedMass += mass;
 }
 
 void Simulation::changeGrains(const std::vector<int>& removed, const std::vector<NewGrain>& added) {
@@ -60,8 +75,7 @@ void Simulation::changeGrains(const std::vector<int>& removed, const std::vector
   int kept = 0;
   for (int g = 0; g < before; ++g) newIndex_[g] = gone[g] ? -1 : kept++;
   if (kept < before) grains_.keep(newIndex_);
-  for (const NewGrain& n : added)
-    addGrain(n.shape, n.position, n.orientation.normalized(), n.velocity, n.angularVelocity);
+  for (const NewGrain& n : added) addGrain(n.shape, n.position, n.orientation, n.velocity, n.angularVelocity);
   grainContacts_.renumberGrains(newIndex_, true, false, grains_.size());
   boundaryContacts_.renumberGrains(newIndex_, false, true, grains_.size());
   prepareCaches();
@@ -100,39 +114,46 @@ void Simulation::adoptContactHistories(const std::vector<Contact>& grainContacts
   boundaryContacts_.adopt(boundaryContacts, boundaryAngular, true, grains_.size());
 }
 
-int Simulation::pour(Inlet& inlet) {
-  const int asked = inlet.dueAt(time_);
-  if (asked == 0) return 0;
+bool Simulation::nearInlet(int b, const Vec3& x) const {
+  const Inlet& inlet = std::get<Inlet>(boundaries_.at(b));
   const int shape = static_cast<int>(inlet.shape);
-  if (shape < 0 || shape >= static_cast<int>(shapes_.size()))
-    throw std::invalid_argument("an inlet pours shape " + std::to_string(shape) + ", but there are " +
-                                std::to_string(shapes_.size()) + " shape(s)");
-  // The grains that could touch a new one: those within reach of the region (along a
-  // periodic axis, all of them: they may touch through the faces).
+  if (shape < 0 || shape >= static_cast<int>(shapes_.size())) return false;  // pourBatch says so
   double largest = 0.0;
   for (const Shape& s : shapes_) largest = std::max(largest, s.boundingRadius);
   const double reach = shapes_[shape].boundingRadius + largest;
   const Vec3 lo = inlet.region.lowerCorner() - Vec3::Constant(reach);
   const Vec3 hi = inlet.region.upperCorner() + Vec3::Constant(reach);
-  std::vector<PlacedGrain> placed;
-  for (int g = 0; g < grains_.size(); ++g) {
-    const Vec3& x = grains_.position[g];
-    bool near = true;
-    for (int a = 0; a < 3; ++a) near = near && (lattice_.periodic[a] || (x[a] >= lo[a] && x[a] <= hi[a]));
-    if (near) placed.push_back({grains_.shape[g], x, grains_.orientation[g]});
-  }
-  const size_t first = placed.size();
+  for (int a = 0; a < 3; ++a)
+    if (!lattice_.periodic[a] && !(x[a] >= lo[a] && x[a] <= hi[a])) return false;
+  return true;
+}
+
+std::vector<Simulation::NewGrain> Simulation::pourBatch(int b, std::vector<PlacedGrain> near) {
+  Inlet& inlet = std::get<Inlet>(boundaries_.at(b));
+  std::vector<NewGrain> added;
+  const int asked = inlet.dueAt(time_);
+  if (asked == 0) return added;
+  const int shape = static_cast<int>(inlet.shape);
+  if (shape < 0 || shape >= static_cast<int>(shapes_.size()))
+    throw std::invalid_argument("an inlet pours shape " + std::to_string(shape) + ", but there are " +
+                                std::to_string(shapes_.size()) + " shape(s)");
+  const size_t first = near.size();
+  // Batch b draws from its own generator, seeded by (seed, b): a restart pours the same grains.
   std::seed_seq seeds{static_cast<std::uint64_t>(inlet.seed), static_cast<std::uint64_t>(inlet.batches)};
   std::mt19937_64 rng(seeds);
-  const int done = insertRandomly(shapes_, shape, asked, inlet.region, boundaries_, static_cast<int>(inlet.maxAttempts),
-                                  rng, placed);
-  for (size_t k = first; k < placed.size(); ++k) {
-    const Vec3 v = inlet.velocity + randomVector(rng, inlet.maxSpeed);
-    const Vec3 w = randomVector(rng, inlet.maxAngularSpeed);
-    addGrain(shape, placed[k].position, placed[k].orientation, v, w);
+  const int done =
+      insertRandomly(shapes_, shape, asked, inlet.region, boundaries_, static_cast<int>(inlet.maxAttempts), rng, near);
+  for (size_t k = first; k < near.size(); ++k) {
+    NewGrain n;
+    n.shape = shape;
+    n.position = near[k].position;
+    n.orientation = near[k].orientation;
+    n.velocity = inlet.velocity + randomVector(rng, inlet.maxSpeed);
+    n.angularVelocity = randomVector(rng, inlet.maxAngularSpeed);
+    added.push_back(n);
   }
   inlet.poured(asked, done);
-  return done;
+  return added;
 }
 
 }  // namespace rdem

@@ -716,7 +716,10 @@ void Simulation::step() {
   ++step_;
   if (exchanges_) {
     StageTimer timer(times_.integration);
-    exchangeGrains();
+    if (grainExchange_)
+      grainExchange_();
+    else
+      exchangeGrains();
   }
   if (haloExchange_) {
     StageTimer timer(times_.halo);

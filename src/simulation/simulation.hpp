@@ -34,6 +34,7 @@
 #include "physics/contact_forces.hpp"
 #include "physics/force_laws.hpp"
 #include "physics/grain_set.hpp"
+#include "simulation/random_insertion.hpp"
 #include "simulation/restart_state.hpp"
 
 namespace rdem {
@@ -123,12 +124,29 @@ class Simulation {
     Quat orientation = Quat::Identity();
     Vec3 velocity = Vec3::Zero(), angularVelocity = Vec3::Zero();
   };
-  /// Removes the grains `removed` (indices, any order, each once) and appends `added`, as
-  /// stage 2b does for outlets and inlets: the grains kept keep their order, contacts and
-  /// histories; the neighbour lists are rebuilt at the next step, whose forces include the new
-  /// grains (their first half kick has no force). Throws std::invalid_argument, changing
-  /// nothing, for an index or a shape out of range or a repeated index.
+  /// Removes the grains `removed` (indices, any order, each once) and appends `added` (unit
+  /// quaternions, taken as given), as stage 2b does for outlets and inlets: the grains kept
+  /// keep their order, contacts and histories; the neighbour lists are rebuilt before the next
+  /// contact search, whose forces include the new grains (their first half kick has no
+  /// force). Throws std::invalid_argument, changing nothing, for an index or a shape out of
+  /// range or a repeated index.
   void changeGrains(const std::vector<int>& removed, const std::vector<NewGrain>& added);
+  // ---- stage 2b's pieces, which a run over ranks shares out (distributed/) ----
+  /// The outlet (boundary index) that takes a grain centred at x: the first of them in the
+  /// boundaries' order whose region holds x; -1 if none.
+  int outletTaking(const Vec3& x) const;
+  /// Outlet b has taken a grain of this mass: its counts.
+  void countTaken(int outlet, double mass);
+  /// Whether a grain centred at x may touch one that inlet b places: within reach of its
+  /// region (the new grain's bounding radius plus the largest); along a periodic axis, always.
+  bool nearInlet(int inlet, const Vec3& x) const;
+  /// The batch inlet b pours at this time (none if none is due), placed among `near` (the
+  /// grains nearInlet, in their order): the new grains, in order; the inlet's counts are
+  /// updated. The same `near` gives the same grains.
+  std::vector<NewGrain> pourBatch(int inlet, std::vector<PlacedGrain> near);
+  /// Stage 2b run by a distributed run instead of exchangeGrains() (when the boundaries hold
+  /// an inlet or an outlet). Empty: this process's own.
+  void setGrainExchange(std::function<void()> exchange) { grainExchange_ = std::move(exchange); }
   /// Stage 2c: called after the drift and stage 2b, before the pose, by a distributed run
   /// (distributed/distributed_simulation.hpp), which overwrites its ghost grains' state there
   /// and may replace the grains (replaceGrains). Empty: no stage 2c.
@@ -259,7 +277,6 @@ class Simulation {
   /// batches placed; the contacts renumbered (histories kept) and both lists marked stale.
   void exchangeGrains();
   /// Inlet's due batch placed without overlap; returns how many grains it placed.
-  int pour(Inlet& inlet);
   /// Grain g's skeleton shifted to its periodic image (a per-thread copy, as partnerView).
   PosedShape imageOf(int g, const LatticeImage& image) const;
   /// Per axis a: the sum over grain contacts of f_a l_a (l from j's image to i) plus the sum
@@ -310,13 +327,14 @@ class Simulation {
   std::vector<Quat> orientationsAtListBuild_;
   long listBuildOffset_ = 0;  // builds before a restore, so that the count survives it
   StageTimes times_;
-  bool pointsOnly_ = false;             // every shape isPoint(): the narrow phase skips the candidates
-  bool exchanges_ = false;              // an inlet or an outlet among the boundaries: stage 2b runs
-  std::vector<int> outlets_;            // the boundaries that are outlets, in order
-  std::vector<int> newIndex_;           // stage 2b's renumbering of the grains (grain_exchange.cpp)
-  bool listsStale_ = false;             // grains came or went since the last build: rebuild at the next step
-  std::function<void()> haloExchange_;  // stage 2c, or empty
-  LoadSharing loadSharing_;             // a distributed run's (gather set), or none
+  bool pointsOnly_ = false;              // every shape isPoint(): the narrow phase skips the candidates
+  bool exchanges_ = false;               // an inlet or an outlet among the boundaries: stage 2b runs
+  std::vector<int> outlets_;             // the boundaries that are outlets, in order
+  std::vector<int> newIndex_;            // stage 2b's renumbering of the grains (grain_exchange.cpp)
+  bool listsStale_ = false;              // grains came or went since the last build: rebuild at the next step
+  std::function<void()> grainExchange_;  // stage 2b over ranks, or empty
+  std::function<void()> haloExchange_;   // stage 2c, or empty
+  LoadSharing loadSharing_;              // a distributed run's (gather set), or none
   /// The number a diagnostic gives grain g: its id in the whole system over MPI ranks
   /// (loadSharing_.ids), its index in one process.
   long grainId(int g) const { return loadSharing_.ids ? (*loadSharing_.ids)[g] : g; }

@@ -6,8 +6,9 @@
 // Verlet list's pairs, which each build of the lists (at other steps over ranks) sets.
 // A checkpoint written on N ranks resumes on M; a signal to one rank stops every rank after
 // the same step, saved; a blow-up on a rank names the grains as one process does and ends
-// every rank; what cannot run over ranks is refused before anything is written. `mpirun -n N
-// rdem compact` writes one process's summary, time series (but neighbor_pairs) and state.
+// every rank; a command that cannot run over ranks is refused before anything is written.
+// `mpirun -n N rdem compact` writes one process's summary, time series (but neighbor_pairs)
+// and state; so does a run whose inlet pours grains that an outlet takes away.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -265,13 +266,82 @@ TEST_F(RunOverRanks, CompactWritesTheSummaryOfOneProcessThroughBothPhasesOnTwoAn
   }
 }
 
+// Spheres poured by an inlet down a tilted floor into an outlet: the time series (its
+// grains, inserted, removed and removed_mass columns among them) and the final state over 2
+// and 3 ranks are one process's.
+TEST_F(RunOverRanks, APourIntoAnOutletWritesOneProcesssFiles) {
+  const fs::path caseFile = dir_ / "pour.toml";
+  std::ofstream(caseFile) << R"([simulation]
+duration = 2.5
+gravity = [0, 0, -9.81]
+seed = 2
+
+[material]
+density = 1.0
+kn = 2000.0
+en = 0.5
+mu = 0.2
+
+[[shape]]
+name = "ball"
+kind = "sphere"
+radius = 0.25
+
+[[wall]]
+point = [0, 0, 0]
+normal = [0.34290, 0, 0.93937]
+
+[[wall]]
+point = [0, -1.5, 0]
+normal = [0, 1, 0]
+
+[[wall]]
+point = [0, 1.5, 0]
+normal = [0, -1, 0]
+
+[[inlet]]
+shape = "ball"
+box_min = [-2.0, -1.4, 1.0]
+box_max = [0.0, 1.4, 2.0]
+batch = 15
+interval = 0.2
+
+[[outlet]]
+box_min = [1.5, -10, -10]
+box_max = [10, 10, 10]
+
+[output]
+every = 500
+)";
+  const fs::path one = dir_ / "one";
+  const Outcome serial = runRdem("run " + caseFile.string() + " --quiet --out " + one.string());
+  ASSERT_EQ(serial.exitCode, 0) << serial.stderrText;
+  {  // the last row: grains were poured and taken away
+    std::ifstream in(one / "timeseries.csv");
+    std::string header, line, last;
+    std::getline(in, header);
+    while (std::getline(in, line)) last = line;
+    std::vector<std::string> names, values;
+    std::stringstream h(header), v(last);
+    for (std::string f; std::getline(h, f, ',');) names.push_back(f);
+    for (std::string f; std::getline(v, f, ',');) values.push_back(f);
+    ASSERT_EQ(names.size(), values.size());
+    for (size_t k = 0; k < names.size(); ++k)
+      if (names[k] == "inserted" || names[k] == "removed") {
+        EXPECT_GT(std::stod(values[k]), 20.0) << names[k];
+      }
+  }
+  for (int ranks : {2, 3}) {
+    const fs::path out = dir_ / ("ranks" + std::to_string(ranks));
+    const Outcome o = runOnRanks(ranks, "run " + caseFile.string() + " --quiet --out " + out.string());
+    ASSERT_EQ(o.exitCode, 0) << o.stderrText;
+    EXPECT_EQ(withoutNeighborPairs(out / "timeseries.csv"), withoutNeighborPairs(one / "timeseries.csv"));
+    EXPECT_EQ(withoutDirectory(out / "state.toml"), withoutDirectory(one / "state.toml"));
+  }
+}
+
 TEST_F(RunOverRanks, WhatRanksCannotRunIsRefusedBeforeAnythingIsWritten) {
   const fs::path out = dir_ / "out";
-  const Outcome hopper =
-      runOnRanks(2, "run " + std::string(RDEM_SOURCE_DIR) + "/examples/hopper/case.toml --out " + out.string());
-  EXPECT_EQ(hopper.exitCode, 2);
-  EXPECT_NE(hopper.stderrText.find("does not support an inlet"), std::string::npos) << hopper.stderrText;
-  EXPECT_FALSE(fs::exists(out));
   const Outcome render = runOnRanks(2, "render " + (dir_ / "nothing").string() + " --out " + out.string());
   EXPECT_EQ(render.exitCode, 2);
   EXPECT_NE(render.stderrText.find("'rdem render' does not run on several MPI ranks"), std::string::npos);

@@ -82,8 +82,9 @@ CaseDescription periodicGas(int count, double side, double friction, double rest
 
 /// A simple cubic lattice of n^3 frictional spheres of radius R at spacing 2R - overlap,
 /// filling a periodic cell, drifting as a whole at (0.7, 0.4, 0.9) with a perturbation of
-/// 1 % of that in velocity and spins of 0.1 / s.
-CaseDescription driftingLattice(int n, double radius, double overlap, double pressure = 0.0) {
+/// 1 % of that in velocity and spins of 0.1 / s. Sheared (Lees–Edwards at `shearRate`), the
+/// images above start offset by one column and the lattice moves with the mean flow too.
+CaseDescription driftingLattice(int n, double radius, double overlap, double pressure = 0.0, double shearRate = 0.0) {
   CaseDescription c;
   c.shapes.push_back(makeSphere(radius));
   moveToPrincipalFrame(c.shapes.back());
@@ -101,6 +102,9 @@ CaseDescription driftingLattice(int n, double radius, double overlap, double pre
   cell.mass = 5.0;
   cell.terminalSpeed = pressure > 0.0 ? 1.0 : 0.0;
   cell.sizeAtListBuild = cell.lattice.size;
+  cell.lattice.shearRate = shearRate;
+  cell.lattice.shear = shearRate != 0.0 ? spacing : 0.0;
+  cell.shearAtListBuild = cell.lattice.shear;
   c.boundaries.push_back(cell);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -109,7 +113,9 @@ CaseDescription driftingLattice(int n, double radius, double overlap, double pre
       for (int k = 0; k < n; ++k) {
         GrainPlacement p;
         p.position = spacing * Vec3(a + 0.5, b + 0.5, k + 0.5);
-        p.velocity = Vec3(0.7, 0.4, 0.9) + 0.007 * Vec3(u(rng), u(rng), u(rng));
+        // Sheared, faster across y: grains go through the sheared faces.
+        const Vec3 drift = shearRate != 0.0 ? Vec3(0.4, 1.2, 0.6) : Vec3(0.7, 0.4, 0.9);
+        p.velocity = drift + Vec3(shearRate * p.position.y(), 0.0, 0.0) + 0.007 * Vec3(u(rng), u(rng), u(rng));
         p.angularVelocity = 0.1 * Vec3(u(rng), u(rng), u(rng));
         c.grains.push_back(p);
       }
@@ -157,18 +163,18 @@ std::vector<GrainRecord> gathered(const GrainSet& grains) {
 }
 
 /// The largest difference between the gathered state and one process's, over positions
-/// (along the periodic axes of `lattice`, the nearest image's), velocities, angular momenta
-/// and orientations.
+/// and velocities (in a periodic `lattice`, from one process's nearest image: across a
+/// sheared face, its velocity too), angular momenta and orientations.
 double largestDifference(const std::vector<GrainRecord>& all, const GrainSet& serial,
                          const PeriodicLattice& lattice = {}) {
   double largest = 0.0;
   for (const GrainRecord& r : all) {
     const int g = static_cast<int>(r.id);
+    const LatticeImage n = lattice.nearestImage(asVec3(r.position) - serial.position[g]);
+    const Vec3 x = serial.position[g] + lattice.shift(n), v = serial.velocity[g] + lattice.shiftVelocity(n);
     for (int a = 0; a < 3; ++a) {
-      double dx = r.position[a] - serial.position[g][a];
-      if (lattice.periodic[a]) dx -= lattice.size[a] * std::round(dx / lattice.size[a]);
-      largest = std::max(largest, std::abs(dx));
-      largest = std::max(largest, std::abs(r.velocity[a] - serial.velocity[g][a]));
+      largest = std::max(largest, std::abs(r.position[a] - x[a]));
+      largest = std::max(largest, std::abs(r.velocity[a] - v[a]));
       largest = std::max(largest, std::abs(r.angularMomentum[a] - serial.angularMomentum[g][a]));
     }
     const Quat& q = serial.orientation[g];
@@ -176,6 +182,20 @@ double largestDifference(const std::vector<GrainRecord>& all, const GrainSet& se
                         std::abs(r.orientation[2] - q.z()), std::abs(r.orientation[3] - q.w())});
   }
   return largest;
+}
+
+/// Every local grain is the grain of its id among those gathered from their owners (a ghost
+/// where its owner is: the ghosts are refreshed after the drift, and not moved after).
+bool ghostsAreTheirOwnersGrains(const DistributedSimulation& run) {
+  const std::vector<GrainRecord> all = run.gatherOwned();
+  const GrainSet& local = run.local().grains();
+  for (int g = 0; g < local.size(); ++g) {
+    const long id = run.ids()[g];
+    if (id < 0 || id >= static_cast<long>(all.size()) || all[id].id != id ||
+        asVec3(all[id].position) != local.position[g])
+      return false;
+  }
+  return true;
 }
 
 long migrationsOf(const DistributedSimulation& run) {
@@ -216,14 +236,16 @@ TEST(DistributedSimulation, AFrictionlessGasInAPeriodicCellKeepsItsMomentumAndEv
 
 /// The drifting lattice on the ranks and in one process, and in one process with another
 /// skin: the ranks' largest difference from one process must stay within 10 x the skin's.
-void expectTheLatticeFollowsOneProcess(double pressure) {
-  const CaseDescription c = driftingLattice(6, 0.5, 0.02, pressure);
+void expectTheLatticeFollowsOneProcess(double pressure, double shearRate = 0.0) {
+  const CaseDescription c = driftingLattice(6, 0.5, 0.02, pressure, shearRate);
   const double radius = 0.5;
   Simulation serial = setUp(c), otherSkin = setUp(c);
   otherSkin.setNeighborSkin(0.13 * radius);  // the default is 0.5 R: lists rebuilt at other steps
   serial.initialize();
   otherSkin.initialize();
-  DistributedSimulation run(MPI_COMM_WORLD, setUp(c));
+  // A sheared cell on a bisection: free, it would cut x first (the lattice is a cube).
+  DistributedSimulation run(MPI_COMM_WORLD, setUp(c),
+                            shearRate != 0.0 ? Decomposition::balanced() : Decomposition::grid());
   run.initialize();
   double ranksApart = 0.0, skinsApart = 0.0, cellApart = 0.0;
   for (int s = 0; s < 4000; ++s) {
@@ -246,6 +268,16 @@ void expectTheLatticeFollowsOneProcess(double pressure) {
     EXPECT_LT(serial.lattice().size.x(), 0.995 * std::get<PeriodicCell>(c.boundaries[0]).lattice.size.x())
         << "the cell has not moved";
   }
+  if (shearRate != 0.0) {
+    EXPECT_EQ(run.local().lattice().shear, serial.lattice().shear);
+    if (ranks() > 1) {
+      EXPECT_THROW(DistributedSimulation(MPI_COMM_WORLD, setUp(c), Decomposition::grid({ranks(), 1, 1})),
+                   std::invalid_argument);
+    }
+    const PeriodicLattice& start = std::get<PeriodicCell>(c.boundaries[0]).lattice;
+    EXPECT_NEAR(serial.lattice().shear - start.shear, shearRate * start.size.y() * serial.time(), 1e-12)
+        << "the images slide at shearRate Ly";
+  }
   if (ranks() > 1) {
     EXPECT_GT(migrationsOf(run), 50);
   }
@@ -259,6 +291,15 @@ TEST(DistributedSimulation, ADriftingFrictionalLatticeInAPeriodicCellFollowsOneP
 // test_periodic_cell.cpp): under p = 300 the cell shrinks until the overlaps carry it.
 TEST(DistributedSimulation, ADriftingLatticeInAPressureControlledCellFollowsOneProcessToRounding) {
   expectTheLatticeFollowsOneProcess(300.0);
+}
+
+// Lees–Edwards: the ranks' boxes span x (across which the images slide) and are cut along y,
+// so the contacts through the sheared faces join grains of two ranks; a ghost copied across
+// such a face is the owner's grain's image, with the image's velocity. The lattice is sheared
+// at 0.01 / s for 1.4 s (4 000 steps): the springs of the contacts across y load to k_t x
+// 0.01 x 0.98 x 1.4 = 68 < mu k_n overlap = 80, they stick, and no contact opens.
+TEST(DistributedSimulation, ADriftingLatticeInAShearedCellFollowsOneProcessToRounding) {
+  expectTheLatticeFollowsOneProcess(0.0, 0.01);
 }
 
 TEST(DistributedSimulation, FrictionalPlatesPouredOnAFloorFollowOneProcessBitForBit) {
@@ -374,6 +415,107 @@ TEST(DistributedSimulation, ARadialCompactionOfHexapodsIsOneProcessesBitForBitOn
     }
     // Between two cuts a rank's count drifts by the grains crossing its faces: a few.
     EXPECT_LE(worstBalance, 1.05 + 4.0 / (200.0 / ranks())) << "most grains owned / mean";
+  }
+}
+
+/// Spheres and rounded cubes poured by two inlets (batches at intervals, from t = 0) onto a
+/// floor tilted by 0.35 rad down towards +x, between side walls, frictional (mu = 0.2 <
+/// tan 0.35 = 0.365: the cubes slide, the spheres roll), and taken away by an outlet at x > 3;
+/// 40 spheres lie there from the start.
+CaseDescription pourAndDrain() {
+  CaseDescription c;
+  c.shapes.push_back(makeSphere(0.25));
+  c.shapes.push_back(makeBox(Vec3::Constant(0.3), 0.05, "cube"));
+  for (Shape& s : c.shapes) moveToPrincipalFrame(s);
+  LinearSpringDashpot law;
+  law.normalStiffness = 2e3;
+  law.restitution = 0.5;
+  law.friction = 0.2;
+  law.tangentialStiffness = 1e3;
+  c.law = law;
+  c.gravity = Vec3(0.0, 0.0, -9.81);
+  const double tilt = 0.35;
+  c.boundaries.push_back(Wall{Vec3::Zero(), Vec3(std::sin(tilt), 0.0, std::cos(tilt)), Vec3::Zero()});
+  c.boundaries.push_back(Wall{Vec3(0.0, -1.5, 0.0), Vec3::UnitY(), Vec3::Zero()});
+  c.boundaries.push_back(Wall{Vec3(0.0, 1.5, 0.0), -Vec3::UnitY(), Vec3::Zero()});
+  c.boundaries.push_back(Wall{Vec3(-5.0, 0.0, 0.0), Vec3::UnitX(), Vec3::Zero()});
+  Inlet spheres;
+  spheres.shape = 0;
+  spheres.region.boxMin = Vec3(-4.8, -1.4, 2.4);
+  spheres.region.boxMax = Vec3(-2.0, 1.4, 3.6);
+  spheres.batch = 15;
+  spheres.interval = 0.2;
+  spheres.total = 150;
+  spheres.maxSpeed = 0.5;
+  spheres.maxAngularSpeed = 2.0;
+  spheres.seed = 3;
+  c.boundaries.push_back(spheres);
+  Inlet cubes = spheres;
+  cubes.shape = 1;
+  cubes.region.boxMin = Vec3(-2.5, -1.4, 2.4);  // overlaps the spheres' region: cubes placed among them
+  cubes.region.boxMax = Vec3(0.0, 1.4, 3.6);
+  cubes.batch = 8;
+  cubes.interval = 0.25;
+  cubes.start = 0.1;
+  cubes.total = 60;
+  cubes.seed = 4;
+  c.boundaries.push_back(cubes);
+  Outlet outlet;
+  outlet.region.boxMin = Vec3(3.0, -10.0, -10.0);
+  outlet.region.boxMax = Vec3(10.0, 10.0, 10.0);
+  c.boundaries.push_back(outlet);
+  RandomInsertion lying;
+  lying.shape = 0;
+  lying.count = 40;
+  lying.region.boxMin = Vec3(-4.5, -1.4, 1.7);
+  lying.region.boxMax = Vec3(2.5, 1.4, 2.2);
+  c.insertions.push_back(lying);
+  c.seed = 5;
+  return c;
+}
+
+// Inlets and outlets over ranks (stage 2b): every rank counts each grain an outlet takes in
+// id order and renumbers the grains left as one process does; every rank places each batch
+// among the grains near the inlet gathered by id, and keeps the new grains in its box. Then
+// the grains, their ids, the counts of grains and mass taken and poured are one process's
+// bit for bit, every grain owned once at every step; the bookkeeping closes: grains = 40 +
+// poured - taken.
+TEST(DistributedSimulation, GrainsPouredByInletsAndTakenByAnOutletAreOneProcesssBitForBit) {
+  const CaseDescription c = pourAndDrain();
+  Simulation serial = setUp(c);
+  serial.initialize();
+  DistributedSimulation run(MPI_COMM_WORLD, setUp(c), Decomposition::balanced());
+  run.initialize();
+  double largest = 0.0;
+  int badSteps = 0;
+  long contactSteps = 0;  // grain contacts summed over the steps
+  const int steps = static_cast<int>(5.0 / serial.timeStep());
+  for (int s = 0; s < steps; ++s) {
+    serial.step();
+    run.step();
+    contactSteps += static_cast<long>(serial.grainContacts().size());
+    badSteps += !eachGrainOwnedOnce(run, serial.grains().size());
+    badSteps += !ghostsAreTheirOwnersGrains(run);
+    if (s % 100 == 99) largest = std::max(largest, largestDifference(run.gatherOwned(), serial.grains()));
+  }
+  EXPECT_EQ(badSteps, 0) << "steps where a grain was lost, owned twice, numbered otherwise than in one process, "
+                            "or had a ghost of another id";
+  EXPECT_NO_THROW(run.restartState());  // its contacts name the grains by id
+  EXPECT_EQ(largest, 0.0);
+  const auto& ran = run.local().boundaries();
+  const auto& one = serial.boundaries();
+  const Outlet& outlet = std::get<Outlet>(one[6]);
+  const double poured = std::get<Inlet>(one[4]).inserted + std::get<Inlet>(one[5]).inserted;
+  EXPECT_EQ(std::get<Outlet>(ran[6]).removed, outlet.removed);
+  EXPECT_EQ(std::get<Outlet>(ran[6]).removedMass, outlet.removedMass);
+  EXPECT_EQ(std::get<Inlet>(ran[4]).inserted, std::get<Inlet>(one[4]).inserted);
+  EXPECT_EQ(std::get<Inlet>(ran[5]).inserted, std::get<Inlet>(one[5]).inserted);
+  EXPECT_EQ(serial.grains().size(), 40 + poured - outlet.removed);
+  EXPECT_GT(poured, 150.0) << "the inlets poured too little";
+  EXPECT_GT(outlet.removed, 20.0) << "too few grains reached the outlet";
+  EXPECT_GT(contactSteps, 20L * steps) << "the grains hardly touch";
+  if (ranks() > 1) {
+    EXPECT_GT(migrationsOf(run), 20) << "the grains roll across the boxes";
   }
 }
 

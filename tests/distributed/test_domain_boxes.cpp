@@ -7,7 +7,9 @@
 //  - the distance to a box is the Euclidean gap, 0 inside, through the periodic faces the
 //    shorter way round;
 //  - a bisection gives every rank the same number of centres to one, and is a partition
-//    (each centre in one box, at distance 0 from it and > 0 from the others' interiors).
+//    (each centre in one box, at distance 0 from it and > 0 from the others' interiors);
+//  - an axis that may not be cut (a sheared cell's x) is spanned by every box, grid or
+//    bisection, however far the domain or the centres stretch along it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,6 +26,31 @@ TEST(DomainBoxes, TheCountsCutTheLeastInterface) {
   EXPECT_EQ(gridCountsFor(8, Vec3(2, 2, 2)), (std::array<int, 3>{2, 2, 2}));
   EXPECT_EQ(gridCountsFor(4, Vec3(8, 8, 1)), (std::array<int, 3>{2, 2, 1}));
   EXPECT_THROW(gridCountsFor(0, Vec3(1, 1, 1)), std::invalid_argument);
+}
+
+TEST(DomainBoxes, AnAxisThatMayNotBeCutIsSpannedByEveryBox) {
+  const std::array<bool, 3> notX{false, true, true};
+  EXPECT_EQ(gridCountsFor(2, Vec3(8, 4, 1), notX), (std::array<int, 3>{1, 2, 1}));
+  EXPECT_EQ(gridCountsFor(6, Vec3(8, 6, 1), notX), (std::array<int, 3>{1, 6, 1}));
+  EXPECT_EQ(gridCountsFor(1, Vec3(8, 2, 1), {false, false, false}), (std::array<int, 3>{1, 1, 1}));
+  EXPECT_THROW(gridCountsFor(2, Vec3(1, 1, 1), {false, false, false}), std::invalid_argument);
+  // Centres spread most along x: a free bisection cuts x, this one y and z only.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> centres(500);
+  for (Vec3& c : centres) c = Vec3(10 * u(rng), 2 * u(rng), 1 * u(rng));
+  const std::array<bool, 3> periodic{true, true, true};
+  const DomainBoxes free = DomainBoxes::bisection(Vec3::Zero(), Vec3(10, 2, 1), periodic, 4, centres);
+  const DomainBoxes spanning = DomainBoxes::bisection(Vec3::Zero(), Vec3(10, 2, 1), periodic, 4, centres, notX);
+  int freeOwnersChange = 0;
+  for (const Vec3& c : centres)
+    for (double x : {0.0, 2.5, 5.0, 7.5}) {
+      const Vec3 moved(x, c.y(), c.z());
+      EXPECT_EQ(spanning.owner(moved), spanning.owner(c));
+      for (int r = 0; r < 4; ++r) EXPECT_EQ(spanning.distance(moved, r), spanning.distance(c, r));
+      freeOwnersChange += free.owner(moved) != free.owner(c);
+    }
+  EXPECT_GT(freeOwnersChange, 0) << "the free bisection does not cut x: the case tests nothing";
 }
 
 TEST(DomainBoxes, EveryPointHasTheOwnerOfTheBoxHoldingIt) {
