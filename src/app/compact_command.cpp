@@ -82,6 +82,7 @@ Command addCompactCommand(CLI::App& app) {
             if (rankCount() > 1) {  // mpirun -n N rdem compact: each phase over the ranks, rank 0 writes
               run.systemOf = steppedSystemOf;
               run.writes = thisRank() == 0;
+              run.fromWriter = [](bool yes) { return largestOverRanks(yes ? 1 : 0) != 0; };
             }
             installInterruptHandlers();
             try {

@@ -44,7 +44,15 @@ struct CompactionRun {
   std::function<std::unique_ptr<SteppedSystem>(Simulation&)> systemOf;
   /// Whether this process writes the output directory (over ranks: rank 0 only).
   bool writes = true;
+  /// Over ranks, collective: the writing process's yes or no, on every process (the others'
+  /// value is ignored): what it found in the output directory. Empty: this process's own.
+  std::function<bool(bool)> fromWriter;
 };
+
+/// The writing process's answer (CompactionRun::fromWriter), or `yes` in one process.
+inline bool writersAnswer(const CompactionRun& run, bool yes) {
+  return run.fromWriter ? run.fromWriter(run.writes && yes) : yes;
+}
 
 /// Runs it (or, with `resume`, continues it: the results are then bitwise those of the run
 /// straight through at the same thread count); returns the summary (also written). Throws SimulationError when the run

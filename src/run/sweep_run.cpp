@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
@@ -62,10 +63,11 @@ std::vector<CompactionRun> sweepPoints(const CompactionOptions& options) {
 
 CompactionSummary runSweepPoint(const CompactionRun& run, void (*log)(const std::string&)) {
   // Held from the look at the folder to the end of the run: a second process given the same
-  // point waits, then finds it done.
-  const DirectoryLock lock(run.outDirectory, run.quiet ? nullptr : logWaiting);
+  // point waits, then finds it done. Over ranks the writing rank alone holds it, and looks.
+  std::optional<DirectoryLock> lock;
+  if (run.writes) lock.emplace(run.outDirectory, run.quiet ? nullptr : logWaiting);
   const std::string summary = (fs::path(run.outDirectory) / "summary.json").string();
-  if (fs::exists(summary)) {
+  if (writersAnswer(run, fs::exists(summary))) {
     CompactionSummary done = readSummary(summary);
     refuseOtherPhysics(summary, done, run);
     if (log) log(run.outDirectory + " already done, skipped");
@@ -78,7 +80,7 @@ CompactionSummary runOrResumeCompaction(const CompactionRun& run, void (*log)(co
   const std::string checkpointFile = checkpointPath(run.outDirectory);
   Checkpoint checkpoint;
   CompactionRun point = run;
-  if (fs::exists(checkpointFile)) {
+  if (writersAnswer(run, fs::exists(checkpointFile))) {
     checkpoint = readCheckpoint(checkpointFile);
     if (CompactionOptions::fromJson(checkpoint.options, checkpointFile).physicsJson() !=
         CompactionOptions::fromJson(run.optionsJson, checkpointFile).physicsJson())

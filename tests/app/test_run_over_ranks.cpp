@@ -8,7 +8,8 @@
 // the same step, saved; a blow-up on a rank names the grains as one process does and ends
 // every rank; a command that cannot run over ranks is refused before anything is written.
 // `mpirun -n N rdem compact` writes one process's summary, time series (but neighbor_pairs)
-// and state; so does a run whose inlet pours grains that an outlet takes away.
+// and state, also as a sweep point (--continue, which skips it once done); so does a run whose
+// inlet pours grains that an outlet takes away.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -258,12 +259,21 @@ TEST_F(RunOverRanks, CompactWritesTheSummaryOfOneProcessThroughBothPhasesOnTwoAn
   for (int ranks : {2, 3}) {
     SCOPED_TRACE(std::to_string(ranks) + " ranks");
     const fs::path out = dir_ / ("ranks" + std::to_string(ranks));
-    const Outcome o = runOnRanks(ranks, args + out.string());
+    // On 2 ranks as a sweep point's line (--continue): the folder is locked by rank 0 alone.
+    const std::string point = ranks == 2 ? " --continue" : "";
+    const Outcome o = runOnRanks(ranks, args + out.string() + point);
     ASSERT_EQ(o.exitCode, 0) << o.stderrText;
     EXPECT_EQ(withoutTimings(out / "summary.json"), withoutTimings(one / "summary.json"));
     EXPECT_EQ(withoutNeighborPairs(out / "timeseries.csv"), withoutNeighborPairs(one / "timeseries.csv"));
     EXPECT_EQ(withoutDirectory(out / "state.toml"), withoutDirectory(one / "state.toml"));
   }
+  // The point done: --continue over ranks finds its summary and leaves it as it was.
+  const fs::path done = dir_ / "ranks2";
+  const std::string before = read(done / "summary.json");
+  const Outcome again = runOnRanks(2, args + done.string() + " --continue");
+  ASSERT_EQ(again.exitCode, 0) << again.stderrText;
+  EXPECT_NE(again.stderrText.find("already done, skipped"), std::string::npos) << again.stderrText;
+  EXPECT_EQ(read(done / "summary.json"), before);
 }
 
 // Spheres poured by an inlet down a tilted floor into an outlet: the time series (its
