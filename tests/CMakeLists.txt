@@ -166,13 +166,23 @@ if(RDEM_MPI_BUILT)
     list(APPEND mpi_environment "ASAN_OPTIONS=detect_leaks=0")
   endif()
   find_program(RDEM_PVPYTHON pvpython)
+  # The examples' cases (settled for thousands of steps first) are the slow part: their own
+  # test, out of the unit label.
+  set(mpi_examples "*TheExamples*")
   foreach(ranks IN LISTS mpi_rank_counts)
     set(vtk_dir ${CMAKE_BINARY_DIR}/mpi_vtk_${ranks})
     add_test(NAME Mpi.DistributedSimulationOn${ranks}Ranks
       COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:rdem_mpi_tests>
-              --gtest_filter=${mpi_filter})
+              --gtest_filter=${mpi_filter}-${mpi_examples})
     set_tests_properties(Mpi.DistributedSimulationOn${ranks}Ranks PROPERTIES LABELS "unit;mpi" TIMEOUT 900
       PROCESSORS ${ranks} ENVIRONMENT "${mpi_environment};RDEM_MPI_VTK_DIR=${vtk_dir}" FIXTURES_SETUP mpi_vtk_${ranks})
+    if(NOT RDEM_SANITIZE)
+      add_test(NAME Mpi.TheExamplesOn${ranks}Ranks
+        COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:rdem_mpi_tests>
+                --gtest_filter=${mpi_examples})
+      set_tests_properties(Mpi.TheExamplesOn${ranks}Ranks PROPERTIES LABELS "validation;mpi" TIMEOUT 900
+        PROCESSORS ${ranks} ENVIRONMENT "${mpi_environment}")
+    endif()
     # The parallel series it wrote, opened in ParaView as one dataset (release builds).
     if(RDEM_PVPYTHON AND NOT RDEM_SANITIZE)
       add_test(NAME Mpi.ParaViewOpensTheSeriesOf${ranks}RanksAsOneProcesssFrame
