@@ -131,6 +131,10 @@ void DistributedSimulation::exchangeStage() {
     std::sort(taken.begin(), taken.end(), [](const Taken& a, const Taken& b) { return a.id < b.id; });
     for (const Taken& t : taken) sim_.countTaken(t.outlet, t.mass);
   }
+  bool pours = false;  // alike on every rank: the same time and inlets
+  for (const Boundary& b : boundaries)
+    if (const Inlet* inlet = std::get_if<Inlet>(&b)) pours = pours || inlet->dueAt(sim_.time()) > 0;
+  if (taken.empty() && !pours) return;  // most steps
   std::vector<long> takenIds(taken.size());
   for (size_t k = 0; k < taken.size(); ++k) takenIds[k] = taken[k].id;
   std::vector<int> removed;
