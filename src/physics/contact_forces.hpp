@@ -151,6 +151,18 @@ inline ContactKinematics boundaryContactKinematics(const Contact& c, const Grain
   return k;
 }
 
+/// The law's repulsive force on grain i at grain contact c (its tangential spring advanced),
+/// j's centre and velocity those of the image touched; `k` receives the contact's kinematics
+/// (R* set when the law or `wantsCurvature` asks for it). Cohesion's pull is not included.
+template <class Law, class Curvature>
+ContactForce grainRepulsion(const Law& law, const Cohesion& cohesion, Contact& c, const GrainSet& grains, double dt,
+                            const Vec3& centreJ, const Vec3& velocityJ, bool wantsCurvature, Curvature curvature,
+                            ContactKinematics& k) {
+  k = grainContactKinematics(c, grains, dt, centreJ, velocityJ);
+  if (Law::usesCurvature || wantsCurvature) k.curvatureRadius = curvature(c);
+  return repulsiveForce(law, cohesion, k, c.tangentialSpring);
+}
+
 /// What a grain contact does to its two grains, in 72 contiguous bytes for the gather:
 /// `force` on i (j receives -force) and the torque about each centre of mass.
 struct PairWrench {
@@ -189,9 +201,8 @@ void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohes
       imageVelocity = grains.velocity[c.j] + lattice.shiftVelocity(c.geometry.image);
       velocityJ = &imageVelocity;
     }
-    ContactKinematics kinematics = grainContactKinematics(c, grains, dt, *centreJ, *velocityJ);
-    if (Law::usesCurvature || resists) kinematics.curvatureRadius = curvature(c);
-    ContactForce f = repulsiveForce(law, cohesion, kinematics, c.tangentialSpring);
+    ContactKinematics kinematics;
+    ContactForce f = grainRepulsion(law, cohesion, c, grains, dt, *centreJ, *velocityJ, resists, curvature, kinematics);
     Vec3 couple = Vec3::Zero();
     if (resists) [[unlikely]]
       couple = resistanceTorque(law, rolling, kinematics, f.normal,
@@ -250,6 +261,24 @@ void evaluateGrainContactForces(const ForceLaw& law, const MaterialSet& material
                                             dt, lattice, wrenches, weigh, curvature);
       },
       law);
+}
+
+/// The wrenches of point-grain contacts whose forces are already stored (normalForce,
+/// tangentialForce: Simulation's point narrow phase evaluates the law where it finds the
+/// contact, for laws without history). A point grain's contact point lies on the line of
+/// the two centres, so the normal force has no torque about either centre: only the
+/// tangential force turns them (none for the frictionless laws that take this path). The
+/// torque is zero exactly, not up to rounding, so frictionless spheres keep omega = 0.
+inline void pointContactWrenches(const std::vector<Contact>& contacts, const GrainSet& grains,
+                                 const PeriodicLattice& lattice, std::vector<PairWrench>& wrenches) {
+  wrenches.resize(contacts.size());
+  parallelFor(static_cast<long>(contacts.size()), [&](long k) {
+    const Contact& c = contacts[k];
+    PairWrench& w = wrenches[k];
+    w.force = c.normalForce * c.geometry.normal + c.tangentialForce;
+    w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(c.tangentialForce);
+    w.torqueOnJ = (partnerCentre(c, grains, lattice) - c.geometry.point).cross(c.tangentialForce);
+  });
 }
 
 /// Boundary contacts: partnerVelocity(c) gives the boundary's velocity at the contact,

@@ -29,11 +29,14 @@ void halfKick(GrainSet& grains, double dt) {
 void freeRotation(Quat& q, const Vec3& angularMomentumWorld, const Vec3& inertia, double dt) {
   if (isIsotropic(inertia)) {
     // A spherical top (spheres, hexapods, cubes): omega = L / I is constant, and the exact
-    // flow is one rotation by |omega| dt about it (one sincos instead of five).
+    // flow is one rotation by |omega| dt about it (one sincos instead of five). At rest
+    // (frictionless spheres keep omega = 0 exactly) q is left as it is.
     const Vec3 omega = angularMomentumWorld / inertia.x();
     const double rate = omega.norm();
-    if (rate * dt > 0.0) q = Quat(Eigen::AngleAxisd(rate * dt, omega / rate)) * q;
-    q.normalize();
+    if (rate * dt > 0.0) {
+      q = Quat(Eigen::AngleAxisd(rate * dt, omega / rate)) * q;
+      q.normalize();
+    }
     return;
   }
   Vec3 body = q.conjugate() * angularMomentumWorld;

@@ -370,92 +370,12 @@ void Simulation::detectContacts() {
     }
   }
   StageTimer timer(times_.narrowPhase);
-  const auto& pairs = neighbors_.pairs();
-  const auto& images = neighbors_.images();
-  const bool periodic = lattice_.any();
-  if (pointsOnly_) {
-    // Spheres only: every pair has one possible contact, found without the candidates.
-    // A point grain has one posed vertex, so grain g's is allVertices()[g]; its radius is
-    // pointRadii_[g]. The loop reads those two arrays and the centres, nothing else.
-    const Vec3* x = posed_.allVertices().data();
-    const Vec3* centre = posed_.centers().data();
-    const double* r = pointRadii_.data();
-    // Instantiated with and without periodic images, so that the plain loop pays nothing.
-    const auto pointPairs = [&](auto periodicImages) {
-      grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
-        const auto [i, j] = pairs[p];
-        constexpr int kAhead = 8;  // the partner's posed vertex is the loop's random access
-        if (p + kAhead < static_cast<int>(pairs.size())) {
-          const int ahead = pairs[p + kAhead].second;
-          __builtin_prefetch(x + ahead);
-          __builtin_prefetch(r + ahead);
-        }
-        ContactGeometry g;
-        if constexpr (decltype(periodicImages)::value) {  // j's image across the cell's faces
-          const Vec3 shift = lattice_.shift(images[p]);
-          if (!pointContact(x[i], r[i], centre[i], Vec3(x[j] + shift), r[j], Vec3(centre[j] + shift), cohesion_.range,
-                            g))
-            return;
-          g.image = images[p];
-        } else if (!pointContact(x[i], r[i], centre[i], x[j], r[j], centre[j], cohesion_.range, g)) {
-          return;
-        }
-        out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
-      });
-    };
-    if (periodic)
-      pointPairs(std::true_type{});
-    else
-      pointPairs(std::false_type{});
-  } else {
-    const auto shapePairs = [&](auto periodicImages) {
-      grainContacts_.fill(
-          static_cast<int>(pairs.size()),
-          [&](int p, std::vector<Contact>& out) {
-            thread_local std::vector<ContactGeometry> found;
-            found.clear();
-            const auto [i, j] = pairs[p];
-            // The partner's vertices are the one random access of the loop: fetch them ahead.
-            constexpr int kAhead = 4;
-            if (p + kAhead < static_cast<int>(pairs.size())) {
-              const auto [iAhead, jAhead] = pairs[p + kAhead];
-              if (features_.mayTouch(p + kAhead, iAhead, jAhead)) posed_.prefetch(jAhead);
-            }
-            if (!features_.mayTouch(p, i, j)) return;  // every candidate is still out of reach
-            bool image = false;
-            if constexpr (decltype(periodicImages)::value) image = !isOrigin(images[p]);
-            const PosedShape b = image ? imageOf(j, images[p]) : posed_.view(j);
-            if (!features_.skipping()) {
-              findContacts(posed_.view(i), b, cohesion_.range, features_.begin(p), features_.end(p), found, nullptr,
-                           handover_);
-            } else {
-              CandidateSkips skips = features_.skipsOf(p, i, j);
-              findContacts(posed_.view(i), b, cohesion_.range, features_.begin(p), features_.end(p), found, &skips,
-                           handover_);
-              features_.recordSkips(p, skips);
-            }
-            for (ContactGeometry& g : found) {
-              if (image) g.image = images[p];
-              out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
-            }
-          },
-          [&](long p) {
-            // Work of the pairs before p: their candidates, and a fixed cost per pair. Slices of
-            // equal work keep both threads busy to the end (dense and dilute regions differ).
-            return static_cast<size_t>(features_.begin(static_cast<size_t>(p)) - features_.begin(0)) +
-                   2 * static_cast<size_t>(p);
-          });
-    };
-    if (periodic)
-      shapePairs(std::true_type{});
-    else
-      shapePairs(std::false_type{});
-  }
-  // A law without tangential history (frictionless) and without rolling resistance leaves
-  // every spring at zero: nothing to carry over.
-  bool keepsHistory = rolling_.active() || std::visit([](const auto& law) { return law.keepsHistory(); }, law_);
-  for (const ForceLaw& pair : materials_.pairLaws)
-    keepsHistory = keepsHistory || std::visit([](const auto& law) { return law.keepsHistory(); }, pair);
+  const bool keepsHistory = lawsKeepHistory();
+  pointForcesFound_ = pointsOnly_ && !keepsHistory && !rolling_.active();
+  if (pointsOnly_)
+    findPointContacts(pointForcesFound_);
+  else
+    findShapeContacts();
   if (keepsHistory) grainContacts_.carryOverHistory(!rebuilt);
   boundaryContacts_.fill(grains_.size(), [&](int g, std::vector<Contact>& out) {
     thread_local std::vector<ContactGeometry> found;
@@ -469,13 +389,136 @@ void Simulation::detectContacts() {
   if (keepsHistory) boundaryContacts_.carryOverHistory(true);
 }
 
+bool Simulation::lawsKeepHistory() const {
+  // A law without tangential history (frictionless) and without rolling resistance leaves
+  // every spring at zero: nothing to carry over.
+  bool keeps = rolling_.active() || std::visit([](const auto& law) { return law.keepsHistory(); }, law_);
+  for (const ForceLaw& pair : materials_.pairLaws)
+    keeps = keeps || std::visit([](const auto& law) { return law.keepsHistory(); }, pair);
+  return keeps;
+}
+
+void Simulation::findPointContacts(bool withForces) {
+  // Spheres only: every pair has one possible contact, found without the candidates.
+  // A point grain has one posed vertex, so grain g's is allVertices()[g]; its radius is
+  // pointRadii_[g]. The loop reads those two arrays and the centres, nothing else, and,
+  // `withForces` (a law without history), the velocities: the law is evaluated where the
+  // contact is found, so that computeForces() does not walk the contacts again.
+  const auto& pairs = neighbors_.pairs();
+  const auto& images = neighbors_.images();
+  const Vec3* x = posed_.allVertices().data();
+  const Vec3* centre = posed_.centers().data();
+  const double* r = pointRadii_.data();
+  // Instantiated with and without periodic images, so that the plain loop pays nothing,
+  // and with and without the law (`laws` a PairLaws, or nullptr).
+  const auto pointPairs = [&](auto periodicImages, const auto* laws) {
+    constexpr bool periodic = decltype(periodicImages)::value;
+    constexpr bool forces = !std::is_same_v<decltype(laws), const std::nullptr_t*>;
+    grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
+      const auto [i, j] = pairs[p];
+      constexpr int kAhead = 8;  // the partner's posed vertex is the loop's random access
+      if (p + kAhead < static_cast<int>(pairs.size())) {
+        const int ahead = pairs[p + kAhead].second;
+        __builtin_prefetch(x + ahead);
+        __builtin_prefetch(r + ahead);
+        if constexpr (forces) __builtin_prefetch(grains_.velocity.data() + ahead);
+      }
+      Vec3 xj = x[j], centreJ = centre[j];
+      if constexpr (periodic) {  // j's image across the cell's faces
+        const Vec3 shift = lattice_.shift(images[p]);
+        xj += shift;
+        centreJ += shift;
+      }
+      Contact c{i, j, ContactGeometry{}, Vec3::Zero(), 0.0, Vec3::Zero()};
+      if (!pointContact(x[i], r[i], centre[i], xj, r[j], centreJ, cohesion_.range, c.geometry)) return;
+      if constexpr (periodic) c.geometry.image = images[p];
+      if constexpr (forces) {
+        Vec3 velocityJ = grains_.velocity[j];
+        if constexpr (periodic) velocityJ += lattice_.shiftVelocity(images[p]);
+        ContactKinematics k;
+        ContactForce f = grainRepulsion(
+            laws->betweenGrains(i, j), cohesion_, c, grains_, dt_, centreJ, velocityJ, false,
+            [&](const Contact& contact) { return grainContactCurvature(contact); }, k);
+        if (cohesion_.active()) [[unlikely]]
+          f.normal += cohesion_.normalForce(k.overlap);
+        c.normalForce = f.normal;
+        c.tangentialForce = f.tangential;
+      }
+      out.push_back(c);
+    });
+  };
+  const auto withLaws = [&](auto periodicImages) {
+    if (!withForces) return pointPairs(periodicImages, static_cast<const std::nullptr_t*>(nullptr));
+    std::visit(
+        [&](const auto& law) {
+          const auto laws = materials_.lawsFor(law, grains_);
+          pointPairs(periodicImages, &laws);
+        },
+        law_);
+  };
+  if (lattice_.any())
+    withLaws(std::true_type{});
+  else
+    withLaws(std::false_type{});
+}
+
+void Simulation::findShapeContacts() {
+  const auto& pairs = neighbors_.pairs();
+  const auto& images = neighbors_.images();
+  const auto shapePairs = [&](auto periodicImages) {
+    grainContacts_.fill(
+        static_cast<int>(pairs.size()),
+        [&](int p, std::vector<Contact>& out) {
+          thread_local std::vector<ContactGeometry> found;
+          found.clear();
+          const auto [i, j] = pairs[p];
+          // The partner's vertices are the one random access of the loop: fetch them ahead.
+          constexpr int kAhead = 4;
+          if (p + kAhead < static_cast<int>(pairs.size())) {
+            const auto [iAhead, jAhead] = pairs[p + kAhead];
+            if (features_.mayTouch(p + kAhead, iAhead, jAhead)) posed_.prefetch(jAhead);
+          }
+          if (!features_.mayTouch(p, i, j)) return;  // every candidate is still out of reach
+          bool image = false;
+          if constexpr (decltype(periodicImages)::value) image = !isOrigin(images[p]);
+          const PosedShape b = image ? imageOf(j, images[p]) : posed_.view(j);
+          if (!features_.skipping()) {
+            findContacts(posed_.view(i), b, cohesion_.range, features_.begin(p), features_.end(p), found, nullptr,
+                         handover_);
+          } else {
+            CandidateSkips skips = features_.skipsOf(p, i, j);
+            findContacts(posed_.view(i), b, cohesion_.range, features_.begin(p), features_.end(p), found, &skips,
+                         handover_);
+            features_.recordSkips(p, skips);
+          }
+          for (ContactGeometry& g : found) {
+            if (image) g.image = images[p];
+            out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
+          }
+        },
+        [&](long p) {
+          // Work of the pairs before p: their candidates, and a fixed cost per pair. Slices of
+          // equal work keep both threads busy to the end (dense and dilute regions differ).
+          return static_cast<size_t>(features_.begin(static_cast<size_t>(p)) - features_.begin(0)) +
+                 2 * static_cast<size_t>(p);
+        });
+  };
+  if (lattice_.any())
+    shapePairs(std::true_type{});
+  else
+    shapePairs(std::false_type{});
+}
+
 void Simulation::computeForces() {
   StageTimer timer(times_.forces);
-  evaluateGrainContactForces(
-      law_, materials_, cohesion_, rolling_, grainContacts_.contacts(), grainContacts_.angularSprings(), grains_, dt_,
-      lattice_, grainWrenches_,
-      [&](const Contact& c) { return contactWeight(posed_.view(c.i), partnerView(c), c.geometry); },
-      [&](const Contact& c) { return grainContactCurvature(c); });
+  if (pointForcesFound_)
+    pointContactWrenches(grainContacts_.contacts(), grains_, lattice_, grainWrenches_);
+  else
+    evaluateGrainContactForces(
+        law_, materials_, cohesion_, rolling_, grainContacts_.contacts(), grainContacts_.angularSprings(), grains_, dt_,
+        lattice_, grainWrenches_,
+        [&](const Contact& c) { return contactWeight(posed_.view(c.i), partnerView(c), c.geometry); },
+        [&](const Contact& c) { return grainContactCurvature(c); });
   evaluateBoundaryContactForces(
       law_, materials_, cohesion_, rolling_, boundaryContacts_.contacts(), boundaryContacts_.angularSprings(), grains_,
       dt_,

@@ -72,19 +72,23 @@ TEST_F(Resume, CompactionStoppedAtACheckpointEndsAsTheRunStraightThrough) {
 
 // A compaction's stiffening phase (--stiffen, default 10) continues a resume too: a run stopped
 // in its soft phase and one stopped in its stiffened phase (whose checkpoint holds the soft
-// phase's record) both end as the run straight through, which stiffens at step 13 600.
+// phase's record) both end as the run straight through. The stops are placed from the
+// straight run's summary: 3 600 steps before it stiffens, and halfway through the stiff phase.
 TEST_F(Resume, ACompactionStoppedOnEitherSideOfItsStiffeningEndsAsTheRunStraightThrough) {
   const std::string spheres = "compact --np 60 --periodic --seed 4 --quiet --checkpoint-every 5000 ";
   const fs::path straight = dir_ / "straight";
   ASSERT_EQ(runRdem(spheres + "--out " + straight.string()).exitCode, 0);
-  const std::string summary = slurp(straight / "summary.json");
-  ASSERT_NE(summary.find("\"steps_soft\": 13600"), std::string::npos) << summary;
+  const nlohmann::json summary = nlohmann::json::parse(slurp(straight / "summary.json"));
+  const long soft = summary.at("steps_soft").get<long>(), total = summary.at("steps").get<long>();
+  ASSERT_GT(soft, 5000) << summary.dump();           // a checkpoint before the stiffening
+  ASSERT_GT(total, soft + 10000) << summary.dump();  // and after it
+  const long before = (soft - 3600) / 100 * 100, after = (soft + total) / 200 * 100;
   // The third: the stiffened phase's record as the first builds with it wrote it, six keys.
-  for (const auto& [stopAt, sixKeys] : {std::pair{10000L, false}, {30000L, false}, {30000L, true}}) {
+  for (const auto& [stopAt, sixKeys] : {std::pair{before, false}, {after, false}, {after, true}}) {
     const fs::path split = dir_ / ("split" + std::to_string(stopAt) + (sixKeys ? "_six_keys" : ""));
     ASSERT_EQ(runRdem(spheres + "--max-steps " + std::to_string(stopAt) + " --out " + split.string()).exitCode, 0);
     const std::string file = (split / "checkpoint.bin").string();
-    EXPECT_EQ(rdem::readCheckpoint(file).phase.empty(), stopAt < 13600);
+    EXPECT_EQ(rdem::readCheckpoint(file).phase.empty(), stopAt < soft);
     if (sixKeys) {
       rdem::Checkpoint saved = rdem::readCheckpoint(file);
       const nlohmann::json soft = nlohmann::json::parse(saved.phase);

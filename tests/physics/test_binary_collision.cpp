@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "simulation/simulation.hpp"
 #include "support/analytic_shapes.hpp"
@@ -116,3 +117,47 @@ TEST_P(BinaryCollision, RestitutionAndDurationMatchTheClampedClosedForm) {
 
 INSTANTIATE_TEST_SUITE_P(SphereSphereAndSphereWall, BinaryCollision,
                          ::testing::Combine(::testing::Bool(), ::testing::Values(0.1, 0.3, 0.5, 0.7, 0.9, 1.0)));
+
+// An oblique frictionless collision of two spheres (impact parameter 0.63 d, e_n = 0.5).
+// The force acts along the line of the two centres, through both: in exact arithmetic it
+// exerts no torque on either sphere, and it conserves the orbital angular momentum
+// sum m x × v about any point. Velocity Verlet keeps both: the kicks add m x × F dt/2 = 0
+// summed over the pair (F_ij = -F_ji, both along x_i - x_j), the drifts m v dt × v = 0.
+// So the angular velocities must stay exactly zero (the point narrow phase's wrenches take
+// the torque of the tangential force only), and the orbital angular momentum must be kept
+// to rounding: each step rounds each grain's m x × v by a few eps |m x||v|, at most
+// steps × eps × sum m |x||v| in all (|x| and |v| do not grow here).
+TEST(ObliqueCollision, FrictionlessSpheresExertNoTorqueAndKeepTheOrbitalAngularMomentum) {
+  Simulation sim;
+  LinearSpringDashpot law;
+  law.normalStiffness = kStiffness;
+  law.restitution = 0.5;
+  sim.setForceLaw(law);
+  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  const double b = 0.6 * 2.0 * kRadius;
+  sim.addGrain(sphere, Vec3(-1.2, 0.5 * b, 0.1), Quat::Identity(), Vec3(0.5 * kSpeed, 0, 0));
+  sim.addGrain(sphere, Vec3(1.2, -0.5 * b, -0.1), Quat::Identity(), Vec3(-0.5 * kSpeed, 0, 0));
+  const double m = 4.0 / 3.0 * kPi * std::pow(kRadius, 3);
+  const double w0 = std::sqrt(kStiffness / (0.5 * m));
+  sim.setTimeStep(kPi / w0 / 100.0);
+  sim.initialize();
+  const auto orbital = [&] {
+    Vec3 l = Vec3::Zero();
+    for (int g = 0; g < 2; ++g) l += m * sim.grains().position[g].cross(sim.grains().velocity[g]);
+    return l;
+  };
+  const Vec3 before = orbital();
+  double scale = 0.0;
+  for (int g = 0; g < 2; ++g) scale += m * sim.grains().position[g].norm() * sim.grains().velocity[g].norm();
+  long touching = 0, steps = 0;
+  while (sim.time() < 4.0) {
+    sim.step();
+    ++steps;
+    if (!sim.grainContacts().contacts().empty()) ++touching;
+    for (int g = 0; g < 2; ++g) ASSERT_EQ(sim.grains().angularVelocity[g], Vec3::Zero()) << "grain " << g;
+  }
+  EXPECT_GT(touching, 50);  // the collision happened, over more than half its 100 steps
+  const Vec3& v0 = sim.grains().velocity[0];
+  EXPECT_GT(std::abs(v0.y()), 0.1);  // and deflected the spheres
+  EXPECT_LT((orbital() - before).norm(), steps * std::numeric_limits<double>::epsilon() * scale);
+}
