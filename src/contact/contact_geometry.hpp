@@ -83,4 +83,27 @@ struct ContactGeometry {
   double overlap = 0.0;
 };
 
+/// The contact of skeleton points at `distance` apart, the one on j at `onJ`, `normal`
+/// from j to i: the overlap is distance - R_i - R_j, the point midway between the surfaces.
+inline ContactGeometry contactFrom(ContactType type, int featureI, int featureJ, const Vec3& onJ, const Vec3& normal,
+                                   double distance, double radiusA, double radiusB, double weight = 1.0) {
+  ContactGeometry c;
+  c.type = type;
+  c.weight = static_cast<float>(weight);
+  c.featureI = featureI;
+  c.featureJ = featureJ;
+  c.overlap = distance - radiusA - radiusB;
+  c.normal = normal;
+  c.point = onJ + normal * (radiusB + 0.5 * c.overlap);
+  return c;
+}
+
+/// Unit vector from j to i for skeleton points that (almost) coincide: deep
+/// interpenetration, where only the centres still tell which way to push.
+inline Vec3 centreNormal(const Vec3& centreI, const Vec3& centreJ) {
+  const Vec3 d = centreI - centreJ;
+  const double n = d.norm();
+  return n > 0.0 ? Vec3(d / n) : Vec3(Vec3::UnitZ());
+}
+
 }  // namespace rdem

@@ -11,28 +11,6 @@
 namespace rdem {
 namespace {
 
-/// The contact of skeleton points at `distance` apart, the one on j at `onJ`.
-ContactGeometry contactFrom(ContactType type, int featureI, int featureJ, const Vec3& onJ, const Vec3& normal,
-                            double distance, double radiusA, double radiusB, double weight = 1.0) {
-  ContactGeometry c;
-  c.type = type;
-  c.weight = static_cast<float>(weight);
-  c.featureI = featureI;
-  c.featureJ = featureJ;
-  c.overlap = distance - radiusA - radiusB;
-  c.normal = normal;
-  c.point = onJ + normal * (radiusB + 0.5 * c.overlap);
-  return c;
-}
-
-/// Unit vector from j to i for skeleton points that (almost) coincide: deep
-/// interpenetration, where only the centres still tell which way to push.
-Vec3 centreNormal(const Vec3& centreI, const Vec3& centreJ) {
-  const Vec3 d = centreI - centreJ;
-  const double n = d.norm();
-  return n > 0.0 ? Vec3(d / n) : Vec3(Vec3::UnitZ());
-}
-
 /// The pair being examined, with the roles of grain i (first) and j (second) fixed. Every
 /// rule returns its candidate's clearance: how much farther apart than reach its features
 /// are (a lower bound), 0 when they are within reach (CandidateSkips).
@@ -386,19 +364,6 @@ int findContacts(const PosedShape& a, const PosedShape& b, double range, const F
     skips->pairUntil = first == last ? std::numeric_limits<double>::infinity()
                                      : *std::min_element(skips->until, skips->until + (last - first));
   return static_cast<int>(out.size() - before);
-}
-
-bool pointContact(const Vec3& xa, double ra, const Vec3& ca, const Vec3& xb, double rb, const Vec3& cb, double range,
-                  ContactGeometry& out) {
-  // vertexVertex() without its Voronoi conditions (a point has no edge).
-  const double reach = ra + rb + range;
-  const Vec3 d = xa - xb;
-  const double d2 = d.squaredNorm();
-  if (d2 >= reach * reach) return false;
-  const double dist = std::sqrt(d2);
-  const Vec3 normal = dist > 0.0 ? Vec3(d / dist) : centreNormal(ca, cb);
-  out = contactFrom(ContactType::VertexVertex, 0, 0, xb, normal, dist, ra, rb);
-  return true;
 }
 
 bool pointContact(const PosedShape& a, const PosedShape& b, double range, ContactGeometry& out) {

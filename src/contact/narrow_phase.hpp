@@ -38,6 +38,7 @@
 // every weight is 1.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "contact/contact_geometry.hpp"
@@ -90,7 +91,18 @@ bool pointContact(const PosedShape& a, const PosedShape& b, double range, Contac
 /// The same from the raw data of two point grains: their one skeleton point (x), sweeping
 /// radius (r) and centre of mass (c, read only when the points coincide), so that a pair
 /// loop over many point grains touches nothing else (no shape, no offsets).
-bool pointContact(const Vec3& xa, double ra, const Vec3& ca, const Vec3& xb, double rb, const Vec3& cb, double range,
-                  ContactGeometry& out);
+/// Inline: the pair loop of a system of spheres calls it for every Verlet pair.
+inline bool pointContact(const Vec3& xa, double ra, const Vec3& ca, const Vec3& xb, double rb, const Vec3& cb,
+                         double range, ContactGeometry& out) {
+  // vertexVertex() without its Voronoi conditions (a point has no edge).
+  const double reach = ra + rb + range;
+  const Vec3 d = xa - xb;
+  const double d2 = d.squaredNorm();
+  if (d2 >= reach * reach) return false;
+  const double dist = std::sqrt(d2);
+  const Vec3 normal = dist > 0.0 ? Vec3(d / dist) : centreNormal(ca, cb);
+  out = contactFrom(ContactType::VertexVertex, 0, 0, xb, normal, dist, ra, rb);
+  return true;
+}
 
 }  // namespace rdem

@@ -322,12 +322,14 @@ void evaluateBoundaryContactForces(const ForceLaw& law, const MaterialSet& mater
 /// Force and torque on every grain: gravity, then its grain contacts' wrenches pair by
 /// pair (in the neighbour list's order, `pairsOfGrain` as in NeighborList), then its
 /// boundary contacts (the boundary store is grouped by grain), with their rolling and
-/// twisting torques when `boundaryAngular` is not empty.
+/// twisting torques when `boundaryAngular` is not empty. `pointGrains`: every grain is a
+/// point grain (a sphere), whose boundary contacts' normals pass through its centre, so
+/// that only their tangential force has a torque (as in pointContactWrenches).
 inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std::vector<PairWrench>& grainWrenches,
                                 const std::vector<size_t>& pairContactBegin, const std::vector<int>& pairsOfGrainBegin,
                                 const std::vector<int>& pairsOfGrain, const std::vector<Contact>& boundaryContacts,
                                 const std::vector<size_t>& grainBoundaryBegin,
-                                const std::vector<AngularSprings>& boundaryAngular) {
+                                const std::vector<AngularSprings>& boundaryAngular, bool pointGrains) {
   const bool couples = !boundaryAngular.empty();
   parallelFor(grains.size(), [&](long g) {
     Vec3 force = grains.mass[g] * gravity;
@@ -356,7 +358,7 @@ inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std
       const Contact& c = boundaryContacts[k];
       const Vec3 f = c.normalForce * c.geometry.normal + c.tangentialForce;
       force += f;
-      torque += (c.geometry.point - x).cross(f);
+      torque += (c.geometry.point - x).cross(pointGrains ? c.tangentialForce : f);
       if (couples) [[unlikely]]
         torque += boundaryAngular[k].torque;
     }

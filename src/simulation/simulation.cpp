@@ -529,7 +529,7 @@ void Simulation::computeForces() {
       [&](const Contact& c) { return boundaryContactCurvature(c); });
   gatherContactForces(grains_, gravity_, grainWrenches_, grainContacts_.groupBegin(), neighbors_.pairsOfGrainBegin(),
                       neighbors_.pairsOfGrain(), boundaryContacts_.contacts(), boundaryContacts_.groupBegin(),
-                      boundaryContacts_.angularSprings());
+                      boundaryContacts_.angularSprings(), pointsOnly_);
   applyViscousDamping(grains_, viscousDamping_);
   takeBoundaryLoads();
   checkState();

@@ -161,3 +161,35 @@ TEST(ObliqueCollision, FrictionlessSpheresExertNoTorqueAndKeepTheOrbitalAngularM
   EXPECT_GT(std::abs(v0.y()), 0.1);  // and deflected the spheres
   EXPECT_LT((orbital() - before).norm(), steps * std::numeric_limits<double>::epsilon() * scale);
 }
+
+// A sphere striking a tilted frictionless wall obliquely: the wall's force is along its
+// normal, through the sphere's centre, so the angular velocity stays exactly zero (the
+// gather takes a point grain's boundary torque from the tangential force only) and the
+// velocity along the wall is kept to rounding, while the normal one comes back with the
+// clamped restitution of the closed form above (e_n = 0.5, 100 steps per pi/w0).
+TEST(ObliqueCollision, AFrictionlessSphereLeavesATiltedWallWithoutSpinAndWithItsTangentialVelocity) {
+  Simulation sim;
+  LinearSpringDashpot law;
+  law.normalStiffness = kStiffness;
+  law.restitution = 0.5;
+  sim.setForceLaw(law);
+  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  const Vec3 normal = Vec3(0.3, 0.2, 1.0).normalized();
+  sim.addWall(Wall{Vec3::Zero(), normal, Vec3::Zero()});
+  const Vec3 along = normal.cross(Vec3::UnitX()).normalized();
+  const Vec3 v0 = -0.8 * kSpeed * normal + 0.6 * kSpeed * along;
+  sim.addGrain(sphere, Vec3((kRadius + 0.05) * normal), Quat::Identity(), v0);
+  const double m = 4.0 / 3.0 * kPi * std::pow(kRadius, 3);
+  const ClampedTheory t = theory(0.5, kStiffness, m);
+  const double steps = 100.0;
+  sim.setTimeStep(kPi / t.omega0 / steps);
+  sim.initialize();
+  while (sim.time() < 1.0) {
+    sim.step();
+    ASSERT_EQ(sim.grains().angularVelocity[0], Vec3::Zero()) << "step " << sim.stepCount();
+  }
+  const Vec3& v = sim.grains().velocity[0];
+  EXPECT_NEAR(v.dot(along), v0.dot(along), 1e-12);
+  EXPECT_NEAR(v.cross(normal).cross(normal).norm(), v0.cross(normal).cross(normal).norm(), 1e-12);
+  EXPECT_NEAR(v.dot(normal) / (0.8 * kSpeed), t.restitution, kPi / steps * t.restitution);
+}
