@@ -151,24 +151,14 @@ inline ContactKinematics boundaryContactKinematics(const Contact& c, const Grain
   return k;
 }
 
-/// The law's repulsive force on grain i at grain contact c (its tangential spring advanced),
-/// j's centre and velocity those of the image touched; `k` receives the contact's kinematics
-/// (R* set when the law or `wantsCurvature` asks for it). Cohesion's pull is not included.
-template <class Law, class Curvature>
-ContactForce grainRepulsion(const Law& law, const Cohesion& cohesion, Contact& c, const GrainSet& grains, double dt,
-                            const Vec3& centreJ, const Vec3& velocityJ, bool wantsCurvature, Curvature curvature,
-                            ContactKinematics& k) {
-  k = grainContactKinematics(c, grains, dt, centreJ, velocityJ);
-  if (Law::usesCurvature || wantsCurvature) k.curvatureRadius = curvature(c);
-  return repulsiveForce(law, cohesion, k, c.tangentialSpring);
-}
-
 /// What a grain contact does to its two grains, in 72 contiguous bytes for the gather:
 /// `force` on i (j receives -force) and the torque about each centre of mass.
 struct PairWrench {
   Vec3 force, torqueOnI, torqueOnJ;
 };
 
+// `pointGrains`: every grain is a point grain (a sphere); see the torque below.
+//
 // Threads: the law is evaluated for the contacts in parallel (each writes only its own
 // contact and wrench); gatherContactForces() then sums the wrenches grain by grain, each
 // grain over its contacts in a fixed order, so that the sums, and the run, do not depend
@@ -186,7 +176,7 @@ template <bool Periodic, class Law, class Weigh, class Curvature>
 void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohesion, const RollingResistance& rolling,
                                 std::vector<Contact>& contacts, std::vector<AngularSprings>& angular,
                                 const GrainSet& grains, double dt, const PeriodicLattice& lattice,
-                                std::vector<PairWrench>& wrenches, Weigh weigh, Curvature curvature) {
+                                std::vector<PairWrench>& wrenches, bool pointGrains, Weigh weigh, Curvature curvature) {
   wrenches.resize(contacts.size());
   const bool resists = rolling.active();
   parallelFor(static_cast<long>(contacts.size()), [&](long k) {
@@ -201,8 +191,9 @@ void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohes
       imageVelocity = grains.velocity[c.j] + lattice.shiftVelocity(c.geometry.image);
       velocityJ = &imageVelocity;
     }
-    ContactKinematics kinematics;
-    ContactForce f = grainRepulsion(law, cohesion, c, grains, dt, *centreJ, *velocityJ, resists, curvature, kinematics);
+    ContactKinematics kinematics = grainContactKinematics(c, grains, dt, *centreJ, *velocityJ);
+    if (Law::usesCurvature || resists) kinematics.curvatureRadius = curvature(c);
+    ContactForce f = repulsiveForce(law, cohesion, kinematics, c.tangentialSpring);
     Vec3 couple = Vec3::Zero();
     if (resists) [[unlikely]]
       couple = resistanceTorque(law, rolling, kinematics, f.normal,
@@ -223,8 +214,11 @@ void evaluateGrainContactForces(const PairLaws<Law>& laws, const Cohesion& cohes
     }
     PairWrench& w = wrenches[k];
     w.force = f.normal * c.geometry.normal + f.tangential;
-    w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(w.force);
-    w.torqueOnJ = (*centreJ - c.geometry.point).cross(w.force);
+    // A point grain's contact lies on the line of the two centres: its normal force has no
+    // torque about either (exactly, not to rounding: frictionless spheres keep omega = 0).
+    const Vec3& turning = pointGrains ? f.tangential : w.force;
+    w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(turning);
+    w.torqueOnJ = (*centreJ - c.geometry.point).cross(turning);
     if (resists) [[unlikely]] {
       w.torqueOnI += couple;
       w.torqueOnJ -= couple;
@@ -249,36 +243,18 @@ template <class Weigh, class Curvature>
 void evaluateGrainContactForces(const ForceLaw& law, const MaterialSet& materials, const Cohesion& cohesion,
                                 const RollingResistance& rolling, std::vector<Contact>& contacts,
                                 std::vector<AngularSprings>& angular, const GrainSet& grains, double dt,
-                                const PeriodicLattice& lattice, std::vector<PairWrench>& wrenches, Weigh weigh,
-                                Curvature curvature) {
+                                const PeriodicLattice& lattice, std::vector<PairWrench>& wrenches, bool pointGrains,
+                                Weigh weigh, Curvature curvature) {
   std::visit(
       [&](const auto& l) {
         if (lattice.any())
           evaluateGrainContactForces<true>(materials.lawsFor(l, grains), cohesion, rolling, contacts, angular, grains,
-                                           dt, lattice, wrenches, weigh, curvature);
+                                           dt, lattice, wrenches, pointGrains, weigh, curvature);
         else
           evaluateGrainContactForces<false>(materials.lawsFor(l, grains), cohesion, rolling, contacts, angular, grains,
-                                            dt, lattice, wrenches, weigh, curvature);
+                                            dt, lattice, wrenches, pointGrains, weigh, curvature);
       },
       law);
-}
-
-/// The wrenches of point-grain contacts whose forces are already stored (normalForce,
-/// tangentialForce: Simulation's point narrow phase evaluates the law where it finds the
-/// contact, for laws without history). A point grain's contact point lies on the line of
-/// the two centres, so the normal force has no torque about either centre: only the
-/// tangential force turns them (none for the frictionless laws that take this path). The
-/// torque is zero exactly, not up to rounding, so frictionless spheres keep omega = 0.
-inline void pointContactWrenches(const std::vector<Contact>& contacts, const GrainSet& grains,
-                                 const PeriodicLattice& lattice, std::vector<PairWrench>& wrenches) {
-  wrenches.resize(contacts.size());
-  parallelFor(static_cast<long>(contacts.size()), [&](long k) {
-    const Contact& c = contacts[k];
-    PairWrench& w = wrenches[k];
-    w.force = c.normalForce * c.geometry.normal + c.tangentialForce;
-    w.torqueOnI = (c.geometry.point - grains.position[c.i]).cross(c.tangentialForce);
-    w.torqueOnJ = (partnerCentre(c, grains, lattice) - c.geometry.point).cross(c.tangentialForce);
-  });
 }
 
 /// Boundary contacts: partnerVelocity(c) gives the boundary's velocity at the contact,
@@ -324,7 +300,7 @@ void evaluateBoundaryContactForces(const ForceLaw& law, const MaterialSet& mater
 /// boundary contacts (the boundary store is grouped by grain), with their rolling and
 /// twisting torques when `boundaryAngular` is not empty. `pointGrains`: every grain is a
 /// point grain (a sphere), whose boundary contacts' normals pass through its centre, so
-/// that only their tangential force has a torque (as in pointContactWrenches).
+/// that only their tangential force has a torque.
 inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std::vector<PairWrench>& grainWrenches,
                                 const std::vector<size_t>& pairContactBegin, const std::vector<int>& pairsOfGrainBegin,
                                 const std::vector<int>& pairsOfGrain, const std::vector<Contact>& boundaryContacts,

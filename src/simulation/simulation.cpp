@@ -371,9 +371,8 @@ void Simulation::detectContacts() {
   }
   StageTimer timer(times_.narrowPhase);
   const bool keepsHistory = lawsKeepHistory();
-  pointForcesFound_ = pointsOnly_ && !keepsHistory && !rolling_.active();
   if (pointsOnly_)
-    findPointContacts(pointForcesFound_);
+    findPointContacts();
   else
     findShapeContacts();
   if (keepsHistory) grainContacts_.carryOverHistory(!rebuilt);
@@ -398,22 +397,17 @@ bool Simulation::lawsKeepHistory() const {
   return keeps;
 }
 
-void Simulation::findPointContacts(bool withForces) {
+void Simulation::findPointContacts() {
   // Spheres only: every pair has one possible contact, found without the candidates.
   // A point grain has one posed vertex, so grain g's is allVertices()[g]; its radius is
-  // pointRadii_[g]. The loop reads those two arrays and the centres, nothing else, and,
-  // `withForces` (a law without history), the velocities: the law is evaluated where the
-  // contact is found, so that computeForces() does not walk the contacts again.
+  // pointRadii_[g]. The loop reads those two arrays and the centres, nothing else.
   const auto& pairs = neighbors_.pairs();
   const auto& images = neighbors_.images();
   const Vec3* x = posed_.allVertices().data();
   const Vec3* centre = posed_.centers().data();
   const double* r = pointRadii_.data();
-  // Instantiated with and without periodic images, so that the plain loop pays nothing,
-  // and with and without the law (`laws` a PairLaws, or nullptr).
-  const auto pointPairs = [&](auto periodicImages, const auto* laws) {
-    constexpr bool periodic = decltype(periodicImages)::value;
-    constexpr bool forces = !std::is_same_v<decltype(laws), const std::nullptr_t*>;
+  // Instantiated with and without periodic images, so that the plain loop pays nothing.
+  const auto pointPairs = [&](auto periodicImages) {
     grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
       const auto [i, j] = pairs[p];
       constexpr int kAhead = 8;  // the partner's posed vertex is the loop's random access
@@ -421,45 +415,23 @@ void Simulation::findPointContacts(bool withForces) {
         const int ahead = pairs[p + kAhead].second;
         __builtin_prefetch(x + ahead);
         __builtin_prefetch(r + ahead);
-        if constexpr (forces) __builtin_prefetch(grains_.velocity.data() + ahead);
       }
-      Vec3 xj = x[j], centreJ = centre[j];
-      if constexpr (periodic) {  // j's image across the cell's faces
+      ContactGeometry g;
+      if constexpr (decltype(periodicImages)::value) {  // j's image across the cell's faces
         const Vec3 shift = lattice_.shift(images[p]);
-        xj += shift;
-        centreJ += shift;
+        if (!pointContact(x[i], r[i], centre[i], Vec3(x[j] + shift), r[j], Vec3(centre[j] + shift), cohesion_.range, g))
+          return;
+        g.image = images[p];
+      } else if (!pointContact(x[i], r[i], centre[i], x[j], r[j], centre[j], cohesion_.range, g)) {
+        return;
       }
-      Contact c{i, j, ContactGeometry{}, Vec3::Zero(), 0.0, Vec3::Zero()};
-      if (!pointContact(x[i], r[i], centre[i], xj, r[j], centreJ, cohesion_.range, c.geometry)) return;
-      if constexpr (periodic) c.geometry.image = images[p];
-      if constexpr (forces) {
-        Vec3 velocityJ = grains_.velocity[j];
-        if constexpr (periodic) velocityJ += lattice_.shiftVelocity(images[p]);
-        ContactKinematics k;
-        ContactForce f = grainRepulsion(
-            laws->betweenGrains(i, j), cohesion_, c, grains_, dt_, centreJ, velocityJ, false,
-            [&](const Contact& contact) { return grainContactCurvature(contact); }, k);
-        if (cohesion_.active()) [[unlikely]]
-          f.normal += cohesion_.normalForce(k.overlap);
-        c.normalForce = f.normal;
-        c.tangentialForce = f.tangential;
-      }
-      out.push_back(c);
+      out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
     });
   };
-  const auto withLaws = [&](auto periodicImages) {
-    if (!withForces) return pointPairs(periodicImages, static_cast<const std::nullptr_t*>(nullptr));
-    std::visit(
-        [&](const auto& law) {
-          const auto laws = materials_.lawsFor(law, grains_);
-          pointPairs(periodicImages, &laws);
-        },
-        law_);
-  };
   if (lattice_.any())
-    withLaws(std::true_type{});
+    pointPairs(std::true_type{});
   else
-    withLaws(std::false_type{});
+    pointPairs(std::false_type{});
 }
 
 void Simulation::findShapeContacts() {
@@ -511,14 +483,11 @@ void Simulation::findShapeContacts() {
 
 void Simulation::computeForces() {
   StageTimer timer(times_.forces);
-  if (pointForcesFound_)
-    pointContactWrenches(grainContacts_.contacts(), grains_, lattice_, grainWrenches_);
-  else
-    evaluateGrainContactForces(
-        law_, materials_, cohesion_, rolling_, grainContacts_.contacts(), grainContacts_.angularSprings(), grains_, dt_,
-        lattice_, grainWrenches_,
-        [&](const Contact& c) { return contactWeight(posed_.view(c.i), partnerView(c), c.geometry); },
-        [&](const Contact& c) { return grainContactCurvature(c); });
+  evaluateGrainContactForces(
+      law_, materials_, cohesion_, rolling_, grainContacts_.contacts(), grainContacts_.angularSprings(), grains_, dt_,
+      lattice_, grainWrenches_, pointsOnly_,
+      [&](const Contact& c) { return contactWeight(posed_.view(c.i), partnerView(c), c.geometry); },
+      [&](const Contact& c) { return grainContactCurvature(c); });
   evaluateBoundaryContactForces(
       law_, materials_, cohesion_, rolling_, boundaryContacts_.contacts(), boundaryContacts_.angularSprings(), grains_,
       dt_,

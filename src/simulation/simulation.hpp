@@ -288,9 +288,8 @@ class Simulation {
   void detectContacts();
   /// Whether a spring carries over steps: a law with friction, or rolling resistance.
   bool lawsKeepHistory() const;
-  /// The narrow phase of point grains (spheres): one possible contact per pair;
-  /// `withForces`: the law evaluated there too (pointForcesFound_).
-  void findPointContacts(bool withForces);
+  /// The narrow phase of point grains (spheres): one possible contact per pair.
+  void findPointContacts();
   /// The narrow phase of other shapes: each pair's candidate feature pairs.
   void findShapeContacts();
   void computeForces();
@@ -335,7 +334,6 @@ class Simulation {
   long listBuildOffset_ = 0;  // builds before a restore, so that the count survives it
   StageTimes times_;
   bool pointsOnly_ = false;              // every shape isPoint(): the narrow phase skips the candidates
-  bool pointForcesFound_ = false;        // this step's grain contact forces set by findPointContacts()
   bool exchanges_ = false;               // an inlet or an outlet among the boundaries: stage 2b runs
   std::vector<int> outlets_;             // the boundaries that are outlets, in order
   std::vector<int> newIndex_;            // stage 2b's renumbering of the grains (grain_exchange.cpp)
