@@ -124,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(SphereSphereAndSphereWall, BinaryCollision,
 // sum m x × v about any point. Velocity Verlet keeps both: the kicks add m x × F dt/2 = 0
 // summed over the pair (F_ij = -F_ji, both along x_i - x_j), the drifts m v dt × v = 0.
 // So the angular velocities must stay exactly zero (the force loop takes a point contact's
-// the torque of the tangential force only), and the orbital angular momentum must be kept
+// torque from its tangential force only), and the orbital angular momentum must be kept
 // to rounding: each step rounds each grain's m x × v by a few eps |m x||v|, at most
 // steps × eps × sum m |x||v| in all (|x| and |v| do not grow here).
 TEST(ObliqueCollision, FrictionlessSpheresExertNoTorqueAndKeepTheOrbitalAngularMomentum) {
