@@ -47,15 +47,21 @@ ClampedTheory theory(double en, double kn, double effectiveMass) {
 
 constexpr double kRadius = 0.5, kStiffness = 1e4, kSpeed = 1.0;
 
-/// Head-on collision of two equal spheres (relative speed kSpeed), or of one sphere with a
-/// fixed wall; returns the effective restitution and how long the force acted.
-CollisionResult collide(bool againstWall, double en, double stepsPerCollision) {
-  Simulation sim;
+/// Gives `sim` the linear law (k_n = kStiffness, restitution en, frictionless) and a sphere
+/// of radius kRadius; returns the sphere's shape index.
+int addFrictionlessSpheres(Simulation& sim, double en) {
   LinearSpringDashpot law;
   law.normalStiffness = kStiffness;
   law.restitution = en;
   sim.setForceLaw(law);
-  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  return sim.addShape(support::analyticSphere(kRadius));
+}
+
+/// Head-on collision of two equal spheres (relative speed kSpeed), or of one sphere with a
+/// fixed wall; returns the effective restitution and how long the force acted.
+CollisionResult collide(bool againstWall, double en, double stepsPerCollision) {
+  Simulation sim;
+  const int sphere = addFrictionlessSpheres(sim, en);
   const double m = 4.0 / 3.0 * kPi * std::pow(kRadius, 3);
   const double effectiveMass = againstWall ? m : 0.5 * m;
   // Start exactly at first touch, so that contact begins on a step boundary whatever dt:
@@ -129,11 +135,7 @@ INSTANTIATE_TEST_SUITE_P(SphereSphereAndSphereWall, BinaryCollision,
 // steps × eps × sum m |x||v| in all (|x| and |v| do not grow here).
 TEST(ObliqueCollision, FrictionlessSpheresExertNoTorqueAndKeepTheOrbitalAngularMomentum) {
   Simulation sim;
-  LinearSpringDashpot law;
-  law.normalStiffness = kStiffness;
-  law.restitution = 0.5;
-  sim.setForceLaw(law);
-  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  const int sphere = addFrictionlessSpheres(sim, 0.5);
   const double b = 0.6 * 2.0 * kRadius;
   sim.addGrain(sphere, Vec3(-1.2, 0.5 * b, 0.1), Quat::Identity(), Vec3(0.5 * kSpeed, 0, 0));
   sim.addGrain(sphere, Vec3(1.2, -0.5 * b, -0.1), Quat::Identity(), Vec3(-0.5 * kSpeed, 0, 0));
@@ -169,11 +171,7 @@ TEST(ObliqueCollision, FrictionlessSpheresExertNoTorqueAndKeepTheOrbitalAngularM
 // clamped restitution of the closed form above (e_n = 0.5, 100 steps per pi/w0).
 TEST(ObliqueCollision, AFrictionlessSphereLeavesATiltedWallWithoutSpinAndWithItsTangentialVelocity) {
   Simulation sim;
-  LinearSpringDashpot law;
-  law.normalStiffness = kStiffness;
-  law.restitution = 0.5;
-  sim.setForceLaw(law);
-  const int sphere = sim.addShape(support::analyticSphere(kRadius));
+  const int sphere = addFrictionlessSpheres(sim, 0.5);
   const Vec3 normal = Vec3(0.3, 0.2, 1.0).normalized();
   sim.addWall(Wall{Vec3::Zero(), normal, Vec3::Zero()});
   const Vec3 along = normal.cross(Vec3::UnitX()).normalized();
