@@ -2,7 +2,9 @@
 // share of each stage. The state is an rdem state file: by default
 // bench_cache/jammed_spheres_8385.toml, the final state of
 //   rdem compact --shape sphere --np 8385 --seed 1 --max-steps 40000 --out DIR
-// copied there (DIR/state.toml), or the file named by RDEM_SPHERE_STATE.
+// copied there (DIR/state.toml), or the file named by RDEM_SPHERE_STATE. Two paths, side
+// by side: the forces per Verlet pair (rdem's default for these spheres) and through the
+// contact records, as other shapes take (Simulation::allowForcesPerPair(false)).
 //   ./build/bench_spheres --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -14,7 +16,7 @@
 
 namespace {
 
-void BM_JammedSphereStep(benchmark::State& state) {
+void jammedSphereSteps(benchmark::State& state, bool perPair) {
   const char* override = std::getenv("RDEM_SPHERE_STATE");
   const std::string path = override ? override : RDEM_BENCH_CACHE "/jammed_spheres_8385.toml";
   rdem::CaseDescription c;
@@ -25,10 +27,15 @@ void BM_JammedSphereStep(benchmark::State& state) {
     return;
   }
   rdem::Simulation sim;
+  sim.allowForcesPerPair(perPair);
   rdem::bench::timeSteps(state, c, sim);
 }
+
+void BM_JammedSphereStep(benchmark::State& state) { jammedSphereSteps(state, true); }
+void BM_JammedSphereStepThroughRecords(benchmark::State& state) { jammedSphereSteps(state, false); }
 
 }  // namespace
 
 BENCHMARK(BM_JammedSphereStep)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_JammedSphereStepThroughRecords)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK_MAIN();

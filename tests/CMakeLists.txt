@@ -66,6 +66,7 @@ set(RDEM_TEST_SOURCES
   physics/test_incline.cpp
   physics/test_rolling_resistance.cpp
   physics/test_linear_spring_dashpot.cpp
+  physics/test_point_pair_forces.cpp
   physics/test_resting_stack.cpp
   physics/test_viscous_damping.cpp
   run/test_compaction.cpp
@@ -98,6 +99,7 @@ set(RDEM_NON_UNIT_TEST_SOURCES
   physics/test_incline.cpp
   physics/test_rolling_resistance.cpp
   physics/test_linear_spring_dashpot.cpp
+  physics/test_point_pair_forces.cpp
   physics/test_resting_stack.cpp
   physics/test_viscous_damping.cpp
   run/test_compaction.cpp
@@ -121,7 +123,7 @@ set(RDEM_VALIDATION_TESTS
   Compaction.* VtkParaView.* VtkCommands.* Interrupt.* Resume.* RunOverRanks.* SweepOnAScheduler.* NarrowPhase.DistanceMatchesBruteForceOnRandomPoses)
 set(RDEM_PHYSICS_TESTS
   *BinaryCollision.* *EnergyConservation.* *ForceLawContract* FreeRotation.* Incline.* RestingStack.* ViscousDamping.*
-  LinearSpringDashpot.* Determinism.* FrictionRules.* HertzMindlin.* Cohesion.* RollingResistance.*)
+  LinearSpringDashpot.* Determinism.* FrictionRules.* HertzMindlin.* Cohesion.* RollingResistance.* PointPairForces.*)
 list(JOIN RDEM_VALIDATION_TESTS ":" validation_filter)
 list(JOIN RDEM_PHYSICS_TESTS ":" physics_filter)
 

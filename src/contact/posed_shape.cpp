@@ -22,8 +22,14 @@ void PosedShapeCache::reserve(const std::vector<const Shape*>& grainShapes) {
 
 double PosedShapeCache::update(int g, const Vec3& position, const Quat& orientation) {
   const Shape& s = *shapes_[g];
-  const Mat3 rotation = orientation.toRotationMatrix();
   Vec3* v = vertices_.data() + vertexOffset_[g];
+  if (s.vertexCount() == 1 && s.faceCount() == 0 && s.vertices[0].isZero()) {  // a sphere: its centre
+    const double moved2 = std::max(0.0, (position - v[0]).squaredNorm());      // 0 for a NaN, as below
+    v[0] = position;
+    centers_[g] = position;
+    return moved2;
+  }
+  const Mat3 rotation = orientation.toRotationMatrix();
   double moved2 = 0.0;
   for (int k = 0; k < s.vertexCount(); ++k) {
     const Vec3 x = position + rotation * s.vertices[k];

@@ -117,8 +117,10 @@ Vec3 resistanceTorque(const Law& law, const RollingResistance& rolling, const Co
 /// Kinematics of the grain contact c between grains c.i and c.j, j's centre and velocity those
 /// of the image it touches (`centreJ`, `velocityJ`: its own but across a periodic cell's
 /// faces, where a sheared cell's images also move relative to it).
-inline ContactKinematics grainContactKinematics(const Contact& c, const GrainSet& grains, double dt,
-                                                const Vec3& centreJ, const Vec3& velocityJ) {
+/// (Always inlined: the body of the contact loops.)
+[[gnu::always_inline]] inline ContactKinematics grainContactKinematics(const Contact& c, const GrainSet& grains,
+                                                                       double dt, const Vec3& centreJ,
+                                                                       const Vec3& velocityJ) {
   const ContactGeometry& g = c.geometry;
   const Vec3 ri = g.point - grains.position[c.i];
   const Vec3 rj = g.point - centreJ;
@@ -295,6 +297,22 @@ void evaluateBoundaryContactForces(const ForceLaw& law, const MaterialSet& mater
       law);
 }
 
+/// Adds to a grain's `force` and `torque` (about its centre x) those of its boundary contacts
+/// [begin, end), with their rolling and twisting torques when `angular` is not null (indexed
+/// as the contacts). `pointGrain`: a sphere, whose contacts' normals pass through its centre,
+/// so that only their tangential force has a torque.
+inline void addBoundaryContactForces(const Vec3& x, const std::vector<Contact>& contacts, size_t begin, size_t end,
+                                     const AngularSprings* angular, bool pointGrain, Vec3& force, Vec3& torque) {
+  for (size_t k = begin; k < end; ++k) {
+    const Contact& c = contacts[k];
+    const Vec3 f = c.normalForce * c.geometry.normal + c.tangentialForce;
+    force += f;
+    torque += (c.geometry.point - x).cross(pointGrain ? c.tangentialForce : f);
+    if (angular) [[unlikely]]
+      torque += angular[k].torque;
+  }
+}
+
 /// Force and torque on every grain: gravity, then its grain contacts' wrenches pair by
 /// pair (in the neighbour list's order, `pairsOfGrain` as in NeighborList), then its
 /// boundary contacts (the boundary store is grouped by grain), with their rolling and
@@ -330,14 +348,8 @@ inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std
       }
       break;
     }
-    for (size_t k = grainBoundaryBegin[g]; k < grainBoundaryBegin[g + 1]; ++k) {
-      const Contact& c = boundaryContacts[k];
-      const Vec3 f = c.normalForce * c.geometry.normal + c.tangentialForce;
-      force += f;
-      torque += (c.geometry.point - x).cross(pointGrains ? c.tangentialForce : f);
-      if (couples) [[unlikely]]
-        torque += boundaryAngular[k].torque;
-    }
+    addBoundaryContactForces(x, boundaryContacts, grainBoundaryBegin[g], grainBoundaryBegin[g + 1],
+                             couples ? boundaryAngular.data() : nullptr, pointGrains, force, torque);
     grains.force[g] = force;
     grains.torque[g] = torque;
   });

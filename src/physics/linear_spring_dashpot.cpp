@@ -55,20 +55,9 @@ LinearSpringDashpot LinearSpringDashpot::example() {
   return law;
 }
 
-double LinearSpringDashpot::dampingRatio() const {
-  // Evaluated for every contact of every step: the logarithm is kept per thread for the
-  // last restitution seen (one law per run, so it is computed once per thread).
-  thread_local double lastRestitution = std::numeric_limits<double>::quiet_NaN(), lastRatio = 0.0;
-  if (restitution != lastRestitution) {
-    const double l = std::log(restitution);
-    lastRatio = -l / std::sqrt(l * l + kPi * kPi);
-    lastRestitution = restitution;
-  }
-  return lastRatio;
-}
-
-double LinearSpringDashpot::normalDamping(double effectiveMass) const {
-  return 2.0 * dampingRatio() * std::sqrt(normalStiffness * effectiveMass);
+double LinearSpringDashpot::ratioOfRestitution(double restitution) {
+  const double l = std::log(restitution);
+  return -l / std::sqrt(l * l + kPi * kPi);
 }
 
 double LinearSpringDashpot::collisionTime(double effectiveMass) const {
@@ -76,19 +65,11 @@ double LinearSpringDashpot::collisionTime(double effectiveMass) const {
   return kPi / (std::sqrt(normalStiffness / effectiveMass) * std::sqrt(1.0 - xi * xi));
 }
 
-ContactForce LinearSpringDashpot::evaluate(const ContactKinematics& k, Vec3& tangentialSpring) const {
-  ContactForce f;
-  const double damping = normalDamping(k.effectiveMass);
-  f.normal = std::max(0.0, -normalStiffness * k.overlap - damping * k.normalVelocity);  // eqs. 1-2
-
-  if (friction <= 0.0 || tangentialStiffness <= 0.0 || f.normal <= 0.0) {
-    tangentialSpring.setZero();
-    return f;
-  }
+Vec3 LinearSpringDashpot::frictionalForce(const ContactKinematics& k, double normalForce,
+                                          Vec3& tangentialSpring) const {
   advanceTangentialSpring(tangentialSpring, k.normal, k.tangentialVelocity, k.timeStep);
-  f.tangential = coulombLimitedForce(frictionRule, tangentialStiffness, friction * f.normal, k.tangentialVelocity,
-                                     tangentialSpring);  // eq. 3
-  return f;
+  return coulombLimitedForce(frictionRule, tangentialStiffness, friction * normalForce, k.tangentialVelocity,
+                             tangentialSpring);  // eq. 3
 }
 
 double LinearSpringDashpot::elasticEnergy(double overlap, const Vec3& tangentialSpring) const {

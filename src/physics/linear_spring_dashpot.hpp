@@ -8,6 +8,9 @@
 //   friction_rule = "spring"), and delta_t is reset to the threshold (physics/coulomb_friction).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -45,14 +48,24 @@ struct LinearSpringDashpot {
   /// Damped, frictional, with its default k_t: every term of the law active.
   static LinearSpringDashpot example();
 
-  /// xi_n of eq. 2.
-  double dampingRatio() const;
+  /// xi_n of eq. 2. Asked for every contact of every step: the logarithm is kept per thread
+  /// for the last restitution seen (one law per run: computed once per thread).
+  double dampingRatio() const {
+    thread_local double lastRestitution = std::numeric_limits<double>::quiet_NaN(), lastRatio = 0.0;
+    if (restitution != lastRestitution) {
+      lastRatio = ratioOfRestitution(restitution);
+      lastRestitution = restitution;
+    }
+    return lastRatio;
+  }
   /// Whether contacts carry a tangential spring from step to step: without friction or
   /// without k_t, delta_t stays zero and the contact store need not carry it over.
   bool keepsHistory() const { return friction > 0.0 && tangentialStiffness > 0.0; }
   /// The dashpot's coefficient 2 xi_n sqrt(k_n m_eff) (eq. 1): -df_n / d(normal velocity)
   /// while the force is not clamped.
-  double normalDamping(double effectiveMass) const;
+  double normalDamping(double effectiveMass) const {
+    return 2.0 * dampingRatio() * std::sqrt(normalStiffness * effectiveMass);
+  }
   double normalDamping(double effectiveMass, double, double) const { return normalDamping(effectiveMass); }
   /// k_n: -df_n/d(delta_n) of the spring at any overlap.
   double normalStiffnessAt(double, double) const { return normalStiffness; }
@@ -60,12 +73,29 @@ struct LinearSpringDashpot {
   double collisionTime(double effectiveMass) const;
   double collisionTime(double effectiveMass, double) const { return collisionTime(effectiveMass); }
 
-  ContactForce evaluate(const ContactKinematics& k, Vec3& tangentialSpring) const;
+  /// Inline, as the contact loop's body: the frictional part is out of line.
+  ContactForce evaluate(const ContactKinematics& k, Vec3& tangentialSpring) const {
+    ContactForce f;
+    f.normal =
+        std::max(0.0, -normalStiffness * k.overlap - normalDamping(k.effectiveMass) * k.normalVelocity);  // eqs. 1-2
+    if (friction <= 0.0 || tangentialStiffness <= 0.0 || f.normal <= 0.0) {
+      tangentialSpring.setZero();
+      return f;
+    }
+    f.tangential = frictionalForce(k, f.normal, tangentialSpring);
+    return f;
+  }
   /// Energy stored in the springs of one contact: k_n delta_n^2/2 + k_t |delta_t|^2/2.
   double elasticEnergy(double overlap, const Vec3& tangentialSpring) const;
   double elasticEnergy(double overlap, double, const Vec3& tangentialSpring) const {
     return elasticEnergy(overlap, tangentialSpring);
   }
+
+ private:
+  /// xi_n of eq. 2 for restitution e_n.
+  static double ratioOfRestitution(double restitution);
+  /// f_t of eq. 3 for a contact whose normal force is f_n > 0; advances delta_t.
+  Vec3 frictionalForce(const ContactKinematics& k, double normalForce, Vec3& tangentialSpring) const;
 };
 
 }  // namespace rdem

@@ -38,6 +38,7 @@ void Simulation::exchangeGrains() {
   if (kept == before && poured == 0) return;
   if (outlets_.empty())  // no grain left: the renumbering is the identity
     for (int g = 0; g < before; ++g) newIndex_[g] = g;
+  ensureGrainContactRecords();  // from the pair forces, before the lists are rebuilt
   grainContacts_.renumberGrains(newIndex_, true, false, grains_.size());
   boundaryContacts_.renumberGrains(newIndex_, false, true, grains_.size());
   prepareCaches();
@@ -76,6 +77,7 @@ void Simulation::changeGrains(const std::vector<int>& removed, const std::vector
   for (int g = 0; g < before; ++g) newIndex_[g] = gone[g] ? -1 : kept++;
   if (kept < before) grains_.keep(newIndex_);
   for (const NewGrain& n : added) addGrain(n.shape, n.position, n.orientation, n.velocity, n.angularVelocity);
+  ensureGrainContactRecords();  // from the pair forces, before the lists are rebuilt
   grainContacts_.renumberGrains(newIndex_, true, false, grains_.size());
   boundaryContacts_.renumberGrains(newIndex_, false, true, grains_.size());
   prepareCaches();
@@ -99,7 +101,8 @@ void Simulation::replaceGrains(GrainSet next, const std::vector<int>& newIndex) 
       throw std::invalid_argument("replaceGrains: grain " + std::to_string(g) + " has shape " +
                                   std::to_string(next.shape[g]) + ", but there are " + std::to_string(shapes_.size()));
   grains_ = std::move(next);
-  if (!initialized_) return;  // initialize() builds the caches
+  if (!initialized_) return;    // initialize() builds the caches
+  ensureGrainContactRecords();  // from the pair forces, before the lists are rebuilt
   grainContacts_.renumberGrains(newIndex, true, false, grains_.size());
   boundaryContacts_.renumberGrains(newIndex, false, true, grains_.size());
   prepareCaches();

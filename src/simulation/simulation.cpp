@@ -243,8 +243,8 @@ RestartState Simulation::restartState() const {
   s.neighborSkin = skin_;
   s.grains = grains_;
   s.boundaries = boundaries_;
-  s.grainContacts = grainContacts_.contacts();
-  s.grainContactGroups = grainContacts_.groupBegin();
+  s.grainContacts = grainContacts().contacts();
+  s.grainContactGroups = grainContacts().groupBegin();
   s.boundaryContacts = boundaryContacts_.contacts();
   s.boundaryContactGroups = boundaryContacts_.groupBegin();
   s.grainAngularSprings = grainContacts_.angularSprings();
@@ -316,6 +316,7 @@ void Simulation::restore(const RestartState& s) {
       s.boundaryContactGroups.back() != s.boundaryContacts.size())
     throw std::invalid_argument("restart state: the saved contacts do not match the rebuilt neighbour list");
   grainContacts_.restore(s.grainContacts, s.grainContactGroups, s.grainAngularSprings);
+  grainRecordsStale_ = false;
   // Each contact is with the image of j its pair was built with.
   if (lattice_.any())
     for (size_t p = 0; p < neighbors_.pairs().size(); ++p)
@@ -333,6 +334,7 @@ void Simulation::restore(const RestartState& s) {
 
 void Simulation::poseGrains() {
   StageTimer timer(times_.pose);
+  pairForcesMatchPoses_ = false;  // the pair forces' records can no longer be built
   const bool tracksTravel = features_.builtFor(grains_.size());
   parallelFor(grains_.size(), [&](long g) {
     const double moved2 = posed_.update(static_cast<int>(g), grains_.position[g], grains_.orientation[g]);
@@ -371,11 +373,21 @@ void Simulation::detectContacts() {
   }
   StageTimer timer(times_.narrowPhase);
   const bool keepsHistory = lawsKeepHistory();
-  if (pointsOnly_)
+  forcesPerPair_ = pairPathApplies();
+  bool sameGroups = !rebuilt;
+  if (grainRecordsStale_ && !forcesPerPair_) {  // the laws changed: last step's records are gone
+    grainContacts_.clear();
+    grainRecordsStale_ = false;
+    sameGroups = false;
+  }
+  if (forcesPerPair_) {
+    // The pairs' contacts are found with their forces (computeForces).
+  } else if (pointsOnly_) {
     findPointContacts();
-  else
+  } else {
     findShapeContacts();
-  if (keepsHistory) grainContacts_.carryOverHistory(!rebuilt);
+  }
+  if (keepsHistory) grainContacts_.carryOverHistory(sameGroups);
   boundaryContacts_.fill(grains_.size(), [&](int g, std::vector<Contact>& out) {
     thread_local std::vector<ContactGeometry> found;
     const PosedShape grain = posed_.view(g);
@@ -386,6 +398,10 @@ void Simulation::detectContacts() {
     }
   });
   if (keepsHistory) boundaryContacts_.carryOverHistory(true);
+}
+
+bool Simulation::pairPathApplies() const {
+  return pairPathAllowed_ && pointsOnly_ && !lawsKeepHistory() && !cohesion_.active();
 }
 
 bool Simulation::lawsKeepHistory() const {
@@ -481,13 +497,62 @@ void Simulation::findShapeContacts() {
     shapePairs(std::false_type{});
 }
 
+void Simulation::computePointPairForces() {
+  const PointGrains points{posed_.allVertices().data(), posed_.centers().data(), pointRadii_.data()};
+  pairTooDeep_ = std::visit(
+      [&](const auto& single) {
+        const auto laws = materials_.lawsFor(single, grains_);
+        const auto curvature = [&](const Contact& c) { return grainContactCurvature(c); };
+        if (lattice_.any())
+          return evaluatePointPairForces<true>(laws, neighbors_.pairs(), neighbors_.images(), lattice_, points, grains_,
+                                               dt_, maxOverlapFraction_, pairForces_, curvature);
+        return evaluatePointPairForces<false>(laws, neighbors_.pairs(), neighbors_.images(), lattice_, points, grains_,
+                                              dt_, maxOverlapFraction_, pairForces_, curvature);
+      },
+      law_);
+  pairLattice_ = lattice_;
+  pairForcesMatchPoses_ = true;
+  grainRecordsStale_ = true;
+}
+
+void Simulation::ensureGrainContactRecords() const {
+  if (!grainRecordsStale_) return;
+  RDEM_ASSERT(pairForcesMatchPoses_, "the grain contacts were asked for between a pose and the pair loop");
+  // The contacts the point narrow phase would have built at these poses, with their forces.
+  const auto& pairs = neighbors_.pairs();
+  const auto& images = neighbors_.images();
+  const PointGrains points{posed_.allVertices().data(), posed_.centers().data(), pointRadii_.data()};
+  const bool periodic = pairLattice_.any();
+  grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
+    if (!pairForces_.touches(p)) return;
+    const auto [i, j] = pairs[p];
+    Contact c{i, j, ContactGeometry{}, Vec3::Zero(), 0.0, Vec3::Zero()};
+    const bool found = periodic ? pointPairContact<true>(points, i, j, pairLattice_.shift(images[p]), c.geometry)
+                                : pointPairContact<false>(points, i, j, Vec3::Zero(), c.geometry);
+    if (!found) return;  // only where a -march=native build contracts the two loops apart
+    if (periodic) c.geometry.image = images[p];
+    c.normalForce = pairForces_.normal[p];
+    out.push_back(c);
+  });
+  grainWrenches_.resize(grainContacts_.size());
+  const std::vector<size_t>& begin = grainContacts_.groupBegin();
+  parallelFor(static_cast<long>(pairs.size()), [&](long p) {
+    for (size_t k = begin[p]; k < begin[p + 1]; ++k)
+      grainWrenches_[k] = PairWrench{pairForces_.force[p], Vec3::Zero(), Vec3::Zero()};
+  });
+  grainRecordsStale_ = false;
+}
+
 void Simulation::computeForces() {
   StageTimer timer(times_.forces);
-  evaluateGrainContactForces(
-      law_, materials_, cohesion_, rolling_, grainContacts_.contacts(), grainContacts_.angularSprings(), grains_, dt_,
-      lattice_, grainWrenches_, pointsOnly_,
-      [&](const Contact& c) { return contactWeight(posed_.view(c.i), partnerView(c), c.geometry); },
-      [&](const Contact& c) { return grainContactCurvature(c); });
+  if (forcesPerPair_)
+    computePointPairForces();
+  else
+    evaluateGrainContactForces(
+        law_, materials_, cohesion_, rolling_, grainContacts_.contacts(), grainContacts_.angularSprings(), grains_, dt_,
+        lattice_, grainWrenches_, pointsOnly_,
+        [&](const Contact& c) { return contactWeight(posed_.view(c.i), partnerView(c), c.geometry); },
+        [&](const Contact& c) { return grainContactCurvature(c); });
   evaluateBoundaryContactForces(
       law_, materials_, cohesion_, rolling_, boundaryContacts_.contacts(), boundaryContacts_.angularSprings(), grains_,
       dt_,
@@ -496,9 +561,13 @@ void Simulation::computeForces() {
                           boundaries_[c.j]);
       },
       [&](const Contact& c) { return boundaryContactCurvature(c); });
-  gatherContactForces(grains_, gravity_, grainWrenches_, grainContacts_.groupBegin(), neighbors_.pairsOfGrainBegin(),
-                      neighbors_.pairsOfGrain(), boundaryContacts_.contacts(), boundaryContacts_.groupBegin(),
-                      boundaryContacts_.angularSprings(), pointsOnly_);
+  if (forcesPerPair_)
+    gatherPointPairForces(grains_, gravity_, pairForces_, neighbors_.pairsOfGrainBegin(), neighbors_.pairsOfGrain(),
+                          boundaryContacts_.contacts(), boundaryContacts_.groupBegin());
+  else
+    gatherContactForces(grains_, gravity_, grainWrenches_, grainContacts_.groupBegin(), neighbors_.pairsOfGrainBegin(),
+                        neighbors_.pairsOfGrain(), boundaryContacts_.contacts(), boundaryContacts_.groupBegin(),
+                        boundaryContacts_.angularSprings(), pointsOnly_);
   applyViscousDamping(grains_, viscousDamping_);
   takeBoundaryLoads();
   checkState();
@@ -579,7 +648,7 @@ std::vector<BoundaryLoad> Simulation::sharedBoundaryLoads() const {
 }
 
 Vec3 Simulation::grainVirial() const {
-  const std::vector<Contact>& contacts = grainContacts_.contacts();
+  const std::vector<Contact>& contacts = grainContacts().contacts();
   const Vec3 contactPart = deterministicSum(static_cast<long>(contacts.size()), [&](long k) {
     const Contact& c = contacts[k];
     return Vec3(grainWrenches_[k].force.cwiseProduct(grains_.position[c.i] - partnerCentre(c)));
@@ -590,7 +659,7 @@ Vec3 Simulation::grainVirial() const {
 }
 
 Vec3 Simulation::ownedGrainVirial() const {
-  const std::vector<Contact>& contacts = grainContacts_.contacts();
+  const std::vector<Contact>& contacts = grainContacts().contacts();
   const std::vector<char>& owned = *loadSharing_.owned;
   const Vec3 contactPart = deterministicSum(static_cast<long>(contacts.size()), [&](long k) {
     const Contact& c = contacts[k];
@@ -634,10 +703,12 @@ void Simulation::takeBoundaryLoads() {
 }
 
 bool Simulation::stateLooksSane() const {
+  // The pair loop has tested its contacts (pairTooDeep_): their records are not built for it.
+  if (forcesPerPair_ && pairTooDeep_) return false;
   const std::vector<Contact>& grain = grainContacts_.contacts();
   const std::vector<Contact>& boundary = boundaryContacts_.contacts();
   auto tooDeep = [&](const Contact& c, double r) { return !(-c.geometry.overlap <= maxOverlapFraction_ * r); };
-  const long ng = static_cast<long>(grain.size()), nb = static_cast<long>(boundary.size());
+  const long ng = forcesPerPair_ ? 0 : static_cast<long>(grain.size()), nb = static_cast<long>(boundary.size());
   // A read-only scan; the flag is written only when something is wrong.
   std::atomic<bool> bad{false};
   parallelSlices(ng + nb + grains_.size(), [&](int t, int slices) {
@@ -698,7 +769,7 @@ void Simulation::checkState() const {
       fail(what.str());
     }
   };
-  for (const Contact& c : grainContacts_.contacts()) checkOverlap(c, false);
+  for (const Contact& c : grainContacts().contacts()) checkOverlap(c, false);
   for (const Contact& c : boundaryContacts_.contacts()) checkOverlap(c, true);
   if (boundaryFailed) fail(*boundaryFailed);
   for (int g = 0; g < grains_.size(); ++g)
@@ -755,8 +826,8 @@ double Simulation::kineticEnergy() const {
 }
 
 double Simulation::elasticEnergy() const {
-  return contactElasticEnergy(law_, materials_, grains_, cohesion_, rolling_, grainContacts_.contacts(),
-                              grainContacts_.angularSprings(), false,
+  return contactElasticEnergy(law_, materials_, grains_, cohesion_, rolling_, grainContacts().contacts(),
+                              grainContacts().angularSprings(), false,
                               [&](const Contact& c) { return grainContactCurvature(c); }) +
          contactElasticEnergy(law_, materials_, grains_, cohesion_, rolling_, boundaryContacts_.contacts(),
                               boundaryContacts_.angularSprings(), true,

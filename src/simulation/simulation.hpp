@@ -34,6 +34,7 @@
 #include "physics/contact_forces.hpp"
 #include "physics/force_laws.hpp"
 #include "physics/grain_set.hpp"
+#include "physics/point_pair_forces.hpp"
 #include "simulation/random_insertion.hpp"
 #include "simulation/restart_state.hpp"
 
@@ -218,10 +219,26 @@ class Simulation {
   PosedShape partnerView(const Contact& c) const;
   /// The centre of that image.
   Vec3 partnerCentre(const Contact& c) const;
-  const ContactStore& grainContacts() const { return grainContacts_; }
+  /// The grain contacts of the last step, in (i, j) order. When the forces were evaluated per
+  /// pair (forcesPerPair()), the records are built at the first ask after the step: not to be
+  /// asked from two threads at once.
+  const ContactStore& grainContacts() const {
+    ensureGrainContactRecords();
+    return grainContacts_;
+  }
   /// What each grain contact exerted this step (physics/contact_forces.hpp), in the order of
   /// grainContacts(): the force on i, blended contacts' -E grad(weight) included.
-  const std::vector<PairWrench>& grainContactWrenches() const { return grainWrenches_; }
+  const std::vector<PairWrench>& grainContactWrenches() const {
+    ensureGrainContactRecords();
+    return grainWrenches_;
+  }
+  /// Whether the last step evaluated the grain contacts' forces per Verlet pair, without
+  /// contact records (physics/point_pair_forces.hpp): point grains only, under a law without
+  /// history, with no cohesion and no rolling resistance.
+  bool forcesPerPair() const { return forcesPerPair_; }
+  /// Whether such systems may take that path (the default); off, they take the contact
+  /// records' path as other shapes do (for comparisons and benchmarks: the same forces).
+  void allowForcesPerPair(bool allowed) { pairPathAllowed_ = allowed; }
   /// Grain-boundary contacts, grouped by grain; Contact::j is the boundary id.
   const ContactStore& boundaryContacts() const { return boundaryContacts_; }
   const ForceLaw& forceLaw() const { return law_; }
@@ -292,6 +309,13 @@ class Simulation {
   void findPointContacts();
   /// The narrow phase of other shapes: each pair's candidate feature pairs.
   void findShapeContacts();
+  /// Whether this step's laws let the forces be evaluated per pair (forcesPerPair()).
+  bool pairPathApplies() const;
+  /// Stage 6 of point grains under such laws (physics/point_pair_forces.hpp).
+  void computePointPairForces();
+  /// Builds the grain contact records and wrenches from the pair forces when they are stale
+  /// (grainContacts()); valid from the pair loop to the next pose (pairForcesMatchPoses_).
+  void ensureGrainContactRecords() const;
   void computeForces();
   void takeBoundaryLoads();
   std::optional<std::string> boundaryFailure() const;
@@ -325,9 +349,19 @@ class Simulation {
   NeighborList neighbors_;
   std::vector<double> boundingRadii_;
   std::vector<double> pointRadii_;  // per grain when pointsOnly_: the sweeping radius
-  ContactStore grainContacts_, boundaryContacts_;
+  // grainContacts_ and grainWrenches_ are built at the first ask after a step whose forces
+  // were evaluated per pair (grainRecordsStale_); hence mutable.
+  mutable ContactStore grainContacts_;
+  ContactStore boundaryContacts_;
   FeaturePairList features_;
-  std::vector<PairWrench> grainWrenches_;  // one per grain contact, this step's
+  mutable std::vector<PairWrench> grainWrenches_;  // one per grain contact, this step's
+  bool pairPathAllowed_ = true;                    // allowForcesPerPair()
+  bool forcesPerPair_ = false;                     // this step's forces were evaluated per pair
+  PairForces pairForces_;                          // then, per Verlet pair, this step's
+  PeriodicLattice pairLattice_;                    // the lattice they were found in
+  bool pairForcesMatchPoses_ = false;              // the poses are still those of pairForces_
+  bool pairTooDeep_ = false;                       // a pair overlapped beyond maxOverlapFraction_
+  mutable bool grainRecordsStale_ = false;         // grainContacts_ is not yet built from them
   // Grain poses at the last build of the two Verlet lists (for restartState()).
   std::vector<Vec3> positionsAtListBuild_;
   std::vector<Quat> orientationsAtListBuild_;

@@ -163,8 +163,8 @@ std::vector<std::string> Simulation::validate() const {
 
   // Contact groups: one per pair (grain contacts) and one per grain (boundary contacts),
   // contiguous, in order, each holding its own pair's or grain's contacts.
-  const std::vector<Contact>& grain = grainContacts_.contacts();
-  const std::vector<size_t>& groups = grainContacts_.groupBegin();
+  const std::vector<Contact>& grain = grainContacts().contacts();
+  const std::vector<size_t>& groups = grainContacts().groupBegin();
   if (groups.size() != pairs.size() + 1 || groups.back() != grain.size()) {
     report("the grain contacts are not grouped by the neighbour pairs");
   } else {
