@@ -2,9 +2,23 @@
 #include "support/parallel.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace rdem {
 namespace {
+
+/// cos(a) and sin(a)/a for an angle a > 0: for a < 0.01 (a step's turn of any grain that a
+/// contact time step resolves) their Taylor series to a^8, exact to rounding (the next terms
+/// are below 3e-27), without libm's sincos; else from it.
+std::pair<double, double> halfAngleCosineAndSinc(double a) {
+  if (a < 0.01) {
+    const double a2 = a * a;
+    const double cosine = 1.0 - a2 / 2.0 * (1.0 - a2 / 12.0 * (1.0 - a2 / 30.0 * (1.0 - a2 / 56.0)));
+    const double sinc = 1.0 - a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0 * (1.0 - a2 / 72.0)));
+    return {cosine, sinc};
+  }
+  return {std::cos(a), std::sin(a) / a};
+}
 
 /// Exact flow of the k-th term L_k^2 / (2 I_k) of the free-body Hamiltonian: a rotation of
 /// the body about its own axis k by the angle (L_k / I_k) t. The body-frame L rotates the
@@ -18,11 +32,17 @@ void rotateAboutBodyAxis(int k, double angle, Quat& q, Vec3& bodyMomentum) {
 
 }  // namespace
 
+/// Grain g's half kick: v += F/m h, L += torque h (h = dt/2).
+static void kick(GrainSet& grains, long g, double h) {
+  grains.velocity[g] += grains.force[g] * (h / grains.mass[g]);
+  grains.angularMomentum[g] += grains.torque[g] * h;
+}
+
 void halfKick(GrainSet& grains, double dt) {
   const double h = 0.5 * dt;
   parallelFor(grains.size(), [&](long g) {
-    grains.velocity[g] += grains.force[g] * (h / grains.mass[g]);
-    grains.angularMomentum[g] += grains.torque[g] * h;
+    kick(grains, g, h);
+    grains.angularVelocity[g] = grains.computeAngularVelocity(static_cast<int>(g));
   });
 }
 
@@ -32,9 +52,11 @@ void freeRotation(Quat& q, const Vec3& angularMomentumWorld, const Vec3& inertia
     // flow is one rotation by |omega| dt about it (one sincos instead of five). At rest
     // (frictionless spheres keep omega = 0 exactly) q is left as it is.
     const Vec3 omega = angularMomentumWorld / inertia.x();
-    const double rate = omega.norm();
-    if (rate * dt > 0.0) {
-      q = Quat(Eigen::AngleAxisd(rate * dt, omega / rate)) * q;
+    const double half = 0.5 * omega.norm() * dt;  // half the angle turned
+    if (half > 0.0) {
+      const auto [c, s] = halfAngleCosineAndSinc(half);
+      const Vec3 axisPart = (s * 0.5 * dt) * omega;  // sin(half) omega / |omega|
+      q = Quat(c, axisPart.x(), axisPart.y(), axisPart.z()) * q;
       q.normalize();
     }
     return;
@@ -50,12 +72,14 @@ void freeRotation(Quat& q, const Vec3& angularMomentumWorld, const Vec3& inertia
   q.normalize();
 }
 
-void drift(GrainSet& grains, double dt) {
+void kickAndDrift(GrainSet& grains, double dt) {
+  const double h = 0.5 * dt;
   parallelFor(grains.size(), [&](long g) {
+    kick(grains, g, h);
     grains.position[g] += grains.velocity[g] * dt;
     freeRotation(grains.orientation[g], grains.angularMomentum[g], grains.principalInertia[g], dt);
+    grains.angularVelocity[g] = grains.computeAngularVelocity(static_cast<int>(g));
   });
-  grains.updateAngularVelocities();
 }
 
 }  // namespace rdem

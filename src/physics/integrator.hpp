@@ -12,12 +12,13 @@
 
 namespace rdem {
 
-/// v += F/m dt/2 and L += torque dt/2, for every grain.
+/// v += F/m dt/2 and L += torque dt/2, then the world angular velocity, for every grain
+/// (the step's closing half kick).
 void halfKick(GrainSet& grains, double dt);
 
-/// x += v dt, and the orientation follows the free rotation for dt; then the world
-/// angular velocities are refreshed.
-void drift(GrainSet& grains, double dt);
+/// The step's opening half kick, then x += v dt and the orientation's free rotation for dt,
+/// then the world angular velocity: one pass, grain by grain.
+void kickAndDrift(GrainSet& grains, double dt);
 
 /// Free rotation of one body for dt (body frame principal moments `inertia`).
 void freeRotation(Quat& orientation, const Vec3& angularMomentumWorld, const Vec3& inertia, double dt);

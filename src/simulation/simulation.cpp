@@ -782,8 +782,7 @@ void Simulation::step() {
   if (!initialized_) initialize();
   {
     StageTimer timer(times_.integration);
-    halfKick(grains_, dt_);
-    drift(grains_, dt_);
+    kickAndDrift(grains_, dt_);
     for (Boundary& b : boundaries_)
       std::visit(
           [&](auto& boundary) {
@@ -812,9 +811,8 @@ void Simulation::step() {
   detectContacts();
   computeForces();
   StageTimer timer(times_.integration);
-  halfKick(grains_, dt_);
+  halfKick(grains_, dt_);  // and the grains' angular velocities
   for (Boundary& b : boundaries_) std::visit([&](auto& boundary) { boundary.halfKick(dt_); }, b);
-  grains_.updateAngularVelocities();
   if constexpr (kValidate) {
     const std::vector<std::string> problems = validate();
     RDEM_ASSERT(problems.empty(), "step " + std::to_string(step_) + ": " + problems.front());

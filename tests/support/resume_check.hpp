@@ -51,6 +51,11 @@ inline void expectResumeIsExact(const CaseDescription& c, int stepsBefore, int s
   while (first.stepCount() < stepsBefore || (first.grainContacts().size() == 0 && first.stepCount() < 4 * stepsBefore))
     first.step();
   ASSERT_GT(first.grainContacts().size(), 0u) << "no contact carries a history across the checkpoint";
+  // Frictional contacts carry their springs across the checkpoint (else the forces after it
+  // would differ): a law with history must have stretched some.
+  bool stretched = false;
+  for (const Contact& k : first.grainContacts().contacts()) stretched |= k.tangentialSpring.norm() > 0.0;
+  EXPECT_EQ(stretched, withHistory) << first.grainContacts().size() << " grain contacts at the checkpoint";
   stepsBefore = static_cast<int>(first.stepCount());
   Checkpoint saved{"test", "{}", first.restartState(), {}};
   const Checkpoint read = decodeCheckpoint(encodeCheckpoint(saved), "memory");
@@ -67,11 +72,6 @@ inline void expectResumeIsExact(const CaseDescription& c, int stepsBefore, int s
   omp_set_num_threads(threadsAfter);
   for (int n = 0; n < stepsAfter; ++n) resumed.step();
   omp_set_num_threads(before);
-  // Frictional contacts kept their springs across the checkpoint (else forces differ).
-  bool sliding = false;
-  for (const Contact& k : straight.grainContacts().contacts()) sliding |= k.tangentialSpring.norm() > 0.0;
-  EXPECT_EQ(sliding, withHistory) << straight.grainContacts().size() << " grain contacts at the end, "
-                                  << first.grainContacts().size() << " at the checkpoint";
   expectSameState(straight, resumed);
 }
 
