@@ -527,7 +527,7 @@ TEST(DistributedSimulation, GrainsPouredByInletsAndTakenByAnOutletAreOneProcesss
 // the ranks: without periodic axes, one process's run bit for bit, springs included.
 struct ExampleCase {
   const char* name;
-  long settle;  ///< steps in one process before the comparison: the grains touch by then
+  long settle;  ///< steps in one process before the comparison, at least: the grains touch by then
   bool hopperWithoutInletAndOutlet = false;
 };
 
@@ -550,7 +550,10 @@ TEST(DistributedSimulation, TheExamplesLawsAndMeshWallAreOneProcesssOverRanks) {
     CaseDescription c = exampleCase(example);
     Simulation serial = setUp(c);
     serial.initialize();
-    for (long s = 0; s < example.settle; ++s) serial.step();
+    // The grains land and bounce: past `settle`, on until more than 20 of them touch.
+    while (serial.stepCount() < example.settle ||
+           (serial.grainContacts().size() <= 20u && serial.stepCount() < 2 * example.settle))
+      serial.step();
     c.grains.clear();  // the grains come from the settled state
     c.insertions.clear();
     Simulation whole = setUp(c);
