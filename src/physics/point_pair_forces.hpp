@@ -47,8 +47,8 @@ inline bool pointPairContact(const PointGrains& grains, int i, int j, const Vec3
                       grains.centre[j], 0.0, out);
 }
 
-/// Every pair's force (out[p] for pairs[p], j's image images[p] in `lattice`). curvature(c)
-/// gives a contact's R* for laws that use it. Returns whether some contact overlaps by more
+/// Every pair's force (out.force[p] and out.normal[p] for pairs[p], j's image images[p] in
+/// `lattice`). curvature(c) gives a contact's R* for laws that use it. Returns whether some contact overlaps by more
 /// than `deepFraction` of the smaller sweeping radius (Simulation::checkState's test).
 template <bool Periodic, class Law, class Curvature>
 bool evaluatePointPairForces(const PairLaws<Law>& laws, const std::vector<std::pair<int, int>>& pairs,
