@@ -30,13 +30,13 @@ void rotateAboutBodyAxis(int k, double angle, Quat& q, Vec3& bodyMomentum) {
   bodyMomentum = rotation.inverse() * bodyMomentum;
 }
 
-}  // namespace
-
 /// Grain g's half kick: v += F/m h, L += torque h (h = dt/2).
-static void kick(GrainSet& grains, long g, double h) {
+void kick(GrainSet& grains, long g, double h) {
   grains.velocity[g] += grains.force[g] * (h / grains.mass[g]);
   grains.angularMomentum[g] += grains.torque[g] * h;
 }
+
+}  // namespace
 
 void halfKick(GrainSet& grains, double dt) {
   const double h = 0.5 * dt;
@@ -49,8 +49,8 @@ void halfKick(GrainSet& grains, double dt) {
 void freeRotation(Quat& q, const Vec3& angularMomentumWorld, const Vec3& inertia, double dt) {
   if (isIsotropic(inertia)) {
     // A spherical top (spheres, hexapods, cubes): omega = L / I is constant, and the exact
-    // flow is one rotation by |omega| dt about it (one sincos instead of five). At rest
-    // (frictionless spheres keep omega = 0 exactly) q is left as it is.
+    // flow is one rotation by |omega| dt about it (its half angle's cosine and sine, not five
+    // rotations). At rest (frictionless spheres keep omega = 0 exactly) q is left as it is.
     const Vec3 omega = angularMomentumWorld / inertia.x();
     const double half = 0.5 * omega.norm() * dt;  // half the angle turned
     if (half > 0.0) {

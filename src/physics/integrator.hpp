@@ -1,5 +1,5 @@
 // Velocity-Verlet time integration of translations and rotations [Allen & Tildesley].
-// One step is: halfKick, drift, (forces at the new positions), halfKick.
+// One step is: half kick and drift (kickAndDrift), forces at the new positions, halfKick.
 // Rotations: the angular momentum L (world frame) is kicked by the torque; the orientation
 // drifts by the exact-flow splitting of the free rigid body about its principal axes
 // (Dullweber, Reich & Leimkuhler, J. Chem. Phys. 107, 5840 (1997); "NO_SQUISH", Miller et
