@@ -36,15 +36,16 @@ struct PointGrains {
   const double* radius = nullptr;
 };
 
-/// The contact of pair (i, j), j's image shifted by `shift` when `Periodic`: pointContact()
-/// of the two grains' raw data, as the point narrow phase finds it.
+/// The contact of pair (i, j) up to an overlap of `range`, j's image shifted by `shift` when
+/// `Periodic`: pointContact() of the two grains' raw data (the point narrow phase's too).
 template <bool Periodic>
-inline bool pointPairContact(const PointGrains& grains, int i, int j, const Vec3& shift, ContactGeometry& out) {
+inline bool pointPairContact(const PointGrains& grains, int i, int j, const Vec3& shift, double range,
+                             ContactGeometry& out) {
   if constexpr (Periodic)
     return pointContact(grains.point[i], grains.radius[i], grains.centre[i], Vec3(grains.point[j] + shift),
-                        grains.radius[j], Vec3(grains.centre[j] + shift), 0.0, out);
+                        grains.radius[j], Vec3(grains.centre[j] + shift), range, out);
   return pointContact(grains.point[i], grains.radius[i], grains.centre[i], grains.point[j], grains.radius[j],
-                      grains.centre[j], 0.0, out);
+                      grains.centre[j], range, out);
 }
 
 /// Every pair's force (out.force[p] and out.normal[p] for pairs[p], j's image images[p] in
@@ -73,7 +74,7 @@ bool evaluatePointPairForces(const PairLaws<Law>& laws, const std::vector<std::p
       Contact c{i, j, ContactGeometry{}, Vec3::Zero(), 0.0, Vec3::Zero()};
       Vec3 shift = Vec3::Zero();
       if constexpr (Periodic) shift = lattice.shift(images[p]);
-      if (!pointPairContact<Periodic>(points, i, j, shift, c.geometry)) {
+      if (!pointPairContact<Periodic>(points, i, j, shift, 0.0, c.geometry)) {
         out.force[p].setZero();
         out.normal[p] = -1.0;
         continue;

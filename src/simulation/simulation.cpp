@@ -414,33 +414,26 @@ bool Simulation::lawsKeepHistory() const {
 }
 
 void Simulation::findPointContacts() {
-  // Spheres only: every pair has one possible contact, found without the candidates.
-  // A point grain has one posed vertex, so grain g's is allVertices()[g]; its radius is
-  // pointRadii_[g]. The loop reads those two arrays and the centres, nothing else.
+  // Spheres only: every pair has one possible contact, found without the candidates, from
+  // the posed points, centres and radii alone (physics/point_pair_forces.hpp).
   const auto& pairs = neighbors_.pairs();
   const auto& images = neighbors_.images();
-  const Vec3* x = posed_.allVertices().data();
-  const Vec3* centre = posed_.centers().data();
-  const double* r = pointRadii_.data();
+  const PointGrains points{posed_.allVertices().data(), posed_.centers().data(), pointRadii_.data()};
   // Instantiated with and without periodic images, so that the plain loop pays nothing.
   const auto pointPairs = [&](auto periodicImages) {
+    constexpr bool periodic = decltype(periodicImages)::value;
     grainContacts_.fill(static_cast<int>(pairs.size()), [&](int p, std::vector<Contact>& out) {
       const auto [i, j] = pairs[p];
-      constexpr int kAhead = 8;  // the partner's posed vertex is the loop's random access
+      constexpr int kAhead = 8;  // the partner's posed point is the loop's random access
       if (p + kAhead < static_cast<int>(pairs.size())) {
         const int ahead = pairs[p + kAhead].second;
-        __builtin_prefetch(x + ahead);
-        __builtin_prefetch(r + ahead);
+        __builtin_prefetch(points.point + ahead);
+        __builtin_prefetch(points.radius + ahead);
       }
       ContactGeometry g;
-      if constexpr (decltype(periodicImages)::value) {  // j's image across the cell's faces
-        const Vec3 shift = lattice_.shift(images[p]);
-        if (!pointContact(x[i], r[i], centre[i], Vec3(x[j] + shift), r[j], Vec3(centre[j] + shift), cohesion_.range, g))
-          return;
-        g.image = images[p];
-      } else if (!pointContact(x[i], r[i], centre[i], x[j], r[j], centre[j], cohesion_.range, g)) {
-        return;
-      }
+      const Vec3 shift = periodic ? lattice_.shift(images[p]) : Vec3(Vec3::Zero());
+      if (!pointPairContact<periodic>(points, i, j, shift, cohesion_.range, g)) return;
+      if constexpr (periodic) g.image = images[p];  // j's image across the cell's faces
       out.push_back(Contact{i, j, g, Vec3::Zero(), 0.0, Vec3::Zero()});
     });
   };
@@ -527,8 +520,8 @@ void Simulation::ensureGrainContactRecords() const {
     if (!pairForces_.touches(p)) return;
     const auto [i, j] = pairs[p];
     Contact c{i, j, ContactGeometry{}, Vec3::Zero(), 0.0, Vec3::Zero()};
-    const bool found = periodic ? pointPairContact<true>(points, i, j, pairLattice_.shift(images[p]), c.geometry)
-                                : pointPairContact<false>(points, i, j, Vec3::Zero(), c.geometry);
+    const bool found = periodic ? pointPairContact<true>(points, i, j, pairLattice_.shift(images[p]), 0.0, c.geometry)
+                                : pointPairContact<false>(points, i, j, Vec3::Zero(), 0.0, c.geometry);
     if (!found) return;  // only where a -march=native build contracts the two loops apart
     if (periodic) c.geometry.image = images[p];
     c.normalForce = pairForces_.normal[p];
