@@ -20,8 +20,12 @@ Vec3 PressureSphere::surfaceVelocity(const Vec3& x) const {
 
 int PressureSphere::findContacts(const PosedShape& grain, double range, std::vector<ContactGeometry>& out) const {
   const Shape& s = *grain.shape;
-  // The whole grain is deeper inside than the range: nothing to do.
-  if ((grain.center - center).norm() + s.boundingRadius <= radius - range) return 0;
+  // The whole grain is deeper inside than the range: nothing to do. First without the square
+  // root, with a margin far above rounding so that it only skips grains the exact test skips.
+  const double reach = radius - range - s.boundingRadius;
+  const double centre2 = (grain.center - center).squaredNorm();
+  if (reach > 0.0 && centre2 < (1.0 - 1e-9) * reach * reach) return 0;
+  if (std::sqrt(centre2) + s.boundingRadius <= radius - range) return 0;
   int found = 0;
   for (int v = 0; v < s.vertexCount(); ++v) {
     const Vec3 d = grain.vertices[v] - center;

@@ -10,17 +10,10 @@ namespace rdem {
 
 bool FeaturePairList::needsRebuild(const PosedShapeCache& posed, double imageShift) {
   const int n = posed.size();
+  const bool recorded = displacementsRecorded_;
+  displacementsRecorded_ = false;
   if (static_cast<int>(centersAtBuild_.size()) != n) return true;
-  displacement_.resize(n);
-  const std::vector<Vec3>& vertices = posed.allVertices();
-  const std::vector<Vec3>& centers = posed.centers();
-  parallelFor(n, [&](long g) {
-    double d2 = (centers[g] - centersAtBuild_[g]).squaredNorm();
-    const int end = g + 1 < n ? posed.vertexOffset(g + 1) : static_cast<int>(vertices.size());
-    for (int v = posed.vertexOffset(g); v < end; ++v)
-      d2 = std::max(d2, (vertices[v] - verticesAtBuild_[v]).squaredNorm());
-    displacement_[g] = d2;
-  });
+  if (!recorded) parallelFor(n, [&](long g) { recordDisplacement(static_cast<int>(g), posed); });
   return twoLargestDisplacements(n, [&](long g) { return displacement_[g]; }) + imageShift >= skin_;
 }
 
@@ -29,6 +22,8 @@ void FeaturePairList::build(const std::vector<std::pair<int, int>>& pairs, const
   ++rebuilds_;
   verticesAtBuild_ = posed.allVertices();
   centersAtBuild_ = posed.centers();
+  displacement_.resize(centersAtBuild_.size());
+  displacementsRecorded_ = false;
   const long count = static_cast<long>(pairs.size());
   const int maxThreads = omp_get_max_threads();
   if (static_cast<int>(threadCandidates_.size()) < maxThreads) {

@@ -34,7 +34,27 @@ class FeaturePairList {
   /// `imageShift`: how far the periodic images have moved relative to their grains since
   /// the build (a deforming cell's |size - size at build|; 0 otherwise), added to the
   /// relative displacement of every pair.
+  /// Grain g's displacements since the build are computed here unless the stage that posed
+  /// the grains recorded them (recordDisplacement for every grain, then displacementsRecorded).
   bool needsRebuild(const PosedShapeCache& posed, double imageShift = 0.0);
+  /// The largest squared displacement of grain g's centre and skeleton points since the
+  /// build, kept for needsRebuild; only while builtFor(posed.size()).
+  void recordDisplacement(int g, const PosedShapeCache& posed) {
+    const std::vector<Vec3>& vertices = posed.allVertices();
+    double d2 = (posed.centers()[g] - centersAtBuild_[g]).squaredNorm();
+    const int end = g + 1 < posed.size() ? posed.vertexOffset(g + 1) : static_cast<int>(vertices.size());
+    for (int v = posed.vertexOffset(g); v < end; ++v)
+      d2 = std::max(d2, (vertices[v] - verticesAtBuild_[v]).squaredNorm());
+    displacement_[g] = d2;
+  }
+  /// Whether the build's grains and skeleton points are as many as `posed`'s.
+  bool builtForLayout(const PosedShapeCache& posed) const {
+    return static_cast<int>(centersAtBuild_.size()) == posed.size() &&
+           verticesAtBuild_.size() == posed.allVertices().size();
+  }
+  /// Whether every grain's displacement has been recorded at the current poses (the posing
+  /// stage says so after each pass, true or false).
+  void setDisplacementsRecorded(bool recorded) { displacementsRecorded_ = recorded; }
 
   /// Candidates of every pair (i, j) of `pairs` at the current poses, on threads; the
   /// result does not depend on the thread count. In a periodic cell, pair p is i with the
@@ -74,7 +94,8 @@ class FeaturePairList {
   std::vector<FeaturePair> candidates_;
   std::vector<size_t> begin_{0};
   std::vector<Vec3> verticesAtBuild_, centersAtBuild_;
-  std::vector<double> displacement_;
+  std::vector<double> displacement_;  // per grain, recordDisplacement's
+  bool displacementsRecorded_ = false;
   std::vector<PerThread<std::vector<FeaturePair>>> threadCandidates_;
   std::vector<PerThread<std::vector<size_t>>> threadCounts_;
   std::vector<PerThread<std::vector<Vec3>>> threadImages_;  // a periodic image's posed vertices

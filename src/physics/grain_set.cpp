@@ -52,12 +52,6 @@ void GrainSet::append(const GrainSet& from, int g) {
   torque.push_back(from.torque[g]);
 }
 
-Vec3 GrainSet::computeAngularVelocity(int g) const {
-  if (isIsotropic(principalInertia[g])) return angularMomentum[g] / principalInertia[g].x();
-  const Mat3 r = orientation[g].toRotationMatrix();
-  return r * (r.transpose() * angularMomentum[g]).cwiseQuotient(principalInertia[g]);
-}
-
 void GrainSet::updateAngularVelocities() {
   parallelFor(size(), [&](long g) { angularVelocity[g] = computeAngularVelocity(static_cast<int>(g)); });
 }

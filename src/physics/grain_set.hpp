@@ -46,7 +46,11 @@ struct GrainSet {
   void append(const GrainSet& from, int g);
 
   /// World angular velocity of grain g from its angular momentum.
-  Vec3 computeAngularVelocity(int g) const;
+  Vec3 computeAngularVelocity(int g) const {
+    if (isIsotropic(principalInertia[g])) return angularMomentum[g] / principalInertia[g].x();
+    const Mat3 r = orientation[g].toRotationMatrix();
+    return r * (r.transpose() * angularMomentum[g]).cwiseQuotient(principalInertia[g]);
+  }
   void updateAngularVelocities();
 };
 

@@ -36,6 +36,22 @@ void kick(GrainSet& grains, long g, double h) {
   grains.angularMomentum[g] += grains.torque[g] * h;
 }
 
+/// The exact flow of a spherical top (spheres, hexapods, cubes): omega = L / I is constant,
+/// and the flow is one rotation by |omega| dt about it (its half angle's cosine and sine, not
+/// five rotations). At rest (frictionless spheres keep omega = 0 exactly) q is left as it is.
+void rotateSphericalTop(Quat& q, const Vec3& angularMomentumWorld, double moment, double dt) {
+  const Vec3 omega = angularMomentumWorld / moment;
+  const double omega2 = omega.squaredNorm();
+  if (omega2 == 0.0) return;
+  const double half = 0.5 * std::sqrt(omega2) * dt;  // half the angle turned (omega.norm() is that root)
+  if (half > 0.0) {
+    const auto [c, s] = halfAngleCosineAndSinc(half);
+    const Vec3 axisPart = (s * 0.5 * dt) * omega;  // sin(half) omega / |omega|
+    q = Quat(c, axisPart.x(), axisPart.y(), axisPart.z()) * q;
+    q.normalize();
+  }
+}
+
 }  // namespace
 
 void halfKick(GrainSet& grains, double dt) {
@@ -48,17 +64,7 @@ void halfKick(GrainSet& grains, double dt) {
 
 void freeRotation(Quat& q, const Vec3& angularMomentumWorld, const Vec3& inertia, double dt) {
   if (isIsotropic(inertia)) {
-    // A spherical top (spheres, hexapods, cubes): omega = L / I is constant, and the exact
-    // flow is one rotation by |omega| dt about it (its half angle's cosine and sine, not five
-    // rotations). At rest (frictionless spheres keep omega = 0 exactly) q is left as it is.
-    const Vec3 omega = angularMomentumWorld / inertia.x();
-    const double half = 0.5 * omega.norm() * dt;  // half the angle turned
-    if (half > 0.0) {
-      const auto [c, s] = halfAngleCosineAndSinc(half);
-      const Vec3 axisPart = (s * 0.5 * dt) * omega;  // sin(half) omega / |omega|
-      q = Quat(c, axisPart.x(), axisPart.y(), axisPart.z()) * q;
-      q.normalize();
-    }
+    rotateSphericalTop(q, angularMomentumWorld, inertia.x(), dt);
     return;
   }
   Vec3 body = q.conjugate() * angularMomentumWorld;
@@ -77,8 +83,14 @@ void kickAndDrift(GrainSet& grains, double dt) {
   parallelFor(grains.size(), [&](long g) {
     kick(grains, g, h);
     grains.position[g] += grains.velocity[g] * dt;
-    freeRotation(grains.orientation[g], grains.angularMomentum[g], grains.principalInertia[g], dt);
-    grains.angularVelocity[g] = grains.computeAngularVelocity(static_cast<int>(g));
+    const Vec3& inertia = grains.principalInertia[g];
+    if (isIsotropic(inertia)) {  // freeRotation's first case, inlined for spheres' sake
+      rotateSphericalTop(grains.orientation[g], grains.angularMomentum[g], inertia.x(), dt);
+      grains.angularVelocity[g] = grains.angularMomentum[g] / inertia.x();
+    } else {
+      freeRotation(grains.orientation[g], grains.angularMomentum[g], inertia, dt);
+      grains.angularVelocity[g] = grains.computeAngularVelocity(static_cast<int>(g));
+    }
   });
 }
 

@@ -51,11 +51,16 @@ inline bool pointPairContact(const PointGrains& grains, int i, int j, const Vec3
 /// Every pair's force (out.force[p] and out.normal[p] for pairs[p], j's image images[p] in
 /// `lattice`). curvature(c) gives a contact's R* for laws that use it. Returns whether some contact overlaps by more
 /// than `deepFraction` of the smaller sweeping radius (Simulation::checkState's test).
-template <bool Periodic, class Law, class Curvature>
+/// `Scatter` (one thread only): also add each touching pair's force to sums[i] and subtract
+/// it from sums[j], in the pairs' order. A grain's entries in NeighborList::pairsOfGrain are
+/// in that order too, so each sum gets the additions gatherPointPairForces makes, in its
+/// order, but for the zeros of the pairs that do not touch (which change no bit of a sum that
+/// is never -0: see startPairSums).
+template <bool Periodic, bool Scatter, class Law, class Curvature>
 bool evaluatePointPairForces(const PairLaws<Law>& laws, const std::vector<std::pair<int, int>>& pairs,
                              const std::vector<LatticeImage>& images, const PeriodicLattice& lattice,
                              const PointGrains& points, const GrainSet& grains, double dt, double deepFraction,
-                             PairForces& out, Curvature curvature) {
+                             PairForces& out, Curvature curvature, Vec3* sums) {
   const long n = static_cast<long>(pairs.size());
   out.force.resize(pairs.size());
   out.normal.resize(pairs.size());
@@ -89,8 +94,13 @@ bool evaluatePointPairForces(const PairLaws<Law>& laws, const std::vector<std::p
       if constexpr (Law::usesCurvature) kinematics.curvatureRadius = curvature(c);
       Vec3 spring = Vec3::Zero();
       const ContactForce f = laws.betweenGrains(i, j).evaluate(kinematics, spring);
-      out.force[p] = f.normal * c.geometry.normal + f.tangential;
+      const Vec3 onI = f.normal * c.geometry.normal + f.tangential;
+      out.force[p] = onI;
       out.normal[p] = f.normal;
+      if constexpr (Scatter) {
+        sums[i] += onI;
+        sums[j] -= onI;  // a - b is a + (-b): the gather's side * force with side = -1
+      }
       deep |= !(-c.geometry.overlap <= deepFraction * std::min(points.radius[i], points.radius[j]));
     }
     if (deep) {
@@ -101,7 +111,33 @@ bool evaluatePointPairForces(const PairLaws<Law>& laws, const std::vector<std::p
   return tooDeep != 0;
 }
 
-/// Force and torque on every grain: gravity, its pairs' forces (in the neighbour list's
+/// Every grain's force before its pairs: its weight. A gravity component of -0 is taken as
+/// +0, so that no sum of forces is ever -0 and adding a zero changes none of its bits (from
+/// +0 or a non-zero value, IEEE round-to-nearest reaches -0 only by adding -0 to -0).
+inline Vec3 gravityForce(const GrainSet& grains, long g, const Vec3& gravity) {
+  return grains.mass[g] * Vec3(gravity + Vec3::Zero());
+}
+
+/// sums[g] = grain g's weight, for the scattering pair loop.
+inline void startPairSums(const GrainSet& grains, const Vec3& gravity, Vec3* sums) {
+  parallelFor(grains.size(), [&](long g) { sums[g] = gravityForce(grains, g, gravity); });
+}
+
+/// Force and torque on every grain whose weight and pairs' forces the pair loop has summed in
+/// grains.force (`Scatter`): its boundary contacts added.
+inline void finishScatteredPointPairForces(GrainSet& grains, const std::vector<Contact>& boundaryContacts,
+                                           const std::vector<size_t>& grainBoundaryBegin) {
+  parallelFor(grains.size(), [&](long g) {
+    Vec3 force = grains.force[g];
+    Vec3 torque = Vec3::Zero();
+    addBoundaryContactForces(grains.position[g], boundaryContacts, grainBoundaryBegin[g], grainBoundaryBegin[g + 1],
+                             nullptr, true, force, torque);
+    grains.force[g] = force;
+    grains.torque[g] = torque;
+  });
+}
+
+/// Force and torque on every grain: its weight, its pairs' forces (in the neighbour list's
 /// order, as gatherContactForces sums their contacts; those that do not touch add zero),
 /// then its boundary contacts.
 inline void gatherPointPairForces(GrainSet& grains, const Vec3& gravity, const PairForces& pairForces,
@@ -109,7 +145,7 @@ inline void gatherPointPairForces(GrainSet& grains, const Vec3& gravity, const P
                                   const std::vector<Contact>& boundaryContacts,
                                   const std::vector<size_t>& grainBoundaryBegin) {
   parallelFor(grains.size(), [&](long g) {
-    Vec3 force = grains.mass[g] * gravity;
+    Vec3 force = gravityForce(grains, g, gravity);
     Vec3 torque = Vec3::Zero();
     const int last = pairsOfGrainBegin[g + 1];
     for (int e = pairsOfGrainBegin[g]; e < last; ++e) {

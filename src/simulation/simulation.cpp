@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "boundary/wall_box.hpp"
 #include "contact/contact_curvature.hpp"
@@ -336,10 +337,14 @@ void Simulation::poseGrains() {
   StageTimer timer(times_.pose);
   pairForcesMatchPoses_ = false;  // the pair forces' records can no longer be built
   const bool tracksTravel = features_.builtFor(grains_.size());
+  // The Verlet criterion's displacements in this pass, while the grains are those of the build.
+  const bool recordsDisplacement = tracksTravel && !listsStale_ && features_.builtForLayout(posed_);
   parallelFor(grains_.size(), [&](long g) {
     const double moved2 = posed_.update(static_cast<int>(g), grains_.position[g], grains_.orientation[g]);
     if (tracksTravel) features_.addTravel(static_cast<int>(g), std::sqrt(moved2) + imageTravel_);
+    if (recordsDisplacement) features_.recordDisplacement(static_cast<int>(g), posed_);
   });
+  features_.setDisplacementsRecorded(recordsDisplacement);
   imageTravel_ = 0.0;
 }
 
@@ -492,15 +497,22 @@ void Simulation::findShapeContacts() {
 
 void Simulation::computePointPairForces() {
   const PointGrains points{posed_.allVertices().data(), posed_.centers().data(), pointRadii_.data()};
+  // On one thread the pair loop sums the grains' forces itself (the same bits as the gather).
+  pairsScattered_ = threadsFor(static_cast<long>(neighbors_.pairs().size())) == 1;
+  if (pairsScattered_) startPairSums(grains_, gravity_, grains_.force.data());
   pairTooDeep_ = std::visit(
       [&](const auto& single) {
         const auto laws = materials_.lawsFor(single, grains_);
         const auto curvature = [&](const Contact& c) { return grainContactCurvature(c); };
-        if (lattice_.any())
-          return evaluatePointPairForces<true>(laws, neighbors_.pairs(), neighbors_.images(), lattice_, points, grains_,
-                                               dt_, maxOverlapFraction_, pairForces_, curvature);
-        return evaluatePointPairForces<false>(laws, neighbors_.pairs(), neighbors_.images(), lattice_, points, grains_,
-                                              dt_, maxOverlapFraction_, pairForces_, curvature);
+        auto evaluate = [&](auto periodic, auto scatter) {
+          return evaluatePointPairForces<decltype(periodic)::value, decltype(scatter)::value>(
+              laws, neighbors_.pairs(), neighbors_.images(), lattice_, points, grains_, dt_, maxOverlapFraction_,
+              pairForces_, curvature, grains_.force.data());
+        };
+        using Yes = std::true_type;
+        using No = std::false_type;
+        if (lattice_.any()) return pairsScattered_ ? evaluate(Yes{}, Yes{}) : evaluate(Yes{}, No{});
+        return pairsScattered_ ? evaluate(No{}, Yes{}) : evaluate(No{}, No{});
       },
       law_);
   pairLattice_ = lattice_;
@@ -554,7 +566,9 @@ void Simulation::computeForces() {
                           boundaries_[c.j]);
       },
       [&](const Contact& c) { return boundaryContactCurvature(c); });
-  if (forcesPerPair_)
+  if (forcesPerPair_ && pairsScattered_)
+    finishScatteredPointPairForces(grains_, boundaryContacts_.contacts(), boundaryContacts_.groupBegin());
+  else if (forcesPerPair_)
     gatherPointPairForces(grains_, gravity_, pairForces_, neighbors_.pairsOfGrainBegin(), neighbors_.pairsOfGrain(),
                           boundaryContacts_.contacts(), boundaryContacts_.groupBegin());
   else

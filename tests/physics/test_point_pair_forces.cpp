@@ -1,8 +1,9 @@
 // Spheres under a law without history take the pair path (physics/point_pair_forces.hpp): a
 // force per Verlet pair, the contact records built only when asked for. The path must give
 // the trajectory of the contact records' path bit for bit (the same calls on the same data,
-// summed in the same order; ==, so a zero's sign aside), the records that path builds, the
-// same state on any thread count, and the deep-overlap diagnostic.
+// summed in the same order; ==, so a zero's sign aside), whether the pair loop sums the
+// grains' forces itself (one thread) or the gather does (more), the records that path builds,
+// the same state on any thread count, and the deep-overlap diagnostic.
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -109,11 +110,17 @@ int differingContacts(const Simulation& a, const Simulation& b) {
   return differ;
 }
 
-void expectTheRecordsPath(const CaseDescription& c, int steps) {
+/// The pair path stepped on `pairThreads` threads (on one, its loop sums the grains' forces
+/// itself; on more, the gather does), the records path on two.
+void expectTheRecordsPath(const CaseDescription& c, int steps, int pairThreads) {
+  const int before = omp_get_max_threads();
   SphereRun pairs(c, true), records(c, false);
   for (int n = 1; n <= steps; ++n) {
+    omp_set_num_threads(pairThreads);
     pairs.sim.step();
+    omp_set_num_threads(2);
     records.sim.step();
+    omp_set_num_threads(before);
     if (n % 100 != 0) continue;  // the records asked for now and then, as outputs do
     ASSERT_EQ(pairs.sim.grainContacts().size(), records.sim.grainContacts().size()) << "step " << n;
     ASSERT_EQ(differingContacts(pairs.sim, records.sim), 0) << "step " << n;
@@ -123,6 +130,9 @@ void expectTheRecordsPath(const CaseDescription& c, int steps) {
   EXPECT_EQ(differingGrains(pairs.sim, records.sim), 0);
   EXPECT_EQ(pairs.sim.elasticEnergy(), records.sim.elasticEnergy());
   EXPECT_GT(pairs.sim.grainContacts().size(), 60u) << "a tenth of the spheres touch: a bed, or pressed together";
+  if (pairThreads > 1) {
+    EXPECT_GT(pairs.sim.neighborPairs(), 512u) << "enough pairs for the pair loop to run on threads";
+  }
 }
 
 /// FNV-1a over the bytes of every grain's position and velocity, and the cell's size.
@@ -143,15 +153,19 @@ std::uint64_t stateHash(const Simulation& sim) {
 }  // namespace
 
 TEST(PointPairForces, TheTrajectoryAndContactsOfTheRecordsPathInABoxOfWalls) {
-  expectTheRecordsPath(sphereCase(Enclosure::walls, frictionlessLinear()), 3000);
+  expectTheRecordsPath(sphereCase(Enclosure::walls, frictionlessLinear()), 3000, 1);
+}
+
+TEST(PointPairForces, TheTrajectoryAndContactsOfTheRecordsPathInABoxOfWallsOnTwoThreads) {
+  expectTheRecordsPath(sphereCase(Enclosure::walls, frictionlessLinear()), 3000, 2);
 }
 
 TEST(PointPairForces, TheTrajectoryAndContactsOfTheRecordsPathInAPressureControlledPeriodicCell) {
-  expectTheRecordsPath(sphereCase(Enclosure::pressureCell, frictionlessLinear()), 1500);
+  expectTheRecordsPath(sphereCase(Enclosure::pressureCell, frictionlessLinear()), 1500, 1);
 }
 
 TEST(PointPairForces, TheTrajectoryAndContactsOfTheRecordsPathUnderHertz) {
-  expectTheRecordsPath(sphereCase(Enclosure::walls, frictionlessHertz()), 3000);
+  expectTheRecordsPath(sphereCase(Enclosure::walls, frictionlessHertz()), 3000, 2);
 }
 
 TEST(PointPairForces, FrictionTakesTheRecordsPath) {
