@@ -34,11 +34,12 @@ class FeaturePairList {
   /// `imageShift`: how far the periodic images have moved relative to their grains since
   /// the build (a deforming cell's |size - size at build|; 0 otherwise), added to the
   /// relative displacement of every pair.
-  /// Grain g's displacements since the build are computed here unless the stage that posed
-  /// the grains recorded them (recordDisplacement for every grain, then displacementsRecorded).
+  /// The grains' displacements since the build are computed here unless the stage that
+  /// posed them recorded them (recordDisplacement for every grain, then
+  /// setDisplacementsRecorded(true)).
   bool needsRebuild(const PosedShapeCache& posed, double imageShift = 0.0);
   /// The largest squared displacement of grain g's centre and skeleton points since the
-  /// build, kept for needsRebuild; only while builtFor(posed.size()).
+  /// build, kept for needsRebuild; only while builtForLayout(posed).
   void recordDisplacement(int g, const PosedShapeCache& posed) {
     const std::vector<Vec3>& vertices = posed.allVertices();
     double d2 = (posed.centers()[g] - centersAtBuild_[g]).squaredNorm();
