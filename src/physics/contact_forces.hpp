@@ -313,6 +313,13 @@ inline void addBoundaryContactForces(const Vec3& x, const std::vector<Contact>& 
   }
 }
 
+/// Every grain's force before its pairs: its weight. A gravity component of -0 is taken as
+/// +0, so that no sum of forces is ever -0 and adding a zero changes none of its bits (from
+/// +0 or a non-zero value, IEEE round-to-nearest reaches -0 only by adding -0 to -0).
+inline Vec3 gravityForce(const GrainSet& grains, long g, const Vec3& gravity) {
+  return grains.mass[g] * Vec3(gravity + Vec3::Zero());
+}
+
 /// Force and torque on every grain: gravity, then its grain contacts' wrenches pair by
 /// pair (in the neighbour list's order, `pairsOfGrain` as in NeighborList), then its
 /// boundary contacts (the boundary store is grouped by grain), with their rolling and
@@ -326,7 +333,7 @@ inline void gatherContactForces(GrainSet& grains, const Vec3& gravity, const std
                                 const std::vector<AngularSprings>& boundaryAngular, bool pointGrains) {
   const bool couples = !boundaryAngular.empty();
   parallelFor(grains.size(), [&](long g) {
-    Vec3 force = grains.mass[g] * gravity;
+    Vec3 force = gravityForce(grains, g, gravity);
     Vec3 torque = Vec3::Zero();
     const Vec3& x = grains.position[g];
     // The pairs (i, g) with i < g come first, one by one; then the pairs (g, j), which are

@@ -55,7 +55,7 @@ inline bool pointPairContact(const PointGrains& grains, int i, int j, const Vec3
 /// it from sums[j], in the pairs' order. A grain's entries in NeighborList::pairsOfGrain are
 /// in that order too, so each sum gets the additions gatherPointPairForces makes, in its
 /// order, but for the zeros of the pairs that do not touch (which change no bit of a sum that
-/// is never -0: see startPairSums).
+/// is never -0: see gravityForce).
 template <bool Periodic, bool Scatter, class Law, class Curvature>
 bool evaluatePointPairForces(const PairLaws<Law>& laws, const std::vector<std::pair<int, int>>& pairs,
                              const std::vector<LatticeImage>& images, const PeriodicLattice& lattice,
@@ -109,13 +109,6 @@ bool evaluatePointPairForces(const PairLaws<Law>& laws, const std::vector<std::p
     }
   });
   return tooDeep != 0;
-}
-
-/// Every grain's force before its pairs: its weight. A gravity component of -0 is taken as
-/// +0, so that no sum of forces is ever -0 and adding a zero changes none of its bits (from
-/// +0 or a non-zero value, IEEE round-to-nearest reaches -0 only by adding -0 to -0).
-inline Vec3 gravityForce(const GrainSet& grains, long g, const Vec3& gravity) {
-  return grains.mass[g] * Vec3(gravity + Vec3::Zero());
 }
 
 /// sums[g] = grain g's weight, for the scattering pair loop.

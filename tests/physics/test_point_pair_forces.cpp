@@ -8,6 +8,7 @@
 
 #include <omp.h>
 
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -175,6 +176,27 @@ TEST(PointPairForces, FrictionTakesTheRecordsPath) {
   SphereRun run(sphereCase(Enclosure::walls, law), true);
   run.sim.step();
   EXPECT_FALSE(run.sim.forcesPerPair()) << "a tangential spring is history: it needs the records";
+}
+
+// A gravity component of -0 (a user's "-0.0", or a rotated vector's) gives a free grain a
+// force of +0 along it on both paths: the paths agree on a zero's sign too, and the pair
+// path's sums are never -0 (adding a non-touching pair's zero must change no bit of them).
+TEST(PointPairForces, AGravityComponentOfMinusZeroGivesAFreeGrainAForceOfPlusZeroOnBothPaths) {
+  for (const bool perPair : {true, false}) {
+    Simulation sim;
+    sim.setForceLaw(frictionlessLinear());
+    sim.setGravity(Vec3(-0.0, 0.0, -9.81));
+    const int sphere = sim.addShape(support::analyticSphere(0.5));
+    sim.addGrain(sphere, Vec3::Zero(), Quat::Identity(), Vec3::Zero());
+    sim.setTimeStep(1e-3);
+    sim.allowForcesPerPair(perPair);
+    sim.initialize();
+    sim.step();
+    const char* path = perPair ? "the pair path" : "the records path";
+    EXPECT_EQ(sim.forcesPerPair(), perPair) << path;
+    EXPECT_FALSE(std::signbit(sim.grains().force[0].x())) << path;
+    EXPECT_EQ(sim.grains().force[0].z(), -9.81 * sim.grains().mass[0]) << path;
+  }
 }
 
 TEST(PointPairForces, OneTwoAndThreeThreadsGiveTheSameStateBitForBit) {
