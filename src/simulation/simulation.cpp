@@ -497,22 +497,19 @@ void Simulation::findShapeContacts() {
 
 void Simulation::computePointPairForces() {
   const PointGrains points{posed_.allVertices().data(), posed_.centers().data(), pointRadii_.data()};
-  // On one thread the pair loop sums the grains' forces itself (the same bits as the gather).
-  pairsScattered_ = threadsFor(static_cast<long>(neighbors_.pairs().size())) == 1;
-  if (pairsScattered_) startPairSums(grains_, gravity_, grains_.force.data());
   pairTooDeep_ = std::visit(
       [&](const auto& single) {
         const auto laws = materials_.lawsFor(single, grains_);
         const auto curvature = [&](const Contact& c) { return grainContactCurvature(c); };
-        auto evaluate = [&](auto periodic, auto scatter) {
-          return evaluatePointPairForces<decltype(periodic)::value, decltype(scatter)::value>(
-              laws, neighbors_.pairs(), neighbors_.images(), lattice_, points, grains_, dt_, maxOverlapFraction_,
-              pairForces_, curvature, grains_.force.data());
-        };
-        using Yes = std::true_type;
-        using No = std::false_type;
-        if (lattice_.any()) return pairsScattered_ ? evaluate(Yes{}, Yes{}) : evaluate(Yes{}, No{});
-        return pairsScattered_ ? evaluate(No{}, Yes{}) : evaluate(No{}, No{});
+        const PointPairInputs<std::decay_t<decltype(single)>, decltype(curvature)> in{
+            laws,     neighbors_.pairs(), neighbors_.images(), lattice_, points, grains_, dt_, maxOverlapFraction_,
+            curvature};
+        const auto& bounds = boundaryContacts_;
+        if (lattice_.any())
+          return evaluatePointPairForces<true>(in, grains_, gravity_, bounds.contacts(), bounds.groupBegin(),
+                                               pairForces_);
+        return evaluatePointPairForces<false>(in, grains_, gravity_, bounds.contacts(), bounds.groupBegin(),
+                                              pairForces_);
       },
       law_);
   pairLattice_ = lattice_;
@@ -550,14 +547,7 @@ void Simulation::ensureGrainContactRecords() const {
 
 void Simulation::computeForces() {
   StageTimer timer(times_.forces);
-  if (forcesPerPair_)
-    computePointPairForces();
-  else
-    evaluateGrainContactForces(
-        law_, materials_, cohesion_, rolling_, grainContacts_.contacts(), grainContacts_.angularSprings(), grains_, dt_,
-        lattice_, grainWrenches_, pointsOnly_,
-        [&](const Contact& c) { return contactWeight(posed_.view(c.i), partnerView(c), c.geometry); },
-        [&](const Contact& c) { return grainContactCurvature(c); });
+  // The boundary contacts' forces first: the pair loop ends each grain's sum with them.
   evaluateBoundaryContactForces(
       law_, materials_, cohesion_, rolling_, boundaryContacts_.contacts(), boundaryContacts_.angularSprings(), grains_,
       dt_,
@@ -566,15 +556,18 @@ void Simulation::computeForces() {
                           boundaries_[c.j]);
       },
       [&](const Contact& c) { return boundaryContactCurvature(c); });
-  if (forcesPerPair_ && pairsScattered_)
-    finishScatteredPointPairForces(grains_, boundaryContacts_.contacts(), boundaryContacts_.groupBegin());
-  else if (forcesPerPair_)
-    gatherPointPairForces(grains_, gravity_, pairForces_, neighbors_.pairsOfGrainBegin(), neighbors_.pairsOfGrain(),
-                          boundaryContacts_.contacts(), boundaryContacts_.groupBegin());
-  else
+  if (forcesPerPair_) {
+    computePointPairForces();  // and every grain's force and torque
+  } else {
+    evaluateGrainContactForces(
+        law_, materials_, cohesion_, rolling_, grainContacts_.contacts(), grainContacts_.angularSprings(), grains_, dt_,
+        lattice_, grainWrenches_, pointsOnly_,
+        [&](const Contact& c) { return contactWeight(posed_.view(c.i), partnerView(c), c.geometry); },
+        [&](const Contact& c) { return grainContactCurvature(c); });
     gatherContactForces(grains_, gravity_, grainWrenches_, grainContacts_.groupBegin(), neighbors_.pairsOfGrainBegin(),
                         neighbors_.pairsOfGrain(), boundaryContacts_.contacts(), boundaryContacts_.groupBegin(),
                         boundaryContacts_.angularSprings(), pointsOnly_);
+  }
   applyViscousDamping(grains_, viscousDamping_);
   takeBoundaryLoads();
   checkState();

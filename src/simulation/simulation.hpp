@@ -357,7 +357,6 @@ class Simulation {
   mutable std::vector<PairWrench> grainWrenches_;  // one per grain contact, this step's
   bool pairPathAllowed_ = true;                    // allowForcesPerPair()
   bool forcesPerPair_ = false;                     // this step's forces were evaluated per pair
-  bool pairsScattered_ = false;                    // and summed into the grains' forces by the pair loop
   PairForces pairForces_;                          // then, per Verlet pair, this step's
   PeriodicLattice pairLattice_;                    // the lattice they were found in
   bool pairForcesMatchPoses_ = false;              // the poses are still those of pairForces_

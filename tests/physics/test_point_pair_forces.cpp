@@ -1,8 +1,8 @@
 // Spheres under a law without history take the pair path (physics/point_pair_forces.hpp): a
 // force per Verlet pair, the contact records built only when asked for. The path must give
 // the trajectory of the contact records' path bit for bit (the same calls on the same data,
-// summed in the same order; ==, so a zero's sign aside), whether the pair loop sums the
-// grains' forces itself (one thread) or the gather does (more), the records that path builds,
+// summed in the same order; ==, so a zero's sign aside) on one thread and on two (whose
+// shares exchange the pairs between them before they sum), the records that path builds,
 // the same state on any thread count, and the deep-overlap diagnostic.
 #include <gtest/gtest.h>
 
@@ -111,8 +111,8 @@ int differingContacts(const Simulation& a, const Simulation& b) {
   return differ;
 }
 
-/// The pair path stepped on `pairThreads` threads (on one, its loop sums the grains' forces
-/// itself; on more, the gather does), the records path on two.
+/// The pair path stepped on `pairThreads` threads (on more than one, the pairs between two
+/// threads' shares are evaluated apart first), the records path on two.
 void expectTheRecordsPath(const CaseDescription& c, int steps, int pairThreads) {
   const int before = omp_get_max_threads();
   SphereRun pairs(c, true), records(c, false);
